@@ -1,0 +1,14 @@
+//! The physics of the RP manipulator's translational axis. Knows nothing of FMI.
+
+pub mod arm;
+pub mod params;
+pub mod pmsm;
+pub mod screw;
+pub mod simulation;
+pub mod solver;
+pub mod supply;
+pub mod system;
+
+pub use params::{ParamError, Params, SupplyMode};
+pub use simulation::Simulation;
+pub use system::{Inputs, Model, Outputs, State, Variant, NX};

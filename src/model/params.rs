@@ -1,0 +1,280 @@
+//! Parameter sets with units, defaults and sources.
+//!
+//! Sources: "paper" is the source study (Zhang, Wen, Ye, Shen, Ye, "Electromechanical Coupling
+//! Characteristics Analysis and Research of Rotation-Parallel Flexible Robot Manipulator");
+//! "estimate" marks an engineering estimate where the paper is silent (see
+//! `../shared/reference/physics.md` for the ranges). The README's parameter table repeats this.
+
+use std::fmt;
+
+/// How the stator is supplied.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SupplyMode {
+    /// Direct-on-line: three-phase sine at `f`, switched on at t = 0 (the study's start-up case).
+    Direct = 1,
+    /// V/f soft start: frequency and amplitude ramp linearly from 0 to `f` over `t_ramp`.
+    Ramp = 2,
+    /// Ideal start: motor bypassed, the base moves at the constant speed f·l/p from t = 0.
+    Ideal = 3,
+    /// Phase voltages are inputs.
+    External = 4,
+}
+
+impl SupplyMode {
+    /// The mode with FMI enumeration value `v`, if any.
+    pub fn from_i32(v: i32) -> Option<Self> {
+        match v {
+            1 => Some(Self::Direct),
+            2 => Some(Self::Ramp),
+            3 => Some(Self::Ideal),
+            4 => Some(Self::External),
+            _ => None,
+        }
+    }
+}
+
+/// Supply parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Supply {
+    /// Supply mode.
+    pub mode: SupplyMode,
+    /// Supply (electrical) frequency [Hz]; paper: 30 / 40 / 50 Hz.
+    pub f: f64,
+    /// Ramp time of the V/f soft start [s]; estimate.
+    pub t_ramp: f64,
+    /// Amplitude rule U = k_u · psi_f · 2 pi f [-]: 1.2 puts U 20 % above the back EMF at
+    /// synchronous speed (estimate; the paper gives no voltage).
+    pub k_u: f64,
+}
+
+/// Permanent-magnet synchronous motor parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motor {
+    /// Pole pairs [-]; paper (30/40/50 Hz give 450/600/750 r/min).
+    pub p: u32,
+    /// Stator phase resistance [ohm]; estimate.
+    pub r: f64,
+    /// Self inductance of a phase [H]; estimate (paper's L_k, eq. 4).
+    pub l: f64,
+    /// Mutual inductance between phases [H], negative; estimate (paper's H_n).
+    pub m: f64,
+    /// Permanent-magnet flux linkage, peak per phase [Wb]; from K_t = 0.50 N m/A rms.
+    pub psi_f: f64,
+    /// Rotor inertia [kg m^2]; paper, table 2-2.
+    pub j: f64,
+    /// Rotor viscous loss [N m s/rad]; estimate.
+    pub r_b: f64,
+    /// Initial mechanical rotor angle [rad].
+    pub theta0: f64,
+}
+
+/// Ball screw parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Screw {
+    /// Lead [m/rev]; paper, table 2-3.
+    pub lead: f64,
+    /// Screw inertia [kg m^2]; pi rho L D^4 / 32 for 15 mm x 0.4 m steel.
+    pub j: f64,
+    /// Equivalent torsional stiffness between rotor angle and nut [N m/rad]; estimate.
+    pub k: f64,
+}
+
+/// Slider (moving base) parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slider {
+    /// Nut + slider mass [kg]; estimate.
+    pub m: f64,
+    /// Viscous friction [N s/m]; estimate.
+    pub r_f: f64,
+    /// Rigid mass carried besides the slider [kg] (Drive only: the arm mass its modes leave out).
+    pub m_payload: f64,
+}
+
+/// Flexible arm (clamped-free Euler–Bernoulli beam) parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arm {
+    /// Length [m]; paper, table 2-1.
+    pub length: f64,
+    /// Width [m]; paper, table 2-1.
+    pub width: f64,
+    /// Thickness, in the bending direction [m]; paper, table 2-1.
+    pub thickness: f64,
+    /// Density [kg/m^3]; paper, table 2-1.
+    pub rho: f64,
+    /// Young's modulus [Pa]; paper, table 2-1.
+    pub e: f64,
+    /// Modal damping ratio, every mode [-]; estimate for epoxy-glass.
+    pub zeta: f64,
+    /// Number of retained modes [-], 1 to [`crate::model::arm::MAX_MODES`].
+    pub n_modes: usize,
+    /// Base velocity step at t = 0 [m/s] (Arm only: the ideal start of a base that is not
+    /// modelled): the modes start with q_i' = -Gamma_i v0.
+    pub v0: f64,
+}
+
+/// Every parameter of the model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Params {
+    pub supply: Supply,
+    pub motor: Motor,
+    pub screw: Screw,
+    pub slider: Slider,
+    pub arm: Arm,
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            supply: Supply {
+                mode: SupplyMode::Direct,
+                f: 30.0,
+                t_ramp: 0.05,
+                k_u: 1.2,
+            },
+            motor: Motor {
+                p: 4,
+                r: 1.2,
+                l: 3.5e-3,
+                m: -1.5e-3,
+                psi_f: 0.0589,
+                j: 0.67e-4,
+                r_b: 1e-4,
+                theta0: 0.0,
+            },
+            screw: Screw {
+                lead: 0.010,
+                j: 1.56e-5,
+                k: 80.0,
+            },
+            slider: Slider {
+                m: 1.5,
+                r_f: 20.0,
+                m_payload: 0.0,
+            },
+            arm: Arm {
+                length: 0.350,
+                width: 0.050,
+                thickness: 0.004,
+                rho: 2030.0,
+                e: 25.24e9,
+                zeta: 0.01,
+                n_modes: 3,
+                v0: 0.0,
+            },
+        }
+    }
+}
+
+/// A parameter set the model cannot run with; names the parameter and says why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    /// The parameter's public name, e.g. `motor.R`.
+    pub name: &'static str,
+    /// What is wrong with it.
+    pub why: String,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {}: {}", self.name, self.why)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+fn check(ok: bool, name: &'static str, why: impl FnOnce() -> String) -> Result<(), ParamError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(ParamError { name, why: why() })
+    }
+}
+
+fn positive(v: f64, name: &'static str) -> Result<(), ParamError> {
+    check(v.is_finite() && v > 0.0, name, || {
+        format!("must be finite and > 0, got {v}")
+    })
+}
+
+fn non_negative(v: f64, name: &'static str) -> Result<(), ParamError> {
+    check(v.is_finite() && v >= 0.0, name, || {
+        format!("must be finite and >= 0, got {v}")
+    })
+}
+
+impl Params {
+    /// Checks every parameter and the relations between them.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let s = &self.supply;
+        non_negative(s.f, "supply.f")?;
+        positive(s.t_ramp, "supply.t_ramp")?;
+        non_negative(s.k_u, "supply.k_U")?;
+        let m = &self.motor;
+        check((1..=64).contains(&m.p), "motor.p", || {
+            format!("must be 1 to 64 pole pairs, got {}", m.p)
+        })?;
+        non_negative(m.r, "motor.R")?;
+        positive(m.l, "motor.L")?;
+        check(m.m.is_finite(), "motor.M", || {
+            format!("must be finite, got {}", m.m)
+        })?;
+        check(m.l - m.m > 0.0, "motor.M", || {
+            format!(
+                "the synchronous inductance L - M must be > 0, got L = {} H, M = {} H",
+                m.l, m.m
+            )
+        })?;
+        non_negative(m.psi_f, "motor.psi_f")?;
+        positive(m.j, "motor.J")?;
+        non_negative(m.r_b, "motor.R_b")?;
+        check(m.theta0.is_finite(), "motor.theta0", || {
+            format!("must be finite, got {}", m.theta0)
+        })?;
+        positive(self.screw.lead, "screw.lead")?;
+        non_negative(self.screw.j, "screw.J")?;
+        positive(self.screw.k, "screw.K")?;
+        positive(self.slider.m, "slider.m")?;
+        non_negative(self.slider.r_f, "slider.R_f")?;
+        non_negative(self.slider.m_payload, "slider.m_payload")?;
+        let a = &self.arm;
+        positive(a.length, "arm.length")?;
+        positive(a.width, "arm.width")?;
+        positive(a.thickness, "arm.thickness")?;
+        positive(a.rho, "arm.rho")?;
+        positive(a.e, "arm.E")?;
+        check(
+            a.zeta.is_finite() && (0.0..1.0).contains(&a.zeta),
+            "arm.zeta",
+            || format!("must be in [0, 1), got {}", a.zeta),
+        )?;
+        check(
+            (1..=super::arm::MAX_MODES).contains(&a.n_modes),
+            "arm.n_modes",
+            || format!("must be 1 to {}, got {}", super::arm::MAX_MODES, a.n_modes),
+        )?;
+        check(a.v0.is_finite(), "base.v0", || {
+            format!("must be finite, got {}", a.v0)
+        })?;
+        Ok(())
+    }
+
+    /// Synchronous (cyclic) inductance L_s = L - M of the star winding [H].
+    pub fn l_s(&self) -> f64 {
+        self.motor.l - self.motor.m
+    }
+
+    /// Rotor plus screw inertia [kg m^2].
+    pub fn j_total(&self) -> f64 {
+        self.motor.j + self.screw.j
+    }
+
+    /// Screw ratio 2 pi / lead [rad/m]: rotor angle per metre of travel.
+    pub fn screw_ratio(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.screw.lead
+    }
+
+    /// Synchronous base speed f · lead / p [m/s].
+    pub fn synchronous_base_speed(&self) -> f64 {
+        self.supply.f * self.screw.lead / f64::from(self.motor.p)
+    }
+}

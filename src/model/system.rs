@@ -1,0 +1,386 @@
+//! The three model variants — Drive, Arm, System — as one right-hand side over a fixed-size
+//! state vector.
+//!
+//! The slider and the arm are coupled through the arm's inertia. Eliminating q'' gives
+//! (m_s + m_a - sum Gamma_i^2) S'' = F_drive + sum_i Gamma_i (2 zeta w_i q_i' + w_i^2 q_i),
+//! which splits without an algebraic loop: the Drive carries the residual arm mass
+//! m_a - sum Gamma_i^2 as a payload and takes F_base = sum_i Gamma_i (2 zeta w_i q_i' + w_i^2 q_i)
+//! — a function of the arm's states only — as an input; the Arm takes S'' as an input.
+
+use super::arm::{Modal, MAX_MODES};
+use super::params::{ParamError, Params, SupplyMode};
+use super::{pmsm, screw, supply};
+
+/// Number of states: two independent phase currents, screw twist, rotor speed, slider position
+/// and speed, then MAX_MODES modal coordinates and MAX_MODES modal velocities.
+pub const NX: usize = 6 + 2 * MAX_MODES;
+
+/// The state vector (the size is fixed; modes beyond `arm.n_modes` stay zero).
+pub type State = [f64; NX];
+
+/// Indices into [`State`].
+pub mod ix {
+    /// Phase current i_a [A].
+    pub const I_A: usize = 0;
+    /// Phase current i_b [A] (i_c = -i_a - i_b).
+    pub const I_B: usize = 1;
+    /// Screw twist delta = theta - 2 pi S / l [rad].
+    pub const TWIST: usize = 2;
+    /// Rotor speed [rad/s].
+    pub const OMEGA: usize = 3;
+    /// Slider position S [m].
+    pub const X: usize = 4;
+    /// Slider speed [m/s].
+    pub const V: usize = 5;
+    /// First modal coordinate q_1 [sqrt(kg) m].
+    pub const Q: usize = 6;
+    /// First modal velocity q_1' [sqrt(kg) m/s].
+    pub const QD: usize = 6 + super::MAX_MODES;
+}
+
+/// Typical magnitudes of the states, for absolute tolerances and model-exchange nominals.
+pub const NOMINALS: State = {
+    let mut n = [0.0; NX];
+    n[ix::I_A] = 1.0;
+    n[ix::I_B] = 1.0;
+    n[ix::TWIST] = 1e-3;
+    n[ix::OMEGA] = 100.0;
+    n[ix::X] = 0.1;
+    n[ix::V] = 0.1;
+    let mut i = 0;
+    while i < MAX_MODES {
+        n[ix::Q + i] = 1e-4;
+        n[ix::QD + i] = 1e-2;
+        i += 1;
+    }
+    n
+};
+
+/// Which part of the machine a model holds.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Variant {
+    /// Motor, screw and slider; the arm's force is an input, its residual mass a payload.
+    Drive,
+    /// The arm alone, driven by the base acceleration.
+    Arm,
+    /// Everything, coupled.
+    System,
+}
+
+/// Inputs, held constant over a communication step.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// Phase voltages in the external supply mode [V].
+    pub u: [f64; 3],
+    /// External force on the slider [N] (Drive: the arm's force F_arm).
+    pub force: f64,
+    /// Base acceleration [m/s^2] (Arm only).
+    pub base_a: f64,
+}
+
+/// Everything that is observed from the outside at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Rotor speed [rad/s].
+    pub speed: f64,
+    /// Rotor angle [rad].
+    pub theta: f64,
+    /// Phase currents [A].
+    pub i: [f64; 3],
+    /// Electromagnetic torque [N m].
+    pub torque: f64,
+    /// Slider position [m].
+    pub x: f64,
+    /// Slider speed [m/s].
+    pub v: f64,
+    /// Slider acceleration [m/s^2] (Arm: the base acceleration input).
+    pub a: f64,
+    /// Tip deflection relative to the base [m].
+    pub w_tip: f64,
+    /// Tip deflection contributed by each mode [m].
+    pub w_mode: [f64; MAX_MODES],
+    /// Force the arm's modes put on the base [N] (beyond the residual rigid mass).
+    pub f_base: f64,
+}
+
+/// Power flows at one instant [W].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Power {
+    /// Electrical power into the stator plus the external force's power.
+    pub input: f64,
+    /// Resistive, viscous and modal damping losses.
+    pub loss: f64,
+}
+
+/// A model variant with its parameters and derived constants.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Model {
+    /// Which part of the machine this is.
+    pub variant: Variant,
+    params: Params,
+    modal: Modal,
+    /// Added to the supply phase so that it stays continuous when `supply.f` is retuned [rad].
+    phase_offset: f64,
+    l_s: f64,
+    j_total: f64,
+    ratio: f64,
+    /// Mass that S'' multiplies after q'' is eliminated [kg].
+    m_eff: f64,
+    /// Slider mass plus the whole arm [kg] (kinetic energy).
+    m_rigid: f64,
+}
+
+impl Model {
+    /// A model of `variant` with parameters `params`, checked.
+    pub fn new(variant: Variant, params: Params) -> Result<Model, ParamError> {
+        params.validate()?;
+        let modal = Modal::new(&params.arm);
+        let (m_eff, m_rigid) = match variant {
+            Variant::Drive => {
+                let m = params.slider.m + params.slider.m_payload;
+                (m, m)
+            }
+            Variant::System => (
+                params.slider.m + modal.residual_mass(),
+                params.slider.m + modal.mass,
+            ),
+            Variant::Arm => (0.0, 0.0),
+        };
+        Ok(Model {
+            variant,
+            l_s: params.l_s(),
+            j_total: params.j_total(),
+            ratio: params.screw_ratio(),
+            m_eff,
+            m_rigid,
+            phase_offset: 0.0,
+            modal,
+            params,
+        })
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// The arm's modal data.
+    pub fn modal(&self) -> &Modal {
+        &self.modal
+    }
+
+    fn has_drive(&self) -> bool {
+        self.variant != Variant::Arm
+    }
+
+    fn has_arm(&self) -> bool {
+        self.variant != Variant::Drive
+    }
+
+    fn ideal(&self) -> bool {
+        self.has_drive() && self.params.supply.mode == SupplyMode::Ideal
+    }
+
+    /// The state at t = 0: at rest with the screw relaxed at theta0, or, for the ideal start,
+    /// the base already at speed with the modes given the matching velocity step.
+    pub fn initial_state(&self) -> State {
+        let mut x = [0.0; NX];
+        if self.has_drive() {
+            x[ix::X] = self.params.motor.theta0 / self.ratio;
+        }
+        if self.ideal() {
+            self.step_base_speed(&mut x, self.params.synchronous_base_speed());
+        }
+        if self.variant == Variant::Arm {
+            self.step_base_speed(&mut x, self.params.arm.v0);
+        }
+        x
+    }
+
+    /// Changes the base speed to `v` [m/s] instantly: an impulse of base acceleration, which
+    /// leaves q unchanged and gives q_i' the jump -Gamma_i (v - v_old).
+    fn step_base_speed(&self, x: &mut State, v: f64) {
+        let dv = if self.has_drive() { v - x[ix::V] } else { v };
+        if self.has_drive() {
+            x[ix::V] = v;
+            x[ix::OMEGA] = self.ratio * v;
+            x[ix::TWIST] = 0.0;
+        }
+        if self.has_arm() {
+            for i in 0..self.modal.n {
+                x[ix::QD + i] -= self.modal.gamma[i] * dv;
+            }
+        }
+    }
+
+    /// Retunes the supply frequency to `f` [Hz] at time `t`, keeping the supply phase
+    /// continuous; in the ideal mode the base speed steps to the new synchronous speed.
+    pub fn set_supply_frequency(&mut self, t: f64, x: &mut State, f: f64) {
+        let old = supply::phase(&self.params.supply, t) + self.phase_offset;
+        self.params.supply.f = f;
+        self.phase_offset = old - supply::phase(&self.params.supply, t);
+        if self.ideal() {
+            self.step_base_speed(x, self.params.synchronous_base_speed());
+        }
+    }
+
+    /// Retunes the amplitude rule k_u [-].
+    pub fn set_supply_amplitude_rule(&mut self, k_u: f64) {
+        self.params.supply.k_u = k_u;
+    }
+
+    /// Sum of Gamma_i (2 zeta w_i q_i' + w_i^2 q_i): the modes' force on the base [N].
+    fn modal_force(&self, x: &State) -> f64 {
+        let m = &self.modal;
+        let mut f = 0.0;
+        for i in 0..m.n {
+            let w = m.omega[i];
+            f += m.gamma[i] * (2.0 * m.zeta * w * x[ix::QD + i] + w * w * x[ix::Q + i]);
+        }
+        f
+    }
+
+    fn currents(x: &State) -> [f64; 3] {
+        [x[ix::I_A], x[ix::I_B], -x[ix::I_A] - x[ix::I_B]]
+    }
+
+    fn rotor_angle(&self, x: &State) -> f64 {
+        x[ix::TWIST] + self.ratio * x[ix::X]
+    }
+
+    /// The right-hand side: `dx` = dx/dt at (`t`, `x`) with `inputs`.
+    pub fn rhs(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) {
+        let a = if self.has_drive() {
+            self.drive_rhs(t, x, inputs, dx)
+        } else {
+            inputs.base_a
+        };
+        if self.has_arm() {
+            self.arm_rhs(x, a, dx);
+        }
+    }
+
+    /// Drive states' derivatives; returns the slider acceleration.
+    fn drive_rhs(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) -> f64 {
+        let p = &self.params;
+        let v = x[ix::V];
+        dx[ix::X] = v;
+        if self.ideal() {
+            dx[ix::I_A] = 0.0;
+            dx[ix::I_B] = 0.0;
+            dx[ix::TWIST] = 0.0;
+            dx[ix::OMEGA] = 0.0;
+            dx[ix::V] = 0.0;
+            return 0.0;
+        }
+        let omega = x[ix::OMEGA];
+        let twist = x[ix::TWIST];
+        let i = Self::currents(x);
+        let pp = f64::from(p.motor.p);
+        let (sin_k, _) = pmsm::phase_sin_cos(pp * self.rotor_angle(x));
+        let e = pmsm::back_emf(pp, p.motor.psi_f, omega, &sin_k);
+        let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+        let di = pmsm::current_derivatives(&u, &i, &e, p.motor.r, self.l_s);
+        let t_e = pmsm::torque(pp, p.motor.psi_f, &i, &sin_k);
+        dx[ix::I_A] = di[0];
+        dx[ix::I_B] = di[1];
+        dx[ix::OMEGA] =
+            screw::rotor_acceleration(self.j_total, t_e, p.motor.r_b, omega, p.screw.k, twist);
+        dx[ix::TWIST] = screw::twist_rate(omega, self.ratio, v);
+        let mut force =
+            screw::nut_force(self.ratio, p.screw.k, twist) - p.slider.r_f * v + inputs.force;
+        if self.has_arm() {
+            force += self.modal_force(x);
+        }
+        let a = force / self.m_eff;
+        dx[ix::V] = a;
+        a
+    }
+
+    /// Modal derivatives under base acceleration `a`: q'' = -2 zeta w q' - w^2 q - Gamma a.
+    fn arm_rhs(&self, x: &State, a: f64, dx: &mut State) {
+        let m = &self.modal;
+        for i in 0..m.n {
+            let w = m.omega[i];
+            let qd = x[ix::QD + i];
+            dx[ix::Q + i] = qd;
+            dx[ix::QD + i] = -2.0 * m.zeta * w * qd - w * w * x[ix::Q + i] - m.gamma[i] * a;
+        }
+    }
+
+    /// Outputs at (`t`, `x`) with `inputs`.
+    pub fn outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
+        let mut o = Outputs::default();
+        if self.has_drive() {
+            let mut dx = [0.0; NX];
+            o.a = self.drive_rhs(t, x, inputs, &mut dx);
+            o.speed = x[ix::OMEGA];
+            o.theta = self.rotor_angle(x);
+            o.x = x[ix::X];
+            o.v = x[ix::V];
+            if !self.ideal() {
+                o.i = Self::currents(x);
+                let pp = f64::from(self.params.motor.p);
+                let (sin_k, _) = pmsm::phase_sin_cos(pp * o.theta);
+                o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
+            }
+        } else {
+            o.a = inputs.base_a;
+        }
+        if self.has_arm() {
+            let m = &self.modal;
+            for i in 0..m.n {
+                o.w_mode[i] = m.phi_tip[i] * x[ix::Q + i];
+                o.w_tip += o.w_mode[i];
+            }
+            o.f_base = self.modal_force(x);
+        }
+        o
+    }
+
+    /// Stored energy [J]: magnetic + kinetic + elastic (screw and arm).
+    pub fn energy(&self, x: &State) -> f64 {
+        let p = &self.params;
+        let mut e = 0.0;
+        let v = if self.has_drive() { x[ix::V] } else { 0.0 };
+        if self.has_drive() {
+            e += pmsm::magnetic_energy(self.l_s, &Self::currents(x));
+            e += 0.5 * self.j_total * x[ix::OMEGA].powi(2);
+            e += screw::elastic_energy(p.screw.k, x[ix::TWIST]);
+            e += 0.5 * self.m_rigid * v * v;
+        }
+        if self.has_arm() {
+            // Arm kinetic energy 0.5 integral rho A (S' + w')^2 dx in modal form, the
+            // 0.5 m_a S'^2 part being in m_rigid; modal strain energy 0.5 w^2 q^2.
+            let m = &self.modal;
+            for i in 0..m.n {
+                let (q, qd, w) = (x[ix::Q + i], x[ix::QD + i], m.omega[i]);
+                e += v * m.gamma[i] * qd + 0.5 * qd * qd + 0.5 * w * w * q * q;
+            }
+        }
+        e
+    }
+
+    /// Input and dissipated power at (`t`, `x`) [W] (Drive and System; the Arm's base motion
+    /// does work that this does not count).
+    pub fn power(&self, t: f64, x: &State, inputs: &Inputs) -> Power {
+        let p = &self.params;
+        let mut input = 0.0;
+        let mut loss = 0.0;
+        if self.has_drive() && !self.ideal() {
+            let i = Self::currents(x);
+            let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+            // sum i_k = 0, so the neutral point's potential does no work.
+            input += u[0] * i[0] + u[1] * i[1] + u[2] * i[2] + inputs.force * x[ix::V];
+            loss += p.motor.r * (i[0] * i[0] + i[1] * i[1] + i[2] * i[2]);
+            loss += p.motor.r_b * x[ix::OMEGA].powi(2) + p.slider.r_f * x[ix::V].powi(2);
+        }
+        if self.has_arm() {
+            let m = &self.modal;
+            for i in 0..m.n {
+                loss += 2.0 * m.zeta * m.omega[i] * x[ix::QD + i].powi(2);
+            }
+        }
+        Power { input, loss }
+    }
+}
