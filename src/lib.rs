@@ -5,4 +5,6 @@
 //! solver. [`variables`] is the one table of public variables that the FMI layer serves and
 //! `fmu-build` writes into `modelDescription.xml`.
 
+pub mod fmi2;
 pub mod model;
+pub mod variables;

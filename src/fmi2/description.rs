@@ -1,0 +1,105 @@
+//! What each FMU declares about itself beyond its variables: capabilities, log categories,
+//! default experiment, version and GUID. `fmu-build` writes `modelDescription.xml` from this
+//! module and [`crate::variables`], so the declaration and the code cannot drift apart.
+
+use crate::variables::{self, ModelKind};
+use std::fmt::Write;
+
+/// Co-simulation capability flags (`<CoSimulation>` attributes). Each `true` here is a
+/// capability the exports implement.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Capabilities {
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub can_run_asynchronuously: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// The co-simulation capabilities of every model.
+pub const CO_SIMULATION: Capabilities = Capabilities {
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: false,
+    max_output_derivative_order: 0,
+    can_run_asynchronuously: false,
+    can_be_instantiated_only_once_per_process: false,
+    // The instance lives on the Rust heap; the importer's allocator is never called.
+    can_not_use_memory_management_functions: true,
+    can_get_and_set_fmu_state: false,
+    can_serialize_fmu_state: false,
+    provides_directional_derivative: false,
+};
+
+/// Log categories (name, description). Messages of the status categories are always sent;
+/// the others only when debug logging enables them.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusWarning", "Calls that return fmi2Warning"),
+    ("logStatusDiscard", "Calls that return fmi2Discard"),
+    ("logStatusError", "Calls that return fmi2Error"),
+    ("logStatusFatal", "Calls that return fmi2Fatal"),
+    ("logCalls", "Every FMI call, with its arguments"),
+    ("logSolver", "Integrator statistics after each step"),
+    ("logAll", "Everything"),
+];
+
+/// Default experiment: start, stop, step size [s] and relative tolerance.
+pub const DEFAULT_START: f64 = 0.0;
+pub const DEFAULT_STOP: f64 = 1.0;
+pub const DEFAULT_STEP: f64 = 1e-4;
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// Model version, from the crate.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// Name of the generating tool.
+pub const GENERATION_TOOL: &str = concat!("rp-fmu ", env!("CARGO_PKG_VERSION"), " (fmu-build)");
+
+/// The GUID of `kind`: a 128-bit FNV-1a hash of everything the model description states
+/// (identifier, version, capabilities, units, types, every variable), so that any change of
+/// the interface changes the GUID.
+pub fn guid(kind: ModelKind) -> String {
+    let mut text = String::new();
+    let _ = write!(
+        text,
+        "{}|{}|{:?}|{:?}|",
+        kind.identifier(),
+        VERSION,
+        CO_SIMULATION,
+        LOG_CATEGORIES
+    );
+    let _ = write!(
+        text,
+        "{DEFAULT_START}|{DEFAULT_STOP}|{DEFAULT_STEP}|{DEFAULT_TOLERANCE}|"
+    );
+    for u in variables::UNITS {
+        let _ = write!(text, "{}{:?}{:?}|", u.name, u.exponents, u.display);
+    }
+    for e in variables::ENUMERATIONS {
+        let _ = write!(text, "{}{:?}|", e.name, e.items);
+    }
+    for v in variables::variables(kind) {
+        let _ = write!(text, "{v:?}{:?}|", v.start());
+    }
+    let h = fnv1a_128(text.as_bytes());
+    let hex = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
+
+fn fnv1a_128(bytes: &[u8]) -> u128 {
+    const OFFSET: u128 = 0x6c62272e_07bb0142_62b82175_6295c58d;
+    const PRIME: u128 = 0x00000000_01000000_00000000_0000013b;
+    bytes
+        .iter()
+        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
+}

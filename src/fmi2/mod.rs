@@ -1,0 +1,6 @@
+//! The FMI 2.0 layer: C types, the exported functions, the instance state machine and the
+//! model description's declarations. Knows nothing of motors: it reaches the model through
+//! [`crate::variables`] and [`crate::model::Simulation`].
+
+pub mod description;
+pub mod types;

@@ -1,0 +1,778 @@
+//! The public variables of the three models: the one table that the FMI layer serves and
+//! `fmu-build` writes into each `modelDescription.xml`.
+//!
+//! This is the only module that knows both the model's quantities and their public names; the
+//! FMI layer reaches the model through [`get`], [`set_parameter`], [`set_input`] and
+//! [`retune`] with a [`Slot`], never through the model's fields.
+
+use crate::model::arm::MAX_MODES;
+use crate::model::{Outputs, Params, Simulation, SupplyMode, Variant};
+use std::sync::OnceLock;
+
+/// The three FMUs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ModelKind {
+    /// Motor, screw and slider; the arm's force is an input.
+    RpDrive,
+    /// The flexible arm alone, driven by the base acceleration.
+    FlexibleArm,
+    /// The whole coupled system.
+    RpSystem,
+}
+
+impl ModelKind {
+    /// Every model, in a fixed order.
+    pub const ALL: [ModelKind; 3] = [
+        ModelKind::RpDrive,
+        ModelKind::FlexibleArm,
+        ModelKind::RpSystem,
+    ];
+
+    /// FMI modelIdentifier (also the binary's file name).
+    pub fn identifier(self) -> &'static str {
+        match self {
+            ModelKind::RpDrive => "RPDrive",
+            ModelKind::FlexibleArm => "FlexibleArm",
+            ModelKind::RpSystem => "RPSystem",
+        }
+    }
+
+    /// One-line description.
+    pub fn description(self) -> &'static str {
+        match self {
+            ModelKind::RpDrive => {
+                "RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm's force is an input"
+            }
+            ModelKind::FlexibleArm => {
+                "Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration"
+            }
+            ModelKind::RpSystem => {
+                "RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways"
+            }
+        }
+    }
+
+    /// The model variant behind it.
+    pub fn variant(self) -> Variant {
+        match self {
+            ModelKind::RpDrive => Variant::Drive,
+            ModelKind::FlexibleArm => Variant::Arm,
+            ModelKind::RpSystem => Variant::System,
+        }
+    }
+
+    /// The model with this identifier.
+    pub fn from_identifier(id: &str) -> Option<ModelKind> {
+        Self::ALL.into_iter().find(|k| k.identifier() == id)
+    }
+
+    fn bit(self) -> u8 {
+        match self {
+            ModelKind::RpDrive => DRIVE,
+            ModelKind::FlexibleArm => ARM,
+            ModelKind::RpSystem => SYSTEM,
+        }
+    }
+}
+
+const DRIVE: u8 = 1;
+const ARM: u8 = 2;
+const SYSTEM: u8 = 4;
+const MOTOR: u8 = DRIVE | SYSTEM;
+const BEAM: u8 = ARM | SYSTEM;
+
+/// Causality of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Independent,
+}
+
+/// Variability of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Set before initialization only.
+    Fixed,
+    /// May also change at communication points.
+    Tunable,
+    Continuous,
+}
+
+/// Value type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Type {
+    Real,
+    Integer,
+    /// An enumeration of the named type in [`ENUMERATIONS`].
+    Enumeration(&'static str),
+}
+
+/// An enumeration type: its name and items (name, value, description).
+pub struct Enumeration {
+    pub name: &'static str,
+    pub items: &'static [(&'static str, i32, &'static str)],
+}
+
+/// The enumeration types the variables use.
+pub const ENUMERATIONS: &[Enumeration] = &[Enumeration {
+    name: "SupplyMode",
+    items: &[
+        (
+            "direct",
+            1,
+            "three-phase sine at supply.f switched on at t = 0",
+        ),
+        (
+            "ramp",
+            2,
+            "V/f soft start: frequency and amplitude ramp up over supply.t_ramp",
+        ),
+        (
+            "ideal",
+            3,
+            "motor bypassed: the base moves at f lead / p from t = 0",
+        ),
+        (
+            "external",
+            4,
+            "phase voltages from the inputs supply.u_a, u_b, u_c",
+        ),
+    ],
+}];
+
+/// A unit: name, SI base-unit exponents (kg, m, s, A, rad) and display units
+/// (name, factor, offset: display = factor * value + offset).
+pub struct Unit {
+    pub name: &'static str,
+    pub exponents: [i32; 5],
+    pub display: &'static [(&'static str, f64, f64)],
+}
+
+/// Every unit the variables use.
+pub const UNITS: &[Unit] = &[
+    Unit {
+        name: "s",
+        exponents: [0, 0, 1, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "Hz",
+        exponents: [0, 0, -1, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "rad",
+        exponents: [0, 0, 0, 0, 1],
+        display: &[("deg", 57.295_779_513_082_32, 0.0)],
+    },
+    Unit {
+        name: "rad/s",
+        exponents: [0, 0, -1, 0, 1],
+        display: &[("rpm", 9.549_296_585_513_72, 0.0)],
+    },
+    Unit {
+        name: "m",
+        exponents: [0, 1, 0, 0, 0],
+        display: &[("mm", 1000.0, 0.0)],
+    },
+    Unit {
+        name: "m/s",
+        exponents: [0, 1, -1, 0, 0],
+        display: &[("mm/s", 1000.0, 0.0)],
+    },
+    Unit {
+        name: "m/s2",
+        exponents: [0, 1, -2, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "kg",
+        exponents: [1, 0, 0, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "kg/m3",
+        exponents: [1, -3, 0, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "kg.m2",
+        exponents: [1, 2, 0, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "N",
+        exponents: [1, 1, -2, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "N.s/m",
+        exponents: [1, 0, -1, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "N.m",
+        exponents: [1, 2, -2, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "N.m/rad",
+        exponents: [1, 2, -2, 0, -1],
+        display: &[],
+    },
+    Unit {
+        name: "N.m.s/rad",
+        exponents: [1, 2, -1, 0, -1],
+        display: &[],
+    },
+    Unit {
+        name: "Pa",
+        exponents: [1, -1, -2, 0, 0],
+        display: &[("MPa", 1e-6, 0.0)],
+    },
+    Unit {
+        name: "V",
+        exponents: [1, 2, -3, -1, 0],
+        display: &[],
+    },
+    Unit {
+        name: "A",
+        exponents: [0, 0, 0, 1, 0],
+        display: &[],
+    },
+    Unit {
+        name: "Ohm",
+        exponents: [1, 2, -3, -2, 0],
+        display: &[],
+    },
+    Unit {
+        name: "H",
+        exponents: [1, 2, -2, -2, 0],
+        display: &[("mH", 1000.0, 0.0)],
+    },
+    Unit {
+        name: "Wb",
+        exponents: [1, 2, -2, -1, 0],
+        display: &[],
+    },
+];
+
+/// What a variable reads or writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Slot {
+    Time,
+    SupplyMode,
+    SupplyF,
+    SupplyTRamp,
+    SupplyKU,
+    MotorP,
+    MotorR,
+    MotorL,
+    MotorM,
+    MotorPsiF,
+    MotorJ,
+    MotorRB,
+    MotorTheta0,
+    ScrewLead,
+    ScrewJ,
+    ScrewK,
+    SliderM,
+    SliderRF,
+    SliderPayload,
+    ArmLength,
+    ArmWidth,
+    ArmThickness,
+    ArmRho,
+    ArmE,
+    ArmZeta,
+    ArmNModes,
+    BaseV0,
+    ArmMass,
+    ArmResidualMass,
+    ArmFrequency(usize),
+    VoltageA,
+    VoltageB,
+    VoltageC,
+    /// The external force on the slider (RPDrive: from the arm).
+    Force,
+    BaseAccel,
+    Speed,
+    Theta,
+    CurrentA,
+    CurrentB,
+    CurrentC,
+    Torque,
+    SliderX,
+    SliderV,
+    SliderA,
+    TipDeflection,
+    ModeDeflection(usize),
+    BaseForce,
+}
+
+/// One public variable.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    /// Value reference.
+    pub vr: u32,
+    /// Structured name.
+    pub name: String,
+    pub ty: Type,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// Unit, a name in [`UNITS`], if the variable has one.
+    pub unit: Option<&'static str>,
+    /// Display unit, if not the unit itself.
+    pub display_unit: Option<&'static str>,
+    pub description: String,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// The quantity it reads and writes.
+    pub slot: Slot,
+    models: u8,
+}
+
+impl Variable {
+    /// Whether model `kind` has this variable.
+    pub fn in_model(&self, kind: ModelKind) -> bool {
+        self.models & kind.bit() != 0
+    }
+
+    /// Start value (parameters and inputs), from the default parameter set.
+    pub fn start(&self) -> Option<f64> {
+        match self.causality {
+            Causality::Parameter => parameter_value(&Params::default(), self.slot),
+            Causality::Input => Some(0.0),
+            _ => None,
+        }
+    }
+
+    /// Inputs an output depends on directly (as slots); empty for outputs that depend on the
+    /// state only. The slider acceleration is the one direct feedthrough: F / m_eff.
+    pub fn output_dependencies(&self) -> &'static [Slot] {
+        match self.slot {
+            Slot::SliderA => &[Slot::Force],
+            _ => &[],
+        }
+    }
+}
+
+struct Spec {
+    vr: u32,
+    name: &'static str,
+    ty: Type,
+    causality: Causality,
+    variability: Variability,
+    unit: Option<&'static str>,
+    display: Option<&'static str>,
+    range: (Option<f64>, Option<f64>),
+    models: u8,
+    slot: Slot,
+    description: &'static str,
+}
+
+const NONE: (Option<f64>, Option<f64>) = (None, None);
+const POS: (Option<f64>, Option<f64>) = (Some(0.0), None);
+
+#[allow(clippy::too_many_arguments)]
+const fn real(
+    vr: u32,
+    name: &'static str,
+    causality: Causality,
+    variability: Variability,
+    unit: Option<&'static str>,
+    display: Option<&'static str>,
+    range: (Option<f64>, Option<f64>),
+    models: u8,
+    slot: Slot,
+    description: &'static str,
+) -> Spec {
+    Spec {
+        vr,
+        name,
+        ty: Type::Real,
+        causality,
+        variability,
+        unit,
+        display,
+        range,
+        models,
+        slot,
+        description,
+    }
+}
+
+const fn param(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    range: (Option<f64>, Option<f64>),
+    models: u8,
+    slot: Slot,
+    description: &'static str,
+) -> Spec {
+    real(
+        vr,
+        name,
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(unit),
+        None,
+        range,
+        models,
+        slot,
+        description,
+    )
+}
+
+const fn input(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    models: u8,
+    slot: Slot,
+    description: &'static str,
+) -> Spec {
+    real(
+        vr,
+        name,
+        Causality::Input,
+        Variability::Continuous,
+        Some(unit),
+        None,
+        NONE,
+        models,
+        slot,
+        description,
+    )
+}
+
+const fn output(
+    vr: u32,
+    name: &'static str,
+    unit: &'static str,
+    display: Option<&'static str>,
+    models: u8,
+    slot: Slot,
+    description: &'static str,
+) -> Spec {
+    real(
+        vr,
+        name,
+        Causality::Output,
+        Variability::Continuous,
+        Some(unit),
+        display,
+        NONE,
+        models,
+        slot,
+        description,
+    )
+}
+
+use Causality as C;
+use Variability as V;
+
+const SPECS: &[Spec] = &[
+    real(0, "time", C::Independent, V::Continuous, Some("s"), None, NONE, DRIVE | ARM | SYSTEM, Slot::Time, "Simulation time"),
+    Spec {
+        vr: 1, name: "supply.mode", ty: Type::Enumeration("SupplyMode"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(4.0)), models: MOTOR, slot: Slot::SupplyMode,
+        description: "Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4",
+    },
+    real(2, "supply.f", C::Parameter, V::Tunable, Some("Hz"), None, POS, MOTOR, Slot::SupplyF,
+        "Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)"),
+    param(3, "supply.t_ramp", "s", POS, MOTOR, Slot::SupplyTRamp, "Ramp time of the V/f soft start (mode ramp)"),
+    real(4, "supply.k_U", C::Parameter, V::Tunable, None, None, POS, MOTOR, Slot::SupplyKU,
+        "Amplitude rule: phase voltage amplitude U = k_U psi_f 2 pi f (1.2: 20 % above the back EMF)"),
+    Spec {
+        vr: 10, name: "motor.p", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(64.0)), models: MOTOR, slot: Slot::MotorP,
+        description: "Pole pairs",
+    },
+    param(11, "motor.R", "Ohm", POS, MOTOR, Slot::MotorR, "Stator phase resistance (estimate)"),
+    param(12, "motor.L", "H", POS, MOTOR, Slot::MotorL, "Self inductance of a phase (estimate; L - M is the synchronous inductance)"),
+    param(13, "motor.M", "H", NONE, MOTOR, Slot::MotorM, "Mutual inductance between phases, negative (estimate)"),
+    param(14, "motor.psi_f", "Wb", POS, MOTOR, Slot::MotorPsiF, "Permanent-magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)"),
+    param(15, "motor.J", "kg.m2", POS, MOTOR, Slot::MotorJ, "Rotor inertia (paper, table 2-2)"),
+    param(16, "motor.R_b", "N.m.s/rad", POS, MOTOR, Slot::MotorRB, "Rotor viscous loss (estimate)"),
+    real(17, "motor.theta0", C::Parameter, V::Fixed, Some("rad"), Some("deg"), NONE, MOTOR, Slot::MotorTheta0,
+        "Initial rotor angle; the slider starts at theta0 lead / (2 pi) with the screw relaxed"),
+    param(20, "screw.lead", "m", POS, MOTOR, Slot::ScrewLead, "Ball screw lead, travel per revolution (paper, table 2-3)"),
+    param(21, "screw.J", "kg.m2", POS, MOTOR, Slot::ScrewJ, "Screw inertia (15 mm x 0.4 m steel)"),
+    param(22, "screw.K", "N.m/rad", POS, MOTOR, Slot::ScrewK, "Equivalent torsional stiffness between rotor angle and nut (estimate)"),
+    param(30, "slider.m", "kg", POS, MOTOR, Slot::SliderM, "Nut and slider mass (estimate)"),
+    param(31, "slider.R_f", "N.s/m", POS, MOTOR, Slot::SliderRF, "Slider viscous friction (estimate)"),
+    param(32, "slider.m_payload", "kg", POS, DRIVE, Slot::SliderPayload,
+        "Rigid mass carried besides the slider; set it to FlexibleArm's arm.m_residual when the two are coupled"),
+    param(40, "arm.length", "m", POS, BEAM, Slot::ArmLength, "Arm length (paper, table 2-1)"),
+    param(41, "arm.width", "m", POS, BEAM, Slot::ArmWidth, "Arm width (paper, table 2-1)"),
+    param(42, "arm.thickness", "m", POS, BEAM, Slot::ArmThickness, "Arm thickness in the bending direction (paper, table 2-1)"),
+    param(43, "arm.rho", "kg/m3", POS, BEAM, Slot::ArmRho, "Arm density, epoxy board (paper, table 2-1)"),
+    param(44, "arm.E", "Pa", POS, BEAM, Slot::ArmE, "Arm Young's modulus (paper, table 2-1)"),
+    param(45, "arm.zeta", "", (Some(0.0), Some(1.0)), BEAM, Slot::ArmZeta, "Modal damping ratio of every mode (estimate)"),
+    Spec {
+        vr: 46, name: "arm.n_modes", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(MAX_MODES as f64)), models: BEAM, slot: Slot::ArmNModes,
+        description: "Number of retained bending modes",
+    },
+    param(47, "base.v0", "m/s", NONE, ARM, Slot::BaseV0,
+        "Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i' = -Gamma_i v0"),
+    real(60, "arm.m", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmMass, "Arm mass rho A L"),
+    real(61, "arm.m_residual", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmResidualMass,
+        "Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base"),
+    input(100, "supply.u_a", "V", MOTOR, Slot::VoltageA, "Phase a voltage (mode external)"),
+    input(101, "supply.u_b", "V", MOTOR, Slot::VoltageB, "Phase b voltage (mode external)"),
+    input(102, "supply.u_c", "V", MOTOR, Slot::VoltageC, "Phase c voltage (mode external)"),
+    input(103, "slider.F_arm", "N", DRIVE, Slot::Force, "Force of the arm on the slider (connect FlexibleArm's arm.F_base)"),
+    input(104, "slider.F_ext", "N", SYSTEM, Slot::Force, "External force on the slider in the direction of travel"),
+    input(105, "base.a", "m/s2", ARM, Slot::BaseAccel, "Base acceleration (connect RPDrive's slider.a)"),
+    output(200, "motor.speed", "rad/s", Some("rpm"), MOTOR, Slot::Speed, "Rotor speed"),
+    output(201, "motor.theta", "rad", Some("deg"), MOTOR, Slot::Theta, "Rotor angle"),
+    output(202, "motor.i_a", "A", None, MOTOR, Slot::CurrentA, "Phase a current"),
+    output(203, "motor.i_b", "A", None, MOTOR, Slot::CurrentB, "Phase b current"),
+    output(204, "motor.i_c", "A", None, MOTOR, Slot::CurrentC, "Phase c current"),
+    output(205, "motor.torque", "N.m", None, MOTOR, Slot::Torque, "Electromagnetic torque"),
+    output(210, "slider.x", "m", Some("mm"), MOTOR, Slot::SliderX, "Slider position"),
+    output(211, "slider.v", "m/s", Some("mm/s"), MOTOR, Slot::SliderV, "Slider speed"),
+    output(212, "slider.a", "m/s2", None, MOTOR, Slot::SliderA, "Slider acceleration (depends directly on the slider force input)"),
+    output(220, "arm.w_tip", "m", Some("mm"), BEAM, Slot::TipDeflection, "Tip deflection relative to the base"),
+    output(230, "arm.F_base", "N", None, BEAM, Slot::BaseForce,
+        "Force of the arm's modes on the base (connect to RPDrive's slider.F_arm); depends on the arm's state only"),
+];
+
+fn build_table() -> Vec<Variable> {
+    let mut v: Vec<Variable> = SPECS.iter().map(from_spec).collect();
+    // Arrays, one element per possible mode; elements beyond arm.n_modes read 0.
+    for i in 0..MAX_MODES {
+        v.push(Variable {
+            vr: 62 + i as u32,
+            name: format!("arm.f[{}]", i + 1),
+            ty: Type::Real,
+            causality: C::CalculatedParameter,
+            variability: V::Fixed,
+            unit: Some("Hz"),
+            display_unit: None,
+            description: format!(
+                "Natural frequency of bending mode {} (0 if not retained)",
+                i + 1
+            ),
+            min: None,
+            max: None,
+            slot: Slot::ArmFrequency(i),
+            models: BEAM,
+        });
+        v.push(Variable {
+            vr: 221 + i as u32,
+            name: format!("arm.w_mode[{}]", i + 1),
+            ty: Type::Real,
+            causality: C::Output,
+            variability: V::Continuous,
+            unit: Some("m"),
+            display_unit: Some("mm"),
+            description: format!(
+                "Tip deflection contributed by mode {} (0 if not retained)",
+                i + 1
+            ),
+            min: None,
+            max: None,
+            slot: Slot::ModeDeflection(i),
+            models: BEAM,
+        });
+    }
+    v.sort_by_key(|x| x.vr);
+    v
+}
+
+fn from_spec(s: &Spec) -> Variable {
+    Variable {
+        vr: s.vr,
+        name: s.name.to_string(),
+        ty: s.ty,
+        causality: s.causality,
+        variability: s.variability,
+        unit: s.unit.filter(|u| !u.is_empty()),
+        display_unit: s.display,
+        description: s.description.to_string(),
+        min: s.range.0,
+        max: s.range.1,
+        slot: s.slot,
+        models: s.models,
+    }
+}
+
+/// Every variable of every model, ordered by value reference.
+pub fn table() -> &'static [Variable] {
+    static TABLE: OnceLock<Vec<Variable>> = OnceLock::new();
+    TABLE.get_or_init(build_table)
+}
+
+/// The variables of `kind`, in modelDescription order (ordered by value reference).
+pub fn variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
+    table().iter().filter(move |v| v.in_model(kind))
+}
+
+/// Value of a parameter slot in `p` (None for slots that are not parameters).
+pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
+    Some(match slot {
+        Slot::SupplyMode => p.supply.mode as i32 as f64,
+        Slot::SupplyF => p.supply.f,
+        Slot::SupplyTRamp => p.supply.t_ramp,
+        Slot::SupplyKU => p.supply.k_u,
+        Slot::MotorP => f64::from(p.motor.p),
+        Slot::MotorR => p.motor.r,
+        Slot::MotorL => p.motor.l,
+        Slot::MotorM => p.motor.m,
+        Slot::MotorPsiF => p.motor.psi_f,
+        Slot::MotorJ => p.motor.j,
+        Slot::MotorRB => p.motor.r_b,
+        Slot::MotorTheta0 => p.motor.theta0,
+        Slot::ScrewLead => p.screw.lead,
+        Slot::ScrewJ => p.screw.j,
+        Slot::ScrewK => p.screw.k,
+        Slot::SliderM => p.slider.m,
+        Slot::SliderRF => p.slider.r_f,
+        Slot::SliderPayload => p.slider.m_payload,
+        Slot::ArmLength => p.arm.length,
+        Slot::ArmWidth => p.arm.width,
+        Slot::ArmThickness => p.arm.thickness,
+        Slot::ArmRho => p.arm.rho,
+        Slot::ArmE => p.arm.e,
+        Slot::ArmZeta => p.arm.zeta,
+        Slot::ArmNModes => p.arm.n_modes as f64,
+        Slot::BaseV0 => p.arm.v0,
+        _ => return None,
+    })
+}
+
+/// Current value of `slot` in `sim`, with `out` = `sim.outputs()` (passed in so that a batch of
+/// reads computes the outputs once).
+pub fn get(sim: &Simulation, out: &Outputs, slot: Slot) -> f64 {
+    if let Some(v) = parameter_value(sim.model.params(), slot) {
+        return v;
+    }
+    let modal = sim.model.modal();
+    let inp = &sim.inputs;
+    match slot {
+        Slot::Time => sim.t,
+        Slot::ArmMass => modal.mass,
+        Slot::ArmResidualMass => modal.residual_mass(),
+        Slot::ArmFrequency(i) if i < modal.n => modal.frequency_hz(i),
+        Slot::ArmFrequency(_) => 0.0,
+        Slot::VoltageA => inp.u[0],
+        Slot::VoltageB => inp.u[1],
+        Slot::VoltageC => inp.u[2],
+        Slot::Force => inp.force,
+        Slot::BaseAccel => inp.base_a,
+        Slot::Speed => out.speed,
+        Slot::Theta => out.theta,
+        Slot::CurrentA => out.i[0],
+        Slot::CurrentB => out.i[1],
+        Slot::CurrentC => out.i[2],
+        Slot::Torque => out.torque,
+        Slot::SliderX => out.x,
+        Slot::SliderV => out.v,
+        Slot::SliderA => out.a,
+        Slot::TipDeflection => out.w_tip,
+        Slot::ModeDeflection(i) => out.w_mode.get(i).copied().unwrap_or(0.0),
+        Slot::BaseForce => out.f_base,
+        // Parameters were answered above.
+        _ => f64::NAN,
+    }
+}
+
+fn integral(v: f64, what: &str) -> Result<i64, String> {
+    if v.fract() == 0.0 && v.abs() < 1e9 {
+        Ok(v as i64)
+    } else {
+        Err(format!("{what} must be a whole number, got {v}"))
+    }
+}
+
+/// Writes parameter `slot` = `v` into `p`, checking the single value (relations between
+/// parameters are checked when the model is built).
+pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), String> {
+    if !v.is_finite() {
+        return Err(format!("value {v} is not finite"));
+    }
+    // Work on a copy so that a rejected value leaves the parameter set as it was (and valid).
+    let mut p = params.clone();
+    match slot {
+        Slot::SupplyMode => p.supply.mode =
+            SupplyMode::from_i32(integral(v, "supply.mode")? as i32).ok_or_else(|| {
+                format!(
+                    "supply.mode must be 1 (direct), 2 (ramp), 3 (ideal) or 4 (external), got {v}"
+                )
+            })?,
+        Slot::SupplyF => p.supply.f = v,
+        Slot::SupplyTRamp => p.supply.t_ramp = v,
+        Slot::SupplyKU => p.supply.k_u = v,
+        Slot::MotorP => {
+            let n = integral(v, "motor.p")?;
+            if !(1..=64).contains(&n) {
+                return Err(format!("motor.p must be 1 to 64, got {n}"));
+            }
+            p.motor.p = n as u32
+        }
+        Slot::MotorR => p.motor.r = v,
+        Slot::MotorL => p.motor.l = v,
+        Slot::MotorM => p.motor.m = v,
+        Slot::MotorPsiF => p.motor.psi_f = v,
+        Slot::MotorJ => p.motor.j = v,
+        Slot::MotorRB => p.motor.r_b = v,
+        Slot::MotorTheta0 => p.motor.theta0 = v,
+        Slot::ScrewLead => p.screw.lead = v,
+        Slot::ScrewJ => p.screw.j = v,
+        Slot::ScrewK => p.screw.k = v,
+        Slot::SliderM => p.slider.m = v,
+        Slot::SliderRF => p.slider.r_f = v,
+        Slot::SliderPayload => p.slider.m_payload = v,
+        Slot::ArmLength => p.arm.length = v,
+        Slot::ArmWidth => p.arm.width = v,
+        Slot::ArmThickness => p.arm.thickness = v,
+        Slot::ArmRho => p.arm.rho = v,
+        Slot::ArmE => p.arm.e = v,
+        Slot::ArmZeta => p.arm.zeta = v,
+        Slot::ArmNModes => {
+            let n = integral(v, "arm.n_modes")?;
+            if !(1..=MAX_MODES as i64).contains(&n) {
+                return Err(format!("arm.n_modes must be 1 to {MAX_MODES}, got {n}"));
+            }
+            p.arm.n_modes = n as usize
+        }
+        Slot::BaseV0 => p.arm.v0 = v,
+        _ => return Err("not a parameter".to_string()),
+    }
+    p.validate().map_err(|e| e.to_string())?;
+    *params = p;
+    Ok(())
+}
+
+/// Writes input `slot` = `v` into the simulation's inputs.
+pub fn set_input(sim: &mut Simulation, slot: Slot, v: f64) -> Result<(), String> {
+    if !v.is_finite() {
+        return Err(format!("value {v} is not finite"));
+    }
+    let inp = &mut sim.inputs;
+    match slot {
+        Slot::VoltageA => inp.u[0] = v,
+        Slot::VoltageB => inp.u[1] = v,
+        Slot::VoltageC => inp.u[2] = v,
+        Slot::Force => inp.force = v,
+        Slot::BaseAccel => inp.base_a = v,
+        _ => return Err("not an input".to_string()),
+    }
+    Ok(())
+}
+
+/// Applies a tunable parameter to a running simulation (after `set_parameter` accepted it).
+pub fn retune(sim: &mut Simulation, slot: Slot, v: f64) {
+    match slot {
+        Slot::SupplyF => sim.set_supply_frequency(v),
+        Slot::SupplyKU => sim.model.set_supply_amplitude_rule(v),
+        _ => {}
+    }
+}
