@@ -6,7 +6,7 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::arm::MAX_MODES;
-use crate::model::{Outputs, Params, Simulation, SupplyMode, Variant};
+use crate::model::{Inputs, Outputs, Params, Simulation, SupplyMode, Variant};
 use std::sync::OnceLock;
 
 /// The three FMUs.
@@ -701,12 +701,14 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
     // Work on a copy so that a rejected value leaves the parameter set as it was (and valid).
     let mut p = params.clone();
     match slot {
-        Slot::SupplyMode => p.supply.mode =
-            SupplyMode::from_i32(integral(v, "supply.mode")? as i32).ok_or_else(|| {
-                format!(
+        Slot::SupplyMode => {
+            p.supply.mode =
+                SupplyMode::from_i32(integral(v, "supply.mode")? as i32).ok_or_else(|| {
+                    format!(
                     "supply.mode must be 1 (direct), 2 (ramp), 3 (ideal) or 4 (external), got {v}"
                 )
-            })?,
+                })?
+        }
         Slot::SupplyF => p.supply.f = v,
         Slot::SupplyTRamp => p.supply.t_ramp = v,
         Slot::SupplyKU => p.supply.k_u = v,
@@ -751,12 +753,11 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
     Ok(())
 }
 
-/// Writes input `slot` = `v` into the simulation's inputs.
-pub fn set_input(sim: &mut Simulation, slot: Slot, v: f64) -> Result<(), String> {
+/// Writes input `slot` = `v` into `inp`.
+pub fn set_input(inp: &mut Inputs, slot: Slot, v: f64) -> Result<(), String> {
     if !v.is_finite() {
         return Err(format!("value {v} is not finite"));
     }
-    let inp = &mut sim.inputs;
     match slot {
         Slot::VoltageA => inp.u[0] = v,
         Slot::VoltageB => inp.u[1] = v,
@@ -768,11 +769,30 @@ pub fn set_input(sim: &mut Simulation, slot: Slot, v: f64) -> Result<(), String>
     Ok(())
 }
 
-/// Applies a tunable parameter to a running simulation (after `set_parameter` accepted it).
-pub fn retune(sim: &mut Simulation, slot: Slot, v: f64) {
-    match slot {
-        Slot::SupplyF => sim.set_supply_frequency(v),
-        Slot::SupplyKU => sim.model.set_supply_amplitude_rule(v),
-        _ => {}
+/// Applies to a running simulation every tunable parameter whose value in `params` differs
+/// from the simulation's.
+pub fn retune(sim: &mut Simulation, params: &Params) {
+    if params.supply.f != sim.model.params().supply.f {
+        sim.set_supply_frequency(params.supply.f);
     }
+    if params.supply.k_u != sim.model.params().supply.k_u {
+        sim.model.set_supply_amplitude_rule(params.supply.k_u);
+    }
+}
+
+/// The variable of `kind` with value reference `vr`, if any.
+pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    static LOOKUP: OnceLock<[Vec<Option<&'static Variable>>; 3]> = OnceLock::new();
+    let tables = LOOKUP.get_or_init(|| {
+        ModelKind::ALL.map(|k| {
+            let max = table().iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+            let mut t = vec![None; max + 1];
+            for v in variables(k) {
+                t[v.vr as usize] = Some(v);
+            }
+            t
+        })
+    });
+    let i = ModelKind::ALL.iter().position(|k| *k == kind)?;
+    tables[i].get(vr as usize).copied().flatten()
 }

@@ -3,4 +3,7 @@
 //! [`crate::variables`] and [`crate::model::Simulation`].
 
 pub mod description;
+pub mod exports;
+pub mod instance;
+pub mod logger;
 pub mod types;

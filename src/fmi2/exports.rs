@@ -1,0 +1,780 @@
+//! The 44 exported FMI 2.0 functions. Each is thin: check the pointer, then the state, then
+//! the arguments; call safe Rust in [`Instance`]; map the result to an `fmi2Status` — all
+//! behind one panic barrier, because a Rust panic unwinding into C is undefined behaviour.
+
+// The C constants keep their FMI spelling, also in patterns.
+#![allow(non_upper_case_globals)]
+
+use super::description;
+use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
+use super::logger::{log_raw, Category, Logger};
+use super::types::*;
+use crate::variables::{ModelKind, Type};
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::ptr;
+
+/// Runs `body` on the instance behind `c` after the pointer and state checks, behind the panic
+/// barrier, and turns its result into a status (logging every non-OK one).
+fn call(
+    c: fmi2Component,
+    name: &str,
+    f: Function,
+    body: impl FnOnce(&mut Instance) -> CallResult,
+) -> fmi2Status {
+    if c.is_null() {
+        // No instance, so no logger to tell.
+        return fmi2Error;
+    }
+    // SAFETY: a non-null fmi2Component is, by the FMI contract, a pointer that fmi2Instantiate
+    // returned and fmi2FreeInstance has not yet freed; the importer does not call into one
+    // instance from two threads at once, so this is the only reference during the call.
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        inst.debug(Category::Calls, || name.to_string());
+        inst.check_state(f)?;
+        body(inst)
+    }));
+    match result {
+        Ok(Ok(())) if inst.take_warning() => fmi2Warning,
+        Ok(Ok(())) => fmi2OK,
+        Ok(Err(fail)) => inst.fail(name, &fail),
+        Err(_) => inst.fail(
+            name,
+            &Fail::error("internal error (a panic was caught); reset or free the instance"),
+        ),
+    }
+}
+
+/// `n` elements at `p` as a slice; `n == 0` never touches `p`.
+///
+/// # Safety
+/// If `n > 0` and `p` is not null, `p` must point to `n` readable elements (the FMI contract
+/// for array arguments).
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(Fail::error(format!("{what} is NULL but its length is {n}")));
+    }
+    if n.checked_mul(std::mem::size_of::<T>())
+        .is_none_or(|b| b > isize::MAX as usize)
+    {
+        return Err(Fail::error(format!("{what} length {n} is impossible")));
+    }
+    // SAFETY: non-null, length checked against the address space, and valid per the caller.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// Like [`slice`], writable.
+///
+/// # Safety
+/// If `n > 0` and `p` is not null, `p` must point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(Fail::error(format!("{what} is NULL but its length is {n}")));
+    }
+    if n.checked_mul(std::mem::size_of::<T>())
+        .is_none_or(|b| b > isize::MAX as usize)
+    {
+        return Err(Fail::error(format!("{what} length {n} is impossible")));
+    }
+    // SAFETY: non-null, length checked against the address space, and valid per the caller.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A C string argument, if not NULL and UTF-8.
+///
+/// # Safety
+/// `p` must be NULL or point to a NUL-terminated string.
+unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        return None;
+    }
+    // SAFETY: non-null and NUL-terminated per the caller.
+    unsafe { CStr::from_ptr(p) }.to_str().ok()
+}
+
+/// An out-pointer argument.
+///
+/// # Safety
+/// `p` must be NULL or point to a writable `T`.
+unsafe fn out<'a, T>(p: *mut T, what: &str) -> CallResult<&'a mut T> {
+    // SAFETY: NULL is checked; otherwise valid per the caller.
+    unsafe { p.as_mut() }.ok_or_else(|| Fail::error(format!("{what} is NULL")))
+}
+
+// ---------------------------------------------------------------------------------------------
+// Common functions
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate; `categories` holds `n` C strings.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetDebugLogging",
+        Function::SetDebugLogging,
+        |inst| {
+            // SAFETY: FMI contract for the array argument.
+            let cats = unsafe { slice(categories, n, "categories") }?;
+            let mut names = Vec::with_capacity(n);
+            for (k, &p) in cats.iter().enumerate() {
+                // SAFETY: each element is NULL or a C string (FMI contract).
+                let name = unsafe { c_str(p) }
+                    .ok_or_else(|| Fail::error(format!("categories[{k}] is NULL or not UTF-8")))?;
+                names.push(name);
+            }
+            inst.set_debug_logging(logging_on != fmi2False, &names)
+        },
+    )
+}
+
+/// The model whose GUID is `guid`.
+fn model_for_guid(guid: &str) -> Option<ModelKind> {
+    ModelKind::ALL
+        .into_iter()
+        .find(|k| description::guid(*k) == guid)
+}
+
+/// Decodes a resource location URI to a path. Accepts `file:///abs`, `file:/abs` and
+/// `file://localhost/abs`, with percent-escapes.
+pub fn resource_path(uri: &str) -> Result<String, String> {
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .map(|r| format!("/{r}"))
+        .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
+        .or_else(|| {
+            uri.strip_prefix("file:/")
+                .filter(|r| !r.starts_with('/'))
+                .map(|r| format!("/{r}"))
+        })
+        .ok_or_else(|| format!("\"{uri}\" is not a file: URI with an absolute path"))?;
+    let bytes = rest.as_bytes();
+    let mut decoded = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = rest
+                .get(i + 1..i + 3)
+                .and_then(|h| u8::from_str_radix(h, 16).ok());
+            let b = hex.ok_or_else(|| format!("bad percent-escape at byte {i} of \"{uri}\""))?;
+            decoded.push(b);
+            i += 3;
+        } else {
+            decoded.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(decoded).map_err(|_| format!("\"{uri}\" does not decode to UTF-8"))
+}
+
+/// # Safety
+/// FMI 2.0 contract: string arguments are NULL or NUL-terminated; `functions` is NULL or
+/// points to an `fmi2CallbackFunctions`.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let result = catch_unwind(|| {
+        // SAFETY: NULL or a valid struct per the caller; copied because the importer's memory
+        // is only valid during this call.
+        let Some(cb) = (unsafe { functions.as_ref() }).copied() else {
+            return ptr::null_mut();
+        };
+        // SAFETY: NULL or C strings per the caller.
+        let (name, guid_str, resources) =
+            unsafe { (c_str(instance_name), c_str(guid), c_str(resource_location)) };
+        let name_c = CString::new(name.unwrap_or("")).unwrap_or_default();
+        let error = |msg: &str| {
+            log_raw(
+                cb.logger,
+                cb.componentEnvironment,
+                &name_c,
+                fmi2Error,
+                c"logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            );
+            ptr::null_mut()
+        };
+        if cb.logger.is_none() {
+            return ptr::null_mut();
+        }
+        if name.is_none_or(|n| n.is_empty()) {
+            return error("the instance name is NULL, empty or not UTF-8");
+        }
+        let Some(guid_str) = guid_str else {
+            return error("the GUID is NULL or not UTF-8");
+        };
+        let Some(kind) = model_for_guid(guid_str) else {
+            return error(&format!(
+                "GUID {guid_str} is not one of this library's models (RPDrive {}, FlexibleArm {}, RPSystem {})",
+                description::guid(ModelKind::RpDrive),
+                description::guid(ModelKind::FlexibleArm),
+                description::guid(ModelKind::RpSystem)
+            ));
+        };
+        match fmu_type {
+            fmi2CoSimulation => {}
+            fmi2ModelExchange => {
+                return error(&format!(
+                    "{} provides co-simulation only; fmuType fmi2ModelExchange was requested",
+                    kind.identifier()
+                ))
+            }
+            other => {
+                return error(&format!(
+                    "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                ))
+            }
+        }
+        let logger = Logger::new(
+            cb.logger,
+            cb.componentEnvironment,
+            name_c.clone(),
+            logging_on != fmi2False,
+        );
+        let mut inst = match Instance::new(kind, logger) {
+            Ok(i) => i,
+            Err(e) => return error(&e),
+        };
+        // The models need no resources: a location that does not parse is worth a warning,
+        // not a refusal.
+        match resources.filter(|r| !r.is_empty()).map(resource_path) {
+            Some(Err(e)) => inst.warn(
+                "fmi2Instantiate",
+                &format!("resource location ignored: {e}"),
+            ),
+            Some(Ok(path)) => inst.debug(Category::Calls, || {
+                format!("fmi2Instantiate: resources at {path}")
+            }),
+            None => {}
+        }
+        inst.take_warning();
+        Box::into_raw(Box::new(inst)) as fmi2Component
+    });
+    result.unwrap_or(ptr::null_mut())
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` is NULL or from fmi2Instantiate and not yet freed.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    // SAFETY: `c` came from Box::into_raw in fmi2Instantiate and is freed only here, once.
+    let inst = unsafe { Box::from_raw(c as *mut Instance) };
+    inst.debug(Category::Calls, || "fmi2FreeInstance".to_string());
+    // Dropping plain data cannot panic; the barrier is for certainty at the boundary.
+    let _ = catch_unwind(AssertUnwindSafe(move || drop(inst)));
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetupExperiment",
+        Function::SetupExperiment,
+        |inst| {
+            let tol = (tolerance_defined != fmi2False).then_some(tolerance);
+            let stop = (stop_time_defined != fmi2False).then_some(stop_time);
+            inst.setup_experiment(tol, start_time, stop)
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterInitializationMode",
+        Function::EnterInitializationMode,
+        Instance::enter_initialization_mode,
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2ExitInitializationMode",
+        Function::ExitInitializationMode,
+        Instance::exit_initialization_mode,
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Terminate", Function::Terminate, Instance::terminate)
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    call(c, "fmi2Reset", Function::Reset, Instance::reset)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Getting and setting values
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetReal", Function::GetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get(vrs, Type::Real, |k, v| values[k] = v)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2GetInteger", Function::GetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        // Integer variables hold whole numbers well inside the i32 range (checked when set).
+        inst.get(vrs, Type::Integer, |k, v| values[k] = v as fmi2Integer)
+    })
+}
+
+/// Boolean and String: the models have no such variables, so any value reference is wrong.
+fn no_variables_of_type(inst: &mut Instance, vrs: &[fmi2ValueReference], ty: &str) -> CallResult {
+    match vrs.first() {
+        None => Ok(()),
+        Some(vr) => Err(Fail::error(format!(
+            "value reference {vr}: {} has no {ty} variables",
+            inst.kind().identifier()
+        ))),
+    }
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2GetBoolean", Function::GetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: as above.
+        unsafe { slice_mut(value, nvr, "value")? };
+        no_variables_of_type(inst, vrs, "Boolean")
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2GetString", Function::GetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: as above.
+        unsafe { slice_mut(value, nvr, "value")? };
+        no_variables_of_type(inst, vrs, "String")
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2SetReal", Function::SetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set(vrs, Type::Real, |k| values[k])
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2SetInteger", Function::SetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        inst.set(vrs, Type::Integer, |k| f64::from(values[k]))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2SetBoolean", Function::SetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: as above.
+        unsafe { slice(value, nvr, "value")? };
+        no_variables_of_type(inst, vrs, "Boolean")
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `vr` and `value` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2SetString", Function::SetValues, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let vrs = unsafe { slice(vr, nvr, "vr")? };
+        // SAFETY: as above.
+        unsafe { slice(value, nvr, "value")? };
+        no_variables_of_type(inst, vrs, "String")
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// FMU state and directional derivatives (capabilities not declared)
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    _state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2GetFMUstate", Function::FmuState, |inst| {
+        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _state: fmi2FMUstate) -> fmi2Status {
+    call(c, "fmi2SetFMUstate", Function::FmuState, |inst| {
+        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    _state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2FreeFMUstate", Function::FmuState, |inst| {
+        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _size: *mut usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SerializedFMUstateSize",
+        Function::FmuState,
+        |inst| Err(inst.unsupported("canSerializeFMUstate is false")),
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    _state: fmi2FMUstate,
+    _bytes: *mut fmi2Byte,
+    _size: usize,
+) -> fmi2Status {
+    call(c, "fmi2SerializeFMUstate", Function::FmuState, |inst| {
+        Err(inst.unsupported("canSerializeFMUstate is false"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    _bytes: *const fmi2Byte,
+    _size: usize,
+    _state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    call(c, "fmi2DeSerializeFMUstate", Function::FmuState, |inst| {
+        Err(inst.unsupported("canSerializeFMUstate is false"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetDirectionalDerivative",
+        Function::DirectionalDerivative,
+        |inst| Err(inst.unsupported("providesDirectionalDerivative is false")),
+    )
+}
+
+// ---------------------------------------------------------------------------------------------
+// Co-simulation
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetRealInputDerivatives",
+        Function::InputDerivatives,
+        |inst| Err(inst.unsupported("canInterpolateInputs is false")),
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetRealOutputDerivatives",
+        Function::OutputDerivatives,
+        |inst| Err(inst.unsupported("maxOutputDerivativeOrder is 0")),
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2DoStep", Function::DoStep, |inst| inst.do_step(t, h))
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // Allowed in no state this FMU enters: DoStep never returns fmi2Pending.
+    call(c, "fmi2CancelStep", Function::CancelStep, |_| Ok(()))
+}
+
+/// # Safety
+/// FMI 2.0 contract: `value` points to a writable fmi2Status.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    call(c, "fmi2GetStatus", Function::GetStatus, |_| {
+        // SAFETY: FMI contract for the out-pointer.
+        unsafe { out(value, "value") }?;
+        Err(status_not_available(kind, "fmi2GetStatus"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `value` points to a writable fmi2Real.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    call(c, "fmi2GetRealStatus", Function::GetStatus, |inst| {
+        // SAFETY: FMI contract for the out-pointer.
+        let v = unsafe { out(value, "value") }?;
+        *v = inst.real_status(kind)?;
+        Ok(())
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `value` points to a writable fmi2Integer.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    call(c, "fmi2GetIntegerStatus", Function::GetStatus, |_| {
+        // SAFETY: FMI contract for the out-pointer.
+        unsafe { out(value, "value") }?;
+        Err(status_not_available(kind, "fmi2GetIntegerStatus"))
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `value` points to a writable fmi2Boolean.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(c, "fmi2GetBooleanStatus", Function::GetStatus, |inst| {
+        // SAFETY: FMI contract for the out-pointer.
+        let v = unsafe { out(value, "value") }?;
+        *v = if inst.boolean_status(kind)? {
+            fmi2True
+        } else {
+            fmi2False
+        };
+        Ok(())
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `value` points to a writable fmi2String.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    call(c, "fmi2GetStringStatus", Function::GetStatus, |_| {
+        // SAFETY: FMI contract for the out-pointer.
+        unsafe { out(value, "value") }?;
+        Err(status_not_available(kind, "fmi2GetStringStatus"))
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Model exchange (not provided: instances are co-simulation only)
+
+fn model_exchange_only(name: &str) -> Fail {
+    Fail::error(format!(
+        "{name} is a model-exchange function; this instance is a co-simulation instance"
+    ))
+}
+
+macro_rules! model_exchange_export {
+    ($name:ident ( $($arg:ident : $ty:ty),* )) => {
+        /// # Safety
+        /// FMI 2.0 contract: `c` from fmi2Instantiate.
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
+            $(let _ = $arg;)*
+            call(c, stringify!($name), Function::ModelExchange, |_| Err(model_exchange_only(stringify!($name))))
+        }
+    };
+}
+
+model_exchange_export!(fmi2EnterEventMode());
+model_exchange_export!(fmi2NewDiscreteStates(event_info: *mut fmi2EventInfo));
+model_exchange_export!(fmi2EnterContinuousTimeMode());
+model_exchange_export!(fmi2CompletedIntegratorStep(no_set_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean));
+model_exchange_export!(fmi2SetTime(time: fmi2Real));
+model_exchange_export!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize));
+model_exchange_export!(fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize));
+model_exchange_export!(fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize));
+model_exchange_export!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize));
+model_exchange_export!(fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize));
