@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# The project's test suite: formatting, lints, the FMU build, the Rust tests and the
+# external-tool acceptance tests (FMPy, FMU Manipulation Toolbox, a C importer).
+#
+#   bash tests/run_all.sh
+#
+# Needs Rust (cargo with rustfmt and clippy), Python 3.11 with pip, and gcc. The Python tools are
+# installed into .venv at the repository root, from tests/requirements.txt; .venv is reused while
+# the stamp file in it holds the sha256 of tests/requirements.txt, and rebuilt from nothing
+# otherwise. Set PYTHON to choose the interpreter that creates it (default: python3).
+# Every stage must pass; the script exits non-zero at the first one that does not, and prints
+# the wall time of each stage and of the whole suite.
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+ROOT=$PWD
+
+PYTHON=${PYTHON:-python3}
+VENV=$ROOT/.venv
+REQUIREMENTS=$ROOT/tests/requirements.txt
+STAMP=$VENV/.requirements.sha256
+FMU_DIR=$ROOT/target/fmus
+
+SUITE_START=$EPOCHREALTIME
+STAGE_NAMES=()
+STAGE_TIMES=()
+CURRENT_STAGE=""
+CURRENT_START=""
+
+elapsed() { # elapsed START -> seconds since START, 1 decimal
+    awk -v a="$1" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }'
+}
+
+stage_begin() {
+    CURRENT_STAGE=$1
+    CURRENT_START=$EPOCHREALTIME
+    printf '\n==> stage %s\n' "$CURRENT_STAGE"
+}
+
+stage_end() {
+    local t
+    t=$(elapsed "$CURRENT_START")
+    STAGE_NAMES+=("$CURRENT_STAGE")
+    STAGE_TIMES+=("$t")
+    printf '==> stage %s: passed in %s s\n' "$CURRENT_STAGE" "$t"
+    CURRENT_STAGE=""
+}
+
+summary() {
+    local rc=$?
+    local i
+    echo
+    echo "==> timings"
+    for i in "${!STAGE_NAMES[@]}"; do
+        printf '    %-10s %8s s  passed\n' "${STAGE_NAMES[$i]}" "${STAGE_TIMES[$i]}"
+    done
+    if [[ -n $CURRENT_STAGE ]]; then
+        printf '    %-10s %8s s  FAILED (exit %d)\n' "$CURRENT_STAGE" "$(elapsed "$CURRENT_START")" "$rc"
+    fi
+    printf '    %-10s %8s s\n' "total" "$(elapsed "$SUITE_START")"
+    if [[ $rc -eq 0 ]]; then
+        echo "==> all stages passed"
+    else
+        echo "==> FAILED${CURRENT_STAGE:+ in stage $CURRENT_STAGE} (exit $rc)"
+    fi
+}
+trap summary EXIT
+
+requirements_hash() {
+    sha256sum "$REQUIREMENTS" | cut -d' ' -f1
+}
+
+# Creates .venv from nothing and installs the pinned requirements into it.
+build_venv() {
+    rm -rf "$VENV"
+    if ! "$PYTHON" -m venv "$VENV"; then
+        # Debian's python3 without python3-venv has no ensurepip: make the environment without
+        # pip and install into it with the interpreter's own pip.
+        echo "note: '$PYTHON -m venv' failed; retrying without pip in the environment"
+        rm -rf "$VENV"
+        "$PYTHON" -m venv --without-pip "$VENV"
+        "$PYTHON" -m pip --python "$VENV/bin/python" install --no-input --disable-pip-version-check \
+            -r "$REQUIREMENTS"
+    else
+        "$VENV/bin/python" -m pip install --no-input --disable-pip-version-check -r "$REQUIREMENTS"
+    fi
+    requirements_hash >"$STAMP"
+}
+
+stage_begin venv
+if [[ -x $VENV/bin/python && -f $STAMP && "$(cat "$STAMP")" == "$(requirements_hash)" ]] &&
+    "$VENV/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, numpy, pytest' 2>/dev/null; then
+    echo "reusing $VENV (requirements unchanged)"
+else
+    echo "building $VENV from $REQUIREMENTS"
+    build_venv
+fi
+"$VENV/bin/python" --version
+stage_end
+
+stage_begin fmt
+cargo fmt --all --check
+stage_end
+
+stage_begin clippy
+cargo clippy --all-targets --workspace -- -D warnings
+stage_end
+
+stage_begin build
+rm -rf "$FMU_DIR"
+cargo run --release -p fmu-build -- build --out "$FMU_DIR"
+for model in RPDrive FlexibleArm RPSystem; do
+    if [[ ! -f $FMU_DIR/$model.fmu ]]; then
+        echo "error: the build did not write $FMU_DIR/$model.fmu" >&2
+        exit 1
+    fi
+done
+ls -l "$FMU_DIR"
+stage_end
+
+stage_begin cargo-test
+RP_FMU_DIR=$FMU_DIR cargo test --workspace --release
+stage_end
+
+stage_begin pytest
+pytest_rc=0
+RP_FMU_DIR=$FMU_DIR "$VENV/bin/python" -m pytest tests/python -q -p no:cacheprovider || pytest_rc=$?
+if [[ $pytest_rc -eq 5 ]]; then
+    echo "error: pytest collected no tests (exit 5): that is a failure here" >&2
+fi
+if [[ $pytest_rc -ne 0 ]]; then
+    exit "$pytest_rc"
+fi
+stage_end
