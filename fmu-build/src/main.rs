@@ -1,1 +1,255 @@
-fn main() {}
+//! `fmu-build`: builds, checks and runs the RP manipulator FMUs.
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+use fmu_build::cosim::{self, CosimOptions};
+use fmu_build::importer::{self, number, SimOptions, Table};
+use fmu_build::pipeline::{self, BuildOptions};
+use fmu_build::symbols;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "fmu-build",
+    version,
+    about = "Builds, checks and runs the RP manipulator FMUs"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Compile the library, check its exports, write modelDescription/*.xml and pack the FMUs
+    Build {
+        /// Folder for RPDrive.fmu, FlexibleArm.fmu and RPSystem.fmu
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Pack even if the exports are not exactly the FMI 2.0 API (reported as a warning)
+        #[arg(long)]
+        skip_symbol_check: bool,
+    },
+    /// Simulate one FMU through its C interface
+    Run {
+        /// The .fmu file
+        fmu: PathBuf,
+        /// Start time [s] (default: the FMU's DefaultExperiment)
+        #[arg(long)]
+        start: Option<f64>,
+        /// Stop time [s]
+        #[arg(long)]
+        stop: Option<f64>,
+        /// Communication step [s]
+        #[arg(long)]
+        step: Option<f64>,
+        /// Relative tolerance of the FMU's integrator
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Start value of a parameter or input, e.g. --set supply.f=40 (repeatable)
+        #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        /// Variable to record (repeatable; default: every output)
+        #[arg(long = "output", value_name = "NAME")]
+        output: Vec<String>,
+        /// Write the results to this CSV file
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Turn on the FMU's debug logging and print every message
+        #[arg(long)]
+        log: bool,
+    },
+    /// Co-simulate RPDrive with FlexibleArm
+    Cosim {
+        /// The RPDrive .fmu
+        #[arg(long, value_name = "FMU")]
+        drive: PathBuf,
+        /// The FlexibleArm .fmu
+        #[arg(long, value_name = "FMU")]
+        arm: PathBuf,
+        /// Start time [s] (default: the drive's DefaultExperiment)
+        #[arg(long)]
+        start: Option<f64>,
+        /// Stop time [s]
+        #[arg(long)]
+        stop: Option<f64>,
+        /// Communication step [s]
+        #[arg(long)]
+        step: Option<f64>,
+        /// Relative tolerance of the FMUs' integrators
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Start value for the drive, e.g. --set-drive supply.f=40 (repeatable)
+        #[arg(long = "set-drive", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_drive: Vec<(String, f64)>,
+        /// Start value for the arm, e.g. --set-arm arm.n_modes=2 (repeatable)
+        #[arg(long = "set-arm", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_arm: Vec<(String, f64)>,
+        /// Write the results to this CSV file
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Turn on the FMUs' debug logging and print every message
+        #[arg(long)]
+        log: bool,
+    },
+    /// Check that a shared object exports exactly the 44 FMI 2.0 functions
+    Check {
+        /// The .so file
+        so: PathBuf,
+    },
+}
+
+/// Parses `name=value` with a numeric value.
+fn parse_assignment(s: &str) -> Result<(String, f64), String> {
+    let (name, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("expected NAME=VALUE, got \"{s}\""))?;
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(format!("no variable name in \"{s}\""));
+    }
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("\"{}\" is not a number", value.trim()))?;
+    if !value.is_finite() {
+        return Err(format!("{name}: the value must be finite"));
+    }
+    Ok((name.to_string(), value))
+}
+
+fn summary(table: &Table) {
+    let Some(t) = table.time.last() else {
+        println!("no results");
+        return;
+    };
+    println!("{} rows, final values at t = {}:", table.len(), number(*t));
+    let width = table.names.iter().map(String::len).max().unwrap_or(0);
+    for (name, col) in table.names.iter().zip(&table.columns) {
+        let last = col.last().copied().unwrap_or(f64::NAN);
+        let peak = col.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        println!(
+            "  {name:<width$}  {:>24}   (peak |x| {})",
+            number(last),
+            number(peak)
+        );
+    }
+}
+
+fn save(table: &Table, csv: Option<PathBuf>) -> Result<()> {
+    if let Some(path) = csv {
+        table.write_csv(&path)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Cmd::Build {
+            out,
+            skip_symbol_check,
+        } => {
+            let opts = BuildOptions {
+                check_symbols: !skip_symbol_check,
+            };
+            let built = pipeline::build_with(&out, &opts)?;
+            println!("library: {}", built.so.display());
+            if let Ok(report) = &built.symbols {
+                println!(
+                    "exports: the {} FMI 2.0 functions{}",
+                    report.exports.fmi2_functions.len(),
+                    if report.exports.toolchain.is_empty() {
+                        String::new()
+                    } else {
+                        format!(
+                            " (and from the linker: {})",
+                            report.exports.toolchain.join(", ")
+                        )
+                    }
+                );
+            }
+            for p in built.descriptions.iter().chain(&built.fmus) {
+                println!("wrote {}", p.display());
+            }
+        }
+        Cmd::Run {
+            fmu,
+            start,
+            stop,
+            step,
+            tolerance,
+            set,
+            output,
+            csv,
+            log,
+        } => {
+            let opts = SimOptions {
+                start,
+                stop,
+                step,
+                tolerance,
+                start_values: set,
+                outputs: output,
+                logging: log,
+            };
+            let table = importer::simulate(&fmu, &opts)
+                .with_context(|| format!("simulating {}", fmu.display()))?;
+            summary(&table);
+            save(&table, csv)?;
+        }
+        Cmd::Cosim {
+            drive,
+            arm,
+            start,
+            stop,
+            step,
+            tolerance,
+            set_drive,
+            set_arm,
+            csv,
+            log,
+        } => {
+            let opts = CosimOptions {
+                start,
+                stop,
+                step,
+                tolerance,
+                drive_start_values: set_drive,
+                arm_start_values: set_arm,
+                logging: log,
+            };
+            let table = cosim::cosimulate(&drive, &arm, &opts).with_context(|| {
+                format!("co-simulating {} with {}", drive.display(), arm.display())
+            })?;
+            summary(&table);
+            save(&table, csv)?;
+        }
+        Cmd::Check { so } => {
+            let report = symbols::check(&so)?;
+            println!(
+                "{}: exports exactly the {} FMI 2.0 functions",
+                so.display(),
+                report.exports.fmi2_functions.len()
+            );
+            if !report.exports.toolchain.is_empty() {
+                println!(
+                    "also exported, by the linker: {}",
+                    report.exports.toolchain.join(", ")
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,190 @@
+//! The `.fmu` archive (FMI 2.0 §2.3): model description, binary and documentation.
+
+use crate::xml;
+use anyhow::{Context, Result};
+use rp_fmu::variables::{self, Causality, ModelKind, Type};
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// The platform folder of the binary inside the archive.
+pub const PLATFORM: &str = "linux64";
+
+/// Path of the binary inside the archive of `kind`: named after the modelIdentifier, without
+/// a `lib` prefix, as the standard requires.
+pub fn binary_entry(kind: ModelKind) -> String {
+    format!("binaries/{PLATFORM}/{}.so", kind.identifier())
+}
+
+/// The archive entries of `kind`, in the order they are written.
+pub fn entries(kind: ModelKind) -> [String; 3] {
+    [
+        "modelDescription.xml".to_string(),
+        binary_entry(kind),
+        "documentation/index.html".to_string(),
+    ]
+}
+
+/// Packs `<out_dir>/<Identifier>.fmu` from the shared object at `so_path` (the one cdylib
+/// serves all three models; it learns which from the GUID at instantiation). The generation
+/// date is [`xml::generation_date`]. Returns the archive's path.
+pub fn package(kind: ModelKind, so_path: &Path, out_dir: &Path) -> Result<PathBuf> {
+    package_with_date(kind, so_path, out_dir, &xml::generation_date())
+}
+
+/// [`package`] with an explicit generation date.
+pub fn package_with_date(
+    kind: ModelKind,
+    so_path: &Path,
+    out_dir: &Path,
+    date: &str,
+) -> Result<PathBuf> {
+    let binary =
+        std::fs::read(so_path).with_context(|| format!("reading {}", so_path.display()))?;
+    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    let path = out_dir.join(format!("{}.fmu", kind.identifier()));
+    let write = || -> Result<()> {
+        let file = File::create(&path)?;
+        let mut zip = ZipWriter::new(BufWriter::new(file));
+        // A fixed timestamp keeps the archive byte-for-byte reproducible.
+        let options = SimpleFileOptions::default()
+            .compression_method(CompressionMethod::Deflated)
+            .last_modified_time(DateTime::default());
+        let [md, bin, doc] = entries(kind);
+        zip.start_file(md, options.unix_permissions(0o644))?;
+        zip.write_all(xml::model_description(kind, date).as_bytes())?;
+        zip.start_file(bin, options.unix_permissions(0o755))?;
+        zip.write_all(&binary)?;
+        zip.start_file(doc, options.unix_permissions(0o644))?;
+        zip.write_all(documentation(kind).as_bytes())?;
+        zip.finish()?.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", path.display()))?;
+    Ok(path)
+}
+
+/// Escapes text for HTML element content and double-quoted attributes.
+pub fn escape_html(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The type column of the documentation.
+fn type_name(ty: Type) -> String {
+    match ty {
+        Type::Real => "Real".into(),
+        Type::Integer => "Integer".into(),
+        Type::Enumeration(name) => format!("Enumeration ({name})"),
+    }
+}
+
+/// `documentation/index.html`: a self-contained page with the model's variables.
+pub fn documentation(kind: ModelKind) -> String {
+    use rp_fmu::fmi2::description as d;
+    let e = escape_html;
+    let mut h = String::new();
+    h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+    h += &format!(
+        "<title>{} — FMU documentation</title>\n",
+        e(kind.identifier())
+    );
+    h += "<style>\n\
+          body { font-family: sans-serif; margin: 2em; }\n\
+          table { border-collapse: collapse; }\n\
+          th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; text-align: left; vertical-align: top; }\n\
+          th { background: #eee; }\n\
+          td.num { text-align: right; font-family: monospace; }\n\
+          </style>\n</head>\n<body>\n";
+    h += &format!("<h1>{}</h1>\n", e(kind.identifier()));
+    h += &format!("<p>{}</p>\n", e(kind.description()));
+    h += &format!(
+        "<p>FMI 2.0 co-simulation, version {}, GUID <code>{}</code>. Default experiment: \
+         {} s to {} s, step {} s, tolerance {}.</p>\n",
+        e(d::VERSION),
+        e(&d::guid(kind)),
+        xml::real(d::DEFAULT_START),
+        xml::real(d::DEFAULT_STOP),
+        xml::real(d::DEFAULT_STEP),
+        xml::real(d::DEFAULT_TOLERANCE)
+    );
+    h += "<h2>Variables</h2>\n<table>\n<thead><tr><th>name</th><th>causality</th>\
+          <th>variability</th><th>type</th><th>unit</th><th>start</th><th>description</th>\
+          </tr></thead>\n<tbody>\n";
+    for v in variables::variables(kind) {
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(du)) => format!("{u} (shown in {du})"),
+            (Some(u), None) => u.to_string(),
+            (None, _) => String::new(),
+        };
+        let start = match (v.start(), v.ty) {
+            (Some(x), Type::Real) => xml::real(x),
+            (Some(x), _) => format!("{}", x as i64),
+            (None, _) => String::new(),
+        };
+        h += &format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td class=\"num\">{}</td><td>{}</td></tr>\n",
+            e(&v.name),
+            xml::causality_name(v.causality),
+            xml::variability_name(v.variability),
+            e(&type_name(v.ty)),
+            e(&unit),
+            e(&start),
+            e(&v.description)
+        );
+    }
+    h += "</tbody>\n</table>\n";
+    for en in xml::enumerations_used(kind) {
+        h += &format!(
+            "<h2>Enumeration {}</h2>\n<table>\n<thead><tr><th>value</th><th>name</th>\
+             <th>description</th></tr></thead>\n<tbody>\n",
+            e(en.name)
+        );
+        for (name, value, text) in en.items {
+            h += &format!(
+                "<tr><td class=\"num\">{value}</td><td>{}</td><td>{}</td></tr>\n",
+                e(name),
+                e(text)
+            );
+        }
+        h += "</tbody>\n</table>\n";
+    }
+    let inputs: Vec<&str> = variables::variables(kind)
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.as_str())
+        .collect();
+    if !inputs.is_empty() {
+        h += &format!(
+            "<p>Inputs are held constant over a communication step: {}.</p>\n",
+            e(&inputs.join(", "))
+        );
+    }
+    h += "</body>\n</html>\n";
+    h
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn html_is_escaped() {
+        assert_eq!(
+            escape_html("a<b & \"c\" 'd'"),
+            "a&lt;b &amp; &quot;c&quot; &#39;d&#39;"
+        );
+    }
+}

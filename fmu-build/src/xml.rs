@@ -1,0 +1,488 @@
+//! The `modelDescription.xml` writer.
+//!
+//! The file is a rendering of [`rp_fmu::variables`] and [`rp_fmu::fmi2::description`]: no name,
+//! unit or flag is stated here, so the declaration cannot drift from the code that serves it.
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use rp_fmu::fmi2::description::{self, Capabilities};
+use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
+use std::io;
+
+/// The generation date written when `SOURCE_DATE_EPOCH` is not set; a constant rather than the
+/// clock so that the committed files are reproducible.
+pub const FIXED_DATE: &str = "2026-12-12T00:00:00Z";
+
+/// The author attribute of every model.
+pub const AUTHOR: &str = "rp-fmu developers";
+
+/// The `generationDateAndTime` to write: `SOURCE_DATE_EPOCH` (seconds since 1970, UTC) if it
+/// is set and valid, else [`FIXED_DATE`].
+pub fn generation_date() -> String {
+    std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse::<i64>().ok())
+        .and_then(format_epoch)
+        .unwrap_or_else(|| FIXED_DATE.to_string())
+}
+
+/// `secs` since the Unix epoch as an `xs:dateTime` in UTC; None before year 0 or after 9999.
+pub fn format_epoch(secs: i64) -> Option<String> {
+    let days = secs.div_euclid(86_400);
+    let rem = secs.rem_euclid(86_400);
+    let (y, m, d) = civil_from_days(days);
+    if !(0..=9999).contains(&y) {
+        return None;
+    }
+    Some(format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    ))
+}
+
+/// Howard Hinnant's days-to-civil conversion (proleptic Gregorian calendar).
+fn civil_from_days(z: i64) -> (i64, u32, u32) {
+    let z = z + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    (y, m, d)
+}
+
+/// A double as the shortest text that reads back to the same value (Rust's `{}`), so the file
+/// states the table's numbers losslessly.
+///
+/// # Panics
+/// On NaN or infinity, which the schema's `xs:double` allows but no importer expects: such a
+/// value in the variable table is a bug to fix there.
+pub fn real(x: f64) -> String {
+    assert!(x.is_finite(), "non-finite value {x} in the variable table");
+    format!("{x}")
+}
+
+/// A whole number stored as f64 in the table (Integer and Enumeration bounds and starts).
+fn integer(x: f64) -> String {
+    assert!(
+        x.is_finite() && x.fract() == 0.0,
+        "integer attribute {x} is not a whole number"
+    );
+    format!("{}", x as i64)
+}
+
+fn flag(b: bool) -> String {
+    b.to_string()
+}
+
+/// The FMI spelling of a causality.
+pub fn causality_name(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Independent => "independent",
+    }
+}
+
+/// The FMI spelling of a variability.
+pub fn variability_name(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    }
+}
+
+/// The names of the units `kind` uses (a variable's unit, or the unit of its display unit), in
+/// [`variables::UNITS`] order.
+pub fn units_used(kind: ModelKind) -> Vec<&'static variables::Unit> {
+    let used: Vec<&str> = variables::variables(kind).filter_map(|v| v.unit).collect();
+    variables::UNITS
+        .iter()
+        .filter(|u| used.contains(&u.name))
+        .collect()
+}
+
+/// The enumeration types `kind` uses, in [`variables::ENUMERATIONS`] order.
+pub fn enumerations_used(kind: ModelKind) -> Vec<&'static variables::Enumeration> {
+    let used: Vec<&str> = variables::variables(kind)
+        .filter_map(|v| match v.ty {
+            Type::Enumeration(name) => Some(name),
+            _ => None,
+        })
+        .collect();
+    variables::ENUMERATIONS
+        .iter()
+        .filter(|e| used.contains(&e.name))
+        .collect()
+}
+
+/// One `<Unknown>` of `<Outputs>`: the output's 1-based index and the indices of the inputs it
+/// depends on directly.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct OutputUnknown {
+    /// 1-based index in ModelVariables.
+    pub index: usize,
+    /// 1-based indices of the inputs, ascending.
+    pub dependencies: Vec<usize>,
+}
+
+/// The `<Outputs>` list of `kind`. A dependency is a slot; it names the input of this model
+/// that writes that slot (RPDrive's slider.F_arm, RPSystem's slider.F_ext for the same force).
+/// A slot that no input of this model writes is no dependency here.
+pub fn output_unknowns(kind: ModelKind) -> Vec<OutputUnknown> {
+    let vars: Vec<&Variable> = variables::variables(kind).collect();
+    vars.iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| {
+            let mut dependencies: Vec<usize> = vars
+                .iter()
+                .enumerate()
+                .filter(|(_, u)| {
+                    u.causality == Causality::Input && v.output_dependencies().contains(&u.slot)
+                })
+                .map(|(j, _)| j + 1)
+                .collect();
+            dependencies.sort_unstable();
+            OutputUnknown {
+                index: i + 1,
+                dependencies,
+            }
+        })
+        .collect()
+}
+
+/// The `<InitialUnknowns>` of `kind`: 1-based indices of every output and calculated
+/// parameter, ascending.
+pub fn initial_unknowns(kind: ModelKind) -> Vec<usize> {
+    variables::variables(kind)
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(
+                v.causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        })
+        .map(|(i, _)| i + 1)
+        .collect()
+}
+
+type Attrs = Vec<(&'static str, String)>;
+
+/// A thin layer over quick-xml's writer that takes owned attribute values.
+struct Doc {
+    w: Writer<Vec<u8>>,
+}
+
+impl Doc {
+    fn start_tag<'a>(name: &'a str, attrs: &'a Attrs) -> BytesStart<'a> {
+        BytesStart::new(name).with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
+    }
+
+    fn start(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
+        self.w
+            .write_event(Event::Start(Self::start_tag(name, attrs)))
+    }
+
+    fn empty(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
+        self.w
+            .write_event(Event::Empty(Self::start_tag(name, attrs)))
+    }
+
+    fn end(&mut self, name: &str) -> io::Result<()> {
+        self.w.write_event(Event::End(BytesEnd::new(name)))
+    }
+}
+
+/// The `modelDescription.xml` of `kind`, with `date` as `generationDateAndTime`.
+pub fn model_description(kind: ModelKind, date: &str) -> String {
+    let mut doc = Doc {
+        w: Writer::new_with_indent(Vec::new(), b' ', 2),
+    };
+    write_description(&mut doc, kind, date).expect("writing XML into memory cannot fail");
+    let mut text = String::from_utf8(doc.w.into_inner()).expect("the writer writes UTF-8");
+    text.push('\n');
+    text
+}
+
+fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
+    doc.w
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    doc.start(
+        "fmiModelDescription",
+        &vec![
+            ("fmiVersion", "2.0".into()),
+            ("modelName", kind.identifier().into()),
+            ("guid", description::guid(kind)),
+            ("description", kind.description().into()),
+            ("author", AUTHOR.into()),
+            ("version", description::VERSION.into()),
+            ("generationTool", description::GENERATION_TOOL.into()),
+            ("generationDateAndTime", date.into()),
+            ("variableNamingConvention", "structured".into()),
+            ("numberOfEventIndicators", "0".into()),
+        ],
+    )?;
+    write_co_simulation(doc, kind)?;
+    write_units(doc, kind)?;
+    write_types(doc, kind)?;
+    write_log_categories(doc)?;
+    doc.empty(
+        "DefaultExperiment",
+        &vec![
+            ("startTime", real(description::DEFAULT_START)),
+            ("stopTime", real(description::DEFAULT_STOP)),
+            ("tolerance", real(description::DEFAULT_TOLERANCE)),
+            ("stepSize", real(description::DEFAULT_STEP)),
+        ],
+    )?;
+    write_variables(doc, kind)?;
+    write_structure(doc, kind)?;
+    doc.end("fmiModelDescription")
+}
+
+fn write_co_simulation(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    // Destructured without `..` so that a new capability cannot be added to the declarations
+    // without being written here.
+    let Capabilities {
+        can_handle_variable_communication_step_size,
+        can_interpolate_inputs,
+        max_output_derivative_order,
+        can_run_asynchronuously,
+        can_be_instantiated_only_once_per_process,
+        can_not_use_memory_management_functions,
+        can_get_and_set_fmu_state,
+        can_serialize_fmu_state,
+        provides_directional_derivative,
+    } = description::CO_SIMULATION;
+    doc.empty(
+        "CoSimulation",
+        &vec![
+            ("modelIdentifier", kind.identifier().into()),
+            (
+                "canHandleVariableCommunicationStepSize",
+                flag(can_handle_variable_communication_step_size),
+            ),
+            ("canInterpolateInputs", flag(can_interpolate_inputs)),
+            (
+                "maxOutputDerivativeOrder",
+                max_output_derivative_order.to_string(),
+            ),
+            ("canRunAsynchronuously", flag(can_run_asynchronuously)),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(can_be_instantiated_only_once_per_process),
+            ),
+            (
+                "canNotUseMemoryManagementFunctions",
+                flag(can_not_use_memory_management_functions),
+            ),
+            ("canGetAndSetFMUstate", flag(can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(provides_directional_derivative),
+            ),
+        ],
+    )
+}
+
+/// The attribute names of [`variables::Unit::exponents`], in order.
+pub const BASE_UNITS: [&str; 5] = ["kg", "m", "s", "A", "rad"];
+
+fn write_units(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let units = units_used(kind);
+    if units.is_empty() {
+        return Ok(());
+    }
+    doc.start("UnitDefinitions", &vec![])?;
+    for u in units {
+        doc.start("Unit", &vec![("name", u.name.into())])?;
+        let exponents: Attrs = BASE_UNITS
+            .iter()
+            .zip(u.exponents)
+            .filter(|(_, e)| *e != 0)
+            .map(|(name, e)| (*name, e.to_string()))
+            .collect();
+        doc.empty("BaseUnit", &exponents)?;
+        for (name, factor, offset) in u.display {
+            doc.empty(
+                "DisplayUnit",
+                &vec![
+                    ("name", (*name).into()),
+                    ("factor", real(*factor)),
+                    ("offset", real(*offset)),
+                ],
+            )?;
+        }
+        doc.end("Unit")?;
+    }
+    doc.end("UnitDefinitions")
+}
+
+fn write_types(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let types = enumerations_used(kind);
+    if types.is_empty() {
+        return Ok(());
+    }
+    doc.start("TypeDefinitions", &vec![])?;
+    for e in types {
+        doc.start("SimpleType", &vec![("name", e.name.into())])?;
+        doc.start("Enumeration", &vec![])?;
+        for (name, value, text) in e.items {
+            doc.empty(
+                "Item",
+                &vec![
+                    ("name", (*name).into()),
+                    ("value", value.to_string()),
+                    ("description", (*text).into()),
+                ],
+            )?;
+        }
+        doc.end("Enumeration")?;
+        doc.end("SimpleType")?;
+    }
+    doc.end("TypeDefinitions")
+}
+
+fn write_log_categories(doc: &mut Doc) -> io::Result<()> {
+    if description::LOG_CATEGORIES.is_empty() {
+        return Ok(());
+    }
+    doc.start("LogCategories", &vec![])?;
+    for (name, text) in description::LOG_CATEGORIES {
+        doc.empty(
+            "Category",
+            &vec![("name", (*name).into()), ("description", (*text).into())],
+        )?;
+    }
+    doc.end("LogCategories")
+}
+
+fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    doc.start("ModelVariables", &vec![])?;
+    for (i, v) in variables::variables(kind).enumerate() {
+        doc.w
+            .write_event(Event::Comment(quick_xml::events::BytesText::from_escaped(
+                format!(" index {} ", i + 1),
+            )))?;
+        doc.start(
+            "ScalarVariable",
+            &vec![
+                ("name", v.name.clone()),
+                ("valueReference", v.vr.to_string()),
+                ("description", v.description.clone()),
+                ("causality", causality_name(v.causality).into()),
+                ("variability", variability_name(v.variability).into()),
+            ],
+        )?;
+        let mut attrs: Attrs = Vec::new();
+        let element = match v.ty {
+            Type::Real => {
+                if let Some(u) = v.unit {
+                    attrs.push(("unit", u.into()));
+                }
+                if let Some(d) = v.display_unit {
+                    attrs.push(("displayUnit", d.into()));
+                }
+                attrs.extend(v.min.map(|x| ("min", real(x))));
+                attrs.extend(v.max.map(|x| ("max", real(x))));
+                attrs.extend(v.start().map(|x| ("start", real(x))));
+                "Real"
+            }
+            Type::Integer | Type::Enumeration(_) => {
+                if let Type::Enumeration(name) = v.ty {
+                    attrs.push(("declaredType", name.into()));
+                }
+                attrs.extend(v.min.map(|x| ("min", integer(x))));
+                attrs.extend(v.max.map(|x| ("max", integer(x))));
+                attrs.extend(v.start().map(|x| ("start", integer(x))));
+                if matches!(v.ty, Type::Integer) {
+                    "Integer"
+                } else {
+                    "Enumeration"
+                }
+            }
+        };
+        doc.empty(element, &attrs)?;
+        doc.end("ScalarVariable")?;
+    }
+    doc.end("ModelVariables")
+}
+
+fn join(items: impl IntoIterator<Item = String>) -> String {
+    items.into_iter().collect::<Vec<_>>().join(" ")
+}
+
+fn write_structure(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    doc.start("ModelStructure", &vec![])?;
+    let outputs = output_unknowns(kind);
+    if !outputs.is_empty() {
+        doc.start("Outputs", &vec![])?;
+        for o in &outputs {
+            doc.empty(
+                "Unknown",
+                &vec![
+                    ("index", o.index.to_string()),
+                    (
+                        "dependencies",
+                        join(o.dependencies.iter().map(|d| d.to_string())),
+                    ),
+                    (
+                        "dependenciesKind",
+                        join(o.dependencies.iter().map(|_| "fixed".to_string())),
+                    ),
+                ],
+            )?;
+        }
+        doc.end("Outputs")?;
+    }
+    let initial = initial_unknowns(kind);
+    if !initial.is_empty() {
+        doc.start("InitialUnknowns", &vec![])?;
+        for i in initial {
+            doc.empty("Unknown", &vec![("index", i.to_string())])?;
+        }
+        doc.end("InitialUnknowns")?;
+    }
+    doc.end("ModelStructure")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn epoch_formatting() {
+        assert_eq!(format_epoch(0).as_deref(), Some("1970-01-01T00:00:00Z"));
+        assert_eq!(
+            format_epoch(1_798_934_400).as_deref(),
+            Some("2027-01-03T00:00:00Z")
+        );
+        assert_eq!(
+            format_epoch(951_827_696).as_deref(),
+            Some("2000-02-29T12:34:56Z")
+        );
+    }
+
+    #[test]
+    fn reals_round_trip() {
+        for x in [
+            1e-4,
+            9.549_296_585_513_72,
+            57.295_779_513_082_32,
+            2.1e11,
+            -0.05,
+        ] {
+            assert_eq!(real(x).parse::<f64>().ok(), Some(x));
+        }
+    }
+}
