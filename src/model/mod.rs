@@ -3,6 +3,7 @@
 pub mod arm;
 pub mod params;
 pub mod pmsm;
+pub mod scalar;
 pub mod screw;
 pub mod simulation;
 pub mod solver;

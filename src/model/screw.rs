@@ -6,32 +6,34 @@
 //! delta is a few 1e-4 rad while theta grows to tens of radians, so error control on theta
 //! would leave the spring force (the difference of two large angles) almost uncontrolled.
 
+use super::scalar::Scalar;
+
 /// Torque of the screw spring on the rotor, K_b delta [N m] (it resists the twist).
-pub fn spring_torque(k: f64, twist: f64) -> f64 {
-    k * twist
+pub fn spring_torque<T: Scalar>(k: f64, twist: T) -> T {
+    twist * k
 }
 
 /// Axial force of the screw on the nut, (2 pi / l) K_b delta [N], from the screw ratio
 /// `ratio` = 2 pi / l [rad/m].
-pub fn nut_force(ratio: f64, k: f64, twist: f64) -> f64 {
-    ratio * k * twist
+pub fn nut_force<T: Scalar>(ratio: f64, k: f64, twist: T) -> T {
+    twist * (ratio * k)
 }
 
 /// Rotor angular acceleration [rad/s^2]: (J_m + J_b) theta'' = T_e - R_b theta' - K_b delta.
-pub fn rotor_acceleration(
+pub fn rotor_acceleration<T: Scalar>(
     j_total: f64,
-    torque_e: f64,
+    torque_e: T,
     r_b: f64,
-    omega: f64,
+    omega: T,
     k: f64,
-    twist: f64,
-) -> f64 {
-    (torque_e - r_b * omega - spring_torque(k, twist)) / j_total
+    twist: T,
+) -> T {
+    (torque_e - omega * r_b - spring_torque(k, twist)) * (1.0 / j_total)
 }
 
 /// Rate of the twist [rad/s]: delta' = theta' - (2 pi / l) S'.
-pub fn twist_rate(omega: f64, ratio: f64, v: f64) -> f64 {
-    omega - ratio * v
+pub fn twist_rate<T: Scalar>(omega: T, ratio: f64, v: T) -> T {
+    omega - v * ratio
 }
 
 /// Elastic energy of the screw 0.5 K_b delta^2 [J].

@@ -2,6 +2,7 @@
 
 use super::params::{Supply, SupplyMode};
 use super::pmsm::phase_sin_cos;
+use super::scalar::Scalar;
 use std::f64::consts::PI;
 
 /// Electrical frequency [Hz] of the supply at time `t` [s].
@@ -24,24 +25,20 @@ pub fn phase(s: &Supply, t: f64) -> f64 {
 /// Phase voltages [V] at `t` [s]: the V/f rule U = k_u psi_f 2 pi f(t) for the direct and ramp
 /// modes, `external` in the external mode, zero in the ideal mode (the motor is bypassed).
 /// `phase_offset` [rad] keeps the phase continuous after `f` was retuned.
-pub fn voltages(
+pub fn voltages<T: Scalar>(
     s: &Supply,
     psi_f: f64,
     t: f64,
     phase_offset: f64,
-    external: &[f64; 3],
-) -> [f64; 3] {
+    external: &[T; 3],
+) -> [T; 3] {
     match s.mode {
         SupplyMode::External => *external,
-        SupplyMode::Ideal => [0.0; 3],
+        SupplyMode::Ideal => [T::cst(0.0); 3],
         SupplyMode::Direct | SupplyMode::Ramp => {
             let amplitude = s.k_u * psi_f * 2.0 * PI * frequency(s, t);
             let (_, cos_k) = phase_sin_cos(phase(s, t) + phase_offset);
-            [
-                amplitude * cos_k[0],
-                amplitude * cos_k[1],
-                amplitude * cos_k[2],
-            ]
+            cos_k.map(|c| T::cst(amplitude * c))
         }
     }
 }

@@ -9,6 +9,7 @@
 
 use super::arm::{Modal, MAX_MODES};
 use super::params::{ParamError, Params, SupplyMode};
+use super::scalar::Scalar;
 use super::{pmsm, screw, supply};
 
 /// Number of states: two independent phase currents, screw twist, rotor speed, slider position
@@ -67,40 +68,40 @@ pub enum Variant {
     System,
 }
 
-/// Inputs, held constant over a communication step.
+/// Inputs at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Inputs {
+pub struct Inputs<T = f64> {
     /// Phase voltages in the external supply mode [V].
-    pub u: [f64; 3],
+    pub u: [T; 3],
     /// External force on the slider [N] (Drive: the arm's force F_arm).
-    pub force: f64,
+    pub force: T,
     /// Base acceleration [m/s^2] (Arm only).
-    pub base_a: f64,
+    pub base_a: T,
 }
 
 /// Everything that is observed from the outside at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Outputs {
+pub struct Outputs<T = f64> {
     /// Rotor speed [rad/s].
-    pub speed: f64,
+    pub speed: T,
     /// Rotor angle [rad].
-    pub theta: f64,
+    pub theta: T,
     /// Phase currents [A].
-    pub i: [f64; 3],
+    pub i: [T; 3],
     /// Electromagnetic torque [N m].
-    pub torque: f64,
+    pub torque: T,
     /// Slider position [m].
-    pub x: f64,
+    pub x: T,
     /// Slider speed [m/s].
-    pub v: f64,
+    pub v: T,
     /// Slider acceleration [m/s^2] (Arm: the base acceleration input).
-    pub a: f64,
+    pub a: T,
     /// Tip deflection relative to the base [m].
-    pub w_tip: f64,
+    pub w_tip: T,
     /// Tip deflection contributed by each mode [m].
-    pub w_mode: [f64; MAX_MODES],
+    pub w_mode: [T; MAX_MODES],
     /// Force the arm's modes put on the base [N] (beyond the residual rigid mass).
-    pub f_base: f64,
+    pub f_base: T,
 }
 
 /// Power flows at one instant [W].
@@ -230,26 +231,33 @@ impl Model {
     }
 
     /// Sum of Gamma_i (2 zeta w_i q_i' + w_i^2 q_i): the modes' force on the base [N].
-    fn modal_force(&self, x: &State) -> f64 {
+    fn modal_force<T: Scalar>(&self, x: &[T; NX]) -> T {
         let m = &self.modal;
-        let mut f = 0.0;
+        let mut f = T::cst(0.0);
         for i in 0..m.n {
             let w = m.omega[i];
-            f += m.gamma[i] * (2.0 * m.zeta * w * x[ix::QD + i] + w * w * x[ix::Q + i]);
+            f += x[ix::QD + i] * (m.gamma[i] * 2.0 * m.zeta * w)
+                + x[ix::Q + i] * (m.gamma[i] * w * w);
         }
         f
     }
 
-    fn currents(x: &State) -> [f64; 3] {
+    fn currents<T: Scalar>(x: &[T; NX]) -> [T; 3] {
         [x[ix::I_A], x[ix::I_B], -x[ix::I_A] - x[ix::I_B]]
     }
 
-    fn rotor_angle(&self, x: &State) -> f64 {
-        x[ix::TWIST] + self.ratio * x[ix::X]
+    fn rotor_angle<T: Scalar>(&self, x: &[T; NX]) -> T {
+        x[ix::TWIST] + x[ix::X] * self.ratio
     }
 
     /// The right-hand side: `dx` = dx/dt at (`t`, `x`) with `inputs`.
     pub fn rhs(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) {
+        self.rhs_t(t, x, inputs, dx)
+    }
+
+    /// The right-hand side in any [`Scalar`] (with [`super::scalar::Dual`]: its directional
+    /// derivative).
+    pub fn rhs_t<T: Scalar>(&self, t: f64, x: &[T; NX], inputs: &Inputs<T>, dx: &mut [T; NX]) {
         let a = if self.has_drive() {
             self.drive_rhs(t, x, inputs, dx)
         } else {
@@ -261,23 +269,24 @@ impl Model {
     }
 
     /// Drive states' derivatives; returns the slider acceleration.
-    fn drive_rhs(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) -> f64 {
+    fn drive_rhs<T: Scalar>(&self, t: f64, x: &[T; NX], inputs: &Inputs<T>, dx: &mut [T; NX]) -> T {
         let p = &self.params;
         let v = x[ix::V];
         dx[ix::X] = v;
         if self.ideal() {
-            dx[ix::I_A] = 0.0;
-            dx[ix::I_B] = 0.0;
-            dx[ix::TWIST] = 0.0;
-            dx[ix::OMEGA] = 0.0;
-            dx[ix::V] = 0.0;
-            return 0.0;
+            let zero = T::cst(0.0);
+            dx[ix::I_A] = zero;
+            dx[ix::I_B] = zero;
+            dx[ix::TWIST] = zero;
+            dx[ix::OMEGA] = zero;
+            dx[ix::V] = zero;
+            return zero;
         }
         let omega = x[ix::OMEGA];
         let twist = x[ix::TWIST];
         let i = Self::currents(x);
         let pp = f64::from(p.motor.p);
-        let (sin_k, _) = pmsm::phase_sin_cos(pp * self.rotor_angle(x));
+        let (sin_k, _) = pmsm::phase_sin_cos(self.rotor_angle(x) * pp);
         let e = pmsm::back_emf(pp, p.motor.psi_f, omega, &sin_k);
         let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
         let di = pmsm::current_derivatives(&u, &i, &e, p.motor.r, self.l_s);
@@ -288,31 +297,41 @@ impl Model {
             screw::rotor_acceleration(self.j_total, t_e, p.motor.r_b, omega, p.screw.k, twist);
         dx[ix::TWIST] = screw::twist_rate(omega, self.ratio, v);
         let mut force =
-            screw::nut_force(self.ratio, p.screw.k, twist) - p.slider.r_f * v + inputs.force;
+            screw::nut_force(self.ratio, p.screw.k, twist) - v * p.slider.r_f + inputs.force;
         if self.has_arm() {
             force += self.modal_force(x);
         }
-        let a = force / self.m_eff;
+        let a = force * (1.0 / self.m_eff);
         dx[ix::V] = a;
         a
     }
 
     /// Modal derivatives under base acceleration `a`: q'' = -2 zeta w q' - w^2 q - Gamma a.
-    fn arm_rhs(&self, x: &State, a: f64, dx: &mut State) {
+    fn arm_rhs<T: Scalar>(&self, x: &[T; NX], a: T, dx: &mut [T; NX]) {
         let m = &self.modal;
         for i in 0..m.n {
             let w = m.omega[i];
             let qd = x[ix::QD + i];
             dx[ix::Q + i] = qd;
-            dx[ix::QD + i] = -2.0 * m.zeta * w * qd - w * w * x[ix::Q + i] - m.gamma[i] * a;
+            dx[ix::QD + i] = qd * (-2.0 * m.zeta * w) - x[ix::Q + i] * (w * w) - a * m.gamma[i];
         }
     }
 
     /// Outputs at (`t`, `x`) with `inputs`.
     pub fn outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
-        let mut o = Outputs::default();
+        self.outputs_t(t, x, inputs)
+    }
+
+    /// Outputs in any [`Scalar`].
+    pub fn outputs_t<T: Scalar + Default>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+    ) -> Outputs<T> {
+        let mut o = Outputs::<T>::default();
         if self.has_drive() {
-            let mut dx = [0.0; NX];
+            let mut dx = [T::cst(0.0); NX];
             o.a = self.drive_rhs(t, x, inputs, &mut dx);
             o.speed = x[ix::OMEGA];
             o.theta = self.rotor_angle(x);
@@ -321,7 +340,7 @@ impl Model {
             if !self.ideal() {
                 o.i = Self::currents(x);
                 let pp = f64::from(self.params.motor.p);
-                let (sin_k, _) = pmsm::phase_sin_cos(pp * o.theta);
+                let (sin_k, _) = pmsm::phase_sin_cos(o.theta * pp);
                 o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
             }
         } else {
@@ -330,7 +349,7 @@ impl Model {
         if self.has_arm() {
             let m = &self.modal;
             for i in 0..m.n {
-                o.w_mode[i] = m.phi_tip[i] * x[ix::Q + i];
+                o.w_mode[i] = x[ix::Q + i] * m.phi_tip[i];
                 o.w_tip += o.w_mode[i];
             }
             o.f_base = self.modal_force(x);

@@ -1,0 +1,124 @@
+//! The number type the equations are written in: `f64` for simulation, [`Dual`] for exact
+//! directional derivatives by forward-mode differentiation (one pass gives J · seed).
+
+use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub};
+
+/// What the model's equations need of a number.
+pub trait Scalar:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + Mul<f64, Output = Self>
+{
+    /// A constant (zero derivative).
+    fn cst(v: f64) -> Self;
+    /// sin and cos.
+    fn sin_cos(self) -> (Self, Self);
+    /// The value without derivative.
+    fn value(self) -> f64;
+}
+
+impl Scalar for f64 {
+    #[inline(always)]
+    fn cst(v: f64) -> Self {
+        v
+    }
+    #[inline(always)]
+    fn sin_cos(self) -> (Self, Self) {
+        f64::sin_cos(self)
+    }
+    #[inline(always)]
+    fn value(self) -> f64 {
+        self
+    }
+}
+
+/// A dual number v + d ε with ε² = 0: `d` carries the derivative along one direction.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Dual {
+    /// Value.
+    pub v: f64,
+    /// Derivative.
+    pub d: f64,
+}
+
+impl Dual {
+    /// A value with derivative `d`.
+    pub fn new(v: f64, d: f64) -> Dual {
+        Dual { v, d }
+    }
+}
+
+impl Add for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn add(self, o: Dual) -> Dual {
+        Dual::new(self.v + o.v, self.d + o.d)
+    }
+}
+
+impl Sub for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn sub(self, o: Dual) -> Dual {
+        Dual::new(self.v - o.v, self.d - o.d)
+    }
+}
+
+impl Mul for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn mul(self, o: Dual) -> Dual {
+        Dual::new(self.v * o.v, self.d * o.v + self.v * o.d)
+    }
+}
+
+impl Mul<f64> for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn mul(self, k: f64) -> Dual {
+        Dual::new(self.v * k, self.d * k)
+    }
+}
+
+impl Div for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn div(self, o: Dual) -> Dual {
+        let q = self.v / o.v;
+        Dual::new(q, (self.d - q * o.d) / o.v)
+    }
+}
+
+impl Neg for Dual {
+    type Output = Dual;
+    #[inline(always)]
+    fn neg(self) -> Dual {
+        Dual::new(-self.v, -self.d)
+    }
+}
+
+impl AddAssign for Dual {
+    #[inline(always)]
+    fn add_assign(&mut self, o: Dual) {
+        self.v += o.v;
+        self.d += o.d;
+    }
+}
+
+impl Scalar for Dual {
+    fn cst(v: f64) -> Self {
+        Dual::new(v, 0.0)
+    }
+    fn sin_cos(self) -> (Self, Self) {
+        let (s, c) = self.v.sin_cos();
+        (Dual::new(s, c * self.d), Dual::new(c, -s * self.d))
+    }
+    fn value(self) -> f64 {
+        self.v
+    }
+}
