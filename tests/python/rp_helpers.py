@@ -6,6 +6,7 @@ from __future__ import annotations
 import concurrent.futures
 import multiprocessing
 import os
+import shutil
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -175,6 +176,7 @@ def _unknown_value_reference(path: str) -> dict:
     except FMICallException as e:
         error = str(e)
     fmu.freeInstance()
+    shutil.rmtree(unzipdir, ignore_errors=True)
     return {"error": error, "messages": messages, "n_before": n_before}
 
 

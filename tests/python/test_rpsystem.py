@@ -2,7 +2,8 @@
 
 Reference numbers (shared/reference/physics.md): synchronous speed 2 pi f / p rad/s with p = 4,
 slider speed (f / p) * lead with lead = 10 mm, the speed overshoots and dips below synchronous
-before it settles (within 2 % after about 35 / 38 / 71 ms), the tip rings at the first bending
+before it settles (overshoot about 4 / 18 / 29 %, within 2 % after about 35 / 38 / 71 ms, phase
+current peaks about 6.5 / 7.9 / 9.4 A), the tip rings at the first bending
 mode (18.6 Hz), and the peak tip deflection is about 0.80 / 1.22 / 1.66 mm.
 """
 
@@ -19,8 +20,11 @@ P = 4
 LEAD = 0.010
 FREQS = (30.0, 40.0, 50.0)
 PEAK_TIP = {30.0: 0.80e-3, 40.0: 1.22e-3, 50.0: 1.66e-3}
+OVERSHOOT = {30.0: 0.04, 40.0: 0.18, 50.0: 0.29}
+SETTLE_2PCT = {30.0: 0.035, 40.0: 0.038, 50.0: 0.071}
+PEAK_CURRENT = {30.0: 6.5, 40.0: 7.9, 50.0: 9.4}
 F1 = 18.6
-OUTPUTS = ["motor.speed", "slider.v", "slider.x", "motor.theta", "arm.w_tip"]
+OUTPUTS = ["motor.speed", "slider.v", "slider.x", "motor.theta", "arm.w_tip", "motor.i_a", "motor.i_b", "motor.i_c"]
 
 
 def sync_speed(f: float) -> float:
@@ -105,6 +109,28 @@ def test_speed_overshoots_then_dips_then_settles(runs, f):
     assert overshoot > 0.01, f"no overshoot above synchronous speed ({overshoot * 100:.2f} %)"
     assert undershoot > 0.002, f"no dip below synchronous speed after the peak ({undershoot * 100:.2f} %)"
     assert np.max(late) < 0.02, "the speed has not settled within 2 % after 0.15 s"
+    assert overshoot == pytest.approx(OVERSHOOT[f], abs=0.02), "overshoot differs from the reference"
+
+
+@pytest.mark.parametrize("f", FREQS)
+def test_settling_time(runs, f):
+    t, w = window(runs[f], "motor.speed", 0.0, 1.0)
+    outside = np.nonzero(np.abs(w / sync_speed(f) - 1) > 0.02)[0]
+    assert len(outside) > 0
+    t_settle = float(t[outside[-1] + 1])
+    print(f"{f} Hz: within 2 % of synchronous speed from {t_settle * 1e3:.1f} ms (reference {SETTLE_2PCT[f] * 1e3:.0f} ms)")
+    assert t_settle == pytest.approx(SETTLE_2PCT[f], rel=0.15)
+
+
+@pytest.mark.parametrize("f", FREQS)
+def test_peak_phase_current(runs, f):
+    r = runs[f]
+    currents = np.vstack([r["motor.i_a"], r["motor.i_b"], r["motor.i_c"]])
+    peak = float(np.max(np.abs(currents)))
+    print(f"{f} Hz: peak phase current {peak:.2f} A (reference {PEAK_CURRENT[f]} A)")
+    assert peak == pytest.approx(PEAK_CURRENT[f], rel=0.10)
+    # Star connection with isolated neutral: the phase currents sum to zero.
+    assert np.max(np.abs(currents.sum(axis=0))) < 1e-6 * peak
 
 
 @pytest.mark.parametrize("f", FREQS)
