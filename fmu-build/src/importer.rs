@@ -1276,6 +1276,44 @@ mod tests {
     }
 
     #[test]
+    fn the_c_logger_formats_and_delivers() {
+        let sink = LogSink {
+            messages: Mutex::new(Vec::new()),
+            echo_all: false,
+        };
+        let env = &sink as *const LogSink as *mut c_void;
+        let long = "y".repeat(5000);
+        let long_c = CString::new(long.clone()).unwrap();
+        // SAFETY: the format matches the arguments; env is a live LogSink.
+        unsafe {
+            fmu_build_logger(
+                env,
+                c"inst".as_ptr(),
+                fmi2OK,
+                c"logAll".as_ptr(),
+                c"%s = %d%%".as_ptr(),
+                c"x".as_ptr(),
+                42 as c_int,
+            );
+            fmu_build_logger(
+                env,
+                c"inst".as_ptr(),
+                fmi2OK,
+                c"logAll".as_ptr(),
+                c"<%s>".as_ptr(),
+                long_c.as_ptr(),
+            );
+        }
+        let m = sink.since(0);
+        assert_eq!(m.len(), 2);
+        assert_eq!(m[0].text, "x = 42%");
+        assert_eq!(m[0].instance, "inst");
+        assert_eq!(m[0].category, "logAll");
+        assert_eq!(m[0].status, Status::Ok);
+        assert_eq!(m[1].text, format!("<{long}>"));
+    }
+
+    #[test]
     fn csv_header_is_quoted() {
         let mut t = Table::new(vec!["a.b".into()]);
         t.push(0.0, &[1.5]);
