@@ -1,0 +1,167 @@
+//! The command line: help, exit codes and error messages, and short runs of the built FMUs.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn fmu_build(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_fmu-build"))
+        .args(args)
+        .output()
+        .expect("running fmu-build")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for (cmd, option) in [
+        ("build", "--out"),
+        ("run", "--set"),
+        ("cosim", "--set-drive"),
+        ("check", "<SO>"),
+    ] {
+        let o = fmu_build(&[cmd, "--help"]);
+        assert!(o.status.success(), "{cmd} --help: {}", stderr(&o));
+        assert!(stdout(&o).contains(option), "{cmd} --help lacks {option}");
+    }
+}
+
+#[test]
+fn usage_errors_exit_1_with_a_message() {
+    for args in [
+        vec!["frobnicate"],
+        vec!["build"],
+        vec!["run", "x.fmu", "--set", "supply.f"],
+        vec!["run", "x.fmu", "--set", "supply.f=fast"],
+        vec!["run", "x.fmu", "--stop", "soon"],
+    ] {
+        let o = fmu_build(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        assert!(stderr(&o).contains("error"), "{args:?}: {}", stderr(&o));
+    }
+}
+
+#[test]
+fn a_missing_fmu_is_named() {
+    let o = fmu_build(&["run", "/nonexistent/RPSystem.fmu"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(e.starts_with("error: "), "{e}");
+    assert!(e.contains("/nonexistent/RPSystem.fmu"), "{e}");
+}
+
+#[test]
+fn check_names_the_missing_functions() {
+    // The CLI binary itself exports no FMI function.
+    let o = fmu_build(&["check", env!("CARGO_BIN_EXE_fmu-build")]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("missing (44)") && e.contains("fmi2DoStep"),
+        "{e}"
+    );
+
+    let o = fmu_build(&["check", concat!(env!("CARGO_MANIFEST_DIR"), "/Cargo.toml")]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("not an object file"), "{}", stderr(&o));
+}
+
+fn extract_binary(fmu: &Path, id: &str, dir: &Path) -> std::path::PathBuf {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut entry = zip.by_name(&format!("binaries/linux64/{id}.so")).unwrap();
+    let out = dir.join(format!("{id}.so"));
+    std::io::copy(&mut entry, &mut std::fs::File::create(&out).unwrap()).unwrap();
+    out
+}
+
+#[test]
+fn check_accepts_the_packaged_binary() {
+    let dir = tempfile::tempdir().unwrap();
+    let so = extract_binary(&common::fmu("RPSystem"), "RPSystem", dir.path());
+    let o = fmu_build(&["check", so.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("exactly the 44"), "{}", stdout(&o));
+}
+
+#[test]
+fn run_writes_a_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("out.csv");
+    let fmu = common::fmu("RPSystem");
+    let o = fmu_build(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--stop",
+        "0.01",
+        "--set",
+        "supply.f=40",
+        "--output",
+        "motor.speed",
+        "--output",
+        "supply.mode",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("motor.speed"), "{}", stdout(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "\"time\",\"motor.speed\",\"supply.mode\"");
+    assert_eq!(lines.len(), 1 + 101, "header, the start and 100 steps");
+    assert!(lines[101].starts_with("0.01,"), "{}", lines[101]);
+    assert!(lines[101].ends_with(",1"), "direct mode: {}", lines[101]);
+}
+
+#[test]
+fn run_refuses_an_unknown_output() {
+    let fmu = common::fmu("RPSystem");
+    let o = fmu_build(&["run", fmu.to_str().unwrap(), "--output", "motor.sped"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(e.contains("motor.sped") && e.contains("motor.speed"), "{e}");
+}
+
+#[test]
+fn cosim_runs_from_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("co.csv");
+    let (drive, arm) = (common::fmu("RPDrive"), common::fmu("FlexibleArm"));
+    let o = fmu_build(&[
+        "cosim",
+        "--drive",
+        drive.to_str().unwrap(),
+        "--arm",
+        arm.to_str().unwrap(),
+        "--stop",
+        "0.01",
+        "--set-drive",
+        "supply.f=50",
+        "--set-arm",
+        "arm.n_modes=2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("\"time\",\"motor.speed\""), "{header}");
+    assert!(header.contains("\"arm.w_tip\""), "{header}");
+    // Swapped FMUs cannot be coupled, and the error says why.
+    let o = fmu_build(&[
+        "cosim",
+        "--drive",
+        arm.to_str().unwrap(),
+        "--arm",
+        drive.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("cannot be coupled"), "{}", stderr(&o));
+}
