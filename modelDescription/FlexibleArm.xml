@@ -1,0 +1,182 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{577a3a22-20d3-8972-9e7d-d11d8d9dde24}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="0.000001" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logCalls" description="Every FMI call, with its arguments"/>
+    <Category name="logSolver" description="Integrator statistics after each step"/>
+    <Category name="logAll" description="Everything"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="arm.length" valueReference="40" description="Arm length (paper, table 2-1)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.35"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="arm.width" valueReference="41" description="Arm width (paper, table 2-1)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="arm.thickness" valueReference="42" description="Arm thickness in the bending direction (paper, table 2-1)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0" start="0.004"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="arm.rho" valueReference="43" description="Arm density, epoxy board (paper, table 2-1)" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0" start="2030"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed">
+      <Real unit="Pa" min="0" start="25240000000"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed">
+      <Real min="0" max="1" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed">
+      <Integer min="1" max="6" start="3"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="base.v0" valueReference="47" description="Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i&apos; = -Gamma_i v0" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="arm.f[1]" valueReference="62" description="Natural frequency of bending mode 1 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="arm.f[2]" valueReference="63" description="Natural frequency of bending mode 2 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="arm.f[3]" valueReference="64" description="Natural frequency of bending mode 3 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="arm.f[4]" valueReference="65" description="Natural frequency of bending mode 4 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="arm.f[5]" valueReference="66" description="Natural frequency of bending mode 5 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="arm.f[6]" valueReference="67" description="Natural frequency of bending mode 6 (0 if not retained)" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="base.a" valueReference="105" description="Base acceleration (connect RPDrive&apos;s slider.a)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="19" dependencies="" dependenciesKind=""/>
+      <Unknown index="20" dependencies="" dependenciesKind=""/>
+      <Unknown index="21" dependencies="" dependenciesKind=""/>
+      <Unknown index="22" dependencies="" dependenciesKind=""/>
+      <Unknown index="23" dependencies="" dependenciesKind=""/>
+      <Unknown index="24" dependencies="" dependenciesKind=""/>
+      <Unknown index="25" dependencies="" dependenciesKind=""/>
+      <Unknown index="26" dependencies="" dependenciesKind=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
