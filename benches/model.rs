@@ -33,20 +33,31 @@ fn main() {
         model.rhs(black_box(0.0123), black_box(&x), &inputs, &mut dx);
         black_box(&dx);
     });
-    println!("rhs evaluation (RPSystem, 3 modes):        {:>9.1} ns", rhs.as_secs_f64() * 1e9);
+    println!(
+        "rhs evaluation (RPSystem, 3 modes):        {:>9.1} ns",
+        rhs.as_secs_f64() * 1e9
+    );
 
     let mut stats = None;
     let run = median_per_call(11, 1, || {
-        let mut sim = Simulation::new(Variant::System, p.clone(), 0.0, 1e-6).expect("default parameters");
+        let mut sim =
+            Simulation::new(Variant::System, p.clone(), 0.0, 1e-6).expect("default parameters");
         for k in 1..=10_000 {
-            sim.advance_to(k as f64 * 1e-4).expect("the default run succeeds");
+            sim.advance_to(k as f64 * 1e-4)
+                .expect("the default run succeeds");
         }
         stats = Some(sim.stats());
         black_box(sim.outputs());
     });
     let s = stats.expect("ran");
-    println!("1 s of 50 Hz direct start, tol 1e-6, h 1e-4: {:>9.3} ms", run.as_secs_f64() * 1e3);
-    println!("  accepted steps {}, rejected {}, rhs evaluations {}", s.accepted, s.rejected, s.rhs_evals);
+    println!(
+        "1 s of 50 Hz direct start, tol 1e-6, h 1e-4: {:>9.3} ms",
+        run.as_secs_f64() * 1e3
+    );
+    println!(
+        "  accepted steps {}, rejected {}, rhs evaluations {}",
+        s.accepted, s.rejected, s.rhs_evals
+    );
     println!(
         "  rhs share of the run: {:.0} %",
         100.0 * s.rhs_evals as f64 * rhs.as_secs_f64() / run.as_secs_f64()

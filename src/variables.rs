@@ -6,6 +6,7 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::arm::MAX_MODES;
+use crate::model::system::{ix, NX};
 use crate::model::{Inputs, Outputs, Params, Simulation, SupplyMode, Variant};
 use std::sync::OnceLock;
 
@@ -89,6 +90,8 @@ pub enum Causality {
     Input,
     Output,
     Independent,
+    /// A model-exchange state or state derivative that is neither input nor output.
+    Local,
 }
 
 /// Variability of a variable.
@@ -153,6 +156,16 @@ pub struct Unit {
 
 /// Every unit the variables use.
 pub const UNITS: &[Unit] = &[
+    Unit {
+        name: "A/s",
+        exponents: [0, 0, -1, 1, 0],
+        display: &[],
+    },
+    Unit {
+        name: "rad/s2",
+        exponents: [0, 0, -2, 0, 1],
+        display: &[],
+    },
     Unit {
         name: "s",
         exponents: [0, 0, 1, 0, 0],
@@ -311,6 +324,10 @@ pub enum Slot {
     TipDeflection,
     ModeDeflection(usize),
     BaseForce,
+    /// State vector component (an index of [`crate::model::State`]) that has no other variable.
+    State(usize),
+    /// Time derivative of state vector component i.
+    Derivative(usize),
 }
 
 /// One public variable.
@@ -583,8 +600,135 @@ fn build_table() -> Vec<Variable> {
             models: BEAM,
         });
     }
+    add_states(&mut v);
     v.sort_by_key(|x| x.vr);
     v
+}
+
+/// The continuous states for model exchange: locals for the twist and the modal coordinates
+/// (the other states are outputs already), and one `der(...)` per state, vr 300 + index.
+fn add_states(v: &mut Vec<Variable>) {
+    let local = |vr: u32,
+                 name: String,
+                 unit: Option<&'static str>,
+                 models: u8,
+                 slot: Slot,
+                 description: String| Variable {
+        vr,
+        name,
+        ty: Type::Real,
+        causality: C::Local,
+        variability: V::Continuous,
+        unit,
+        display_unit: None,
+        description,
+        min: None,
+        max: None,
+        slot,
+        models,
+    };
+    v.push(local(
+        240,
+        "screw.twist".into(),
+        Some("rad"),
+        MOTOR,
+        Slot::State(ix::TWIST),
+        "Screw twist theta - 2 pi x / lead (continuous state)".into(),
+    ));
+    for i in 0..MAX_MODES {
+        v.push(local(
+            250 + i as u32,
+            format!("arm.q[{}]", i + 1),
+            None,
+            BEAM,
+            Slot::State(ix::Q + i),
+            format!(
+                "Modal coordinate of mode {} [sqrt(kg) m] (continuous state)",
+                i + 1
+            ),
+        ));
+        v.push(local(
+            260 + i as u32,
+            format!("arm.qd[{}]", i + 1),
+            None,
+            BEAM,
+            Slot::State(ix::QD + i),
+            format!(
+                "Modal velocity of mode {} [sqrt(kg) m/s] (continuous state)",
+                i + 1
+            ),
+        ));
+    }
+    let der_units: [(&str, Option<&'static str>); 6] = [
+        ("motor.i_a", Some("A/s")),
+        ("motor.i_b", Some("A/s")),
+        ("screw.twist", Some("rad/s")),
+        ("motor.speed", Some("rad/s2")),
+        ("slider.x", Some("m/s")),
+        ("slider.v", Some("m/s2")),
+    ];
+    for (i, (name, unit)) in der_units.iter().enumerate() {
+        v.push(local(
+            300 + i as u32,
+            format!("der({name})"),
+            *unit,
+            MOTOR,
+            Slot::Derivative(i),
+            format!("Time derivative of {name}"),
+        ));
+    }
+    for i in 0..MAX_MODES {
+        v.push(local(
+            (300 + ix::Q + i) as u32,
+            format!("der(arm.q[{}])", i + 1),
+            None,
+            BEAM,
+            Slot::Derivative(ix::Q + i),
+            format!("Time derivative of arm.q[{}]", i + 1),
+        ));
+        v.push(local(
+            (300 + ix::QD + i) as u32,
+            format!("der(arm.qd[{}])", i + 1),
+            None,
+            BEAM,
+            Slot::Derivative(ix::QD + i),
+            format!("Time derivative of arm.qd[{}]", i + 1),
+        ));
+    }
+}
+
+/// The state vector component a variable holds, if it is a continuous state.
+pub fn state_index(slot: Slot) -> Option<usize> {
+    match slot {
+        Slot::CurrentA => Some(ix::I_A),
+        Slot::CurrentB => Some(ix::I_B),
+        Slot::Speed => Some(ix::OMEGA),
+        Slot::SliderX => Some(ix::X),
+        Slot::SliderV => Some(ix::V),
+        Slot::State(i) => Some(i),
+        _ => None,
+    }
+}
+
+/// Index of an input slot in the simulation's input vector (u_a, u_b, u_c, force, base_a).
+pub fn input_index(slot: Slot) -> Option<usize> {
+    match slot {
+        Slot::VoltageA => Some(0),
+        Slot::VoltageB => Some(1),
+        Slot::VoltageC => Some(2),
+        Slot::Force => Some(3),
+        Slot::BaseAccel => Some(4),
+        _ => None,
+    }
+}
+
+/// The continuous states of `kind`, as indices of the state vector, in model-exchange order.
+pub fn state_indices(kind: ModelKind) -> std::ops::Range<usize> {
+    match kind {
+        ModelKind::RpDrive => 0..ix::Q,
+        ModelKind::FlexibleArm => ix::Q..NX,
+        ModelKind::RpSystem => 0..NX,
+    }
 }
 
 fn from_spec(s: &Spec) -> Variable {
@@ -648,14 +792,43 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
     })
 }
 
-/// Current value of `slot` in `sim`, with `out` = `sim.outputs()` (passed in so that a batch of
-/// reads computes the outputs once).
-pub fn get(sim: &Simulation, out: &Outputs, slot: Slot) -> f64 {
+/// The output quantity of `slot` in `out`, if `slot` names one.
+pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
+    Some(match slot {
+        Slot::Speed => out.speed,
+        Slot::Theta => out.theta,
+        Slot::CurrentA => out.i[0],
+        Slot::CurrentB => out.i[1],
+        Slot::CurrentC => out.i[2],
+        Slot::Torque => out.torque,
+        Slot::SliderX => out.x,
+        Slot::SliderV => out.v,
+        Slot::SliderA => out.a,
+        Slot::TipDeflection => out.w_tip,
+        Slot::ModeDeflection(i) => *out.w_mode.get(i)?,
+        Slot::BaseForce => out.f_base,
+        _ => return None,
+    })
+}
+
+/// Outputs and state derivatives, each computed at most once for a batch of reads.
+#[derive(Default)]
+pub struct Evaluated {
+    outputs: Option<Outputs>,
+    derivatives: Option<crate::model::State>,
+}
+
+/// Current value of `slot` in `sim`; `ev` caches what a batch of reads shares.
+pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
     if let Some(v) = parameter_value(sim.model.params(), slot) {
         return v;
     }
+    if let Slot::Derivative(i) = slot {
+        return ev.derivatives.get_or_insert_with(|| sim.derivatives())[i];
+    }
     let modal = sim.model.modal();
     let inp = &sim.inputs;
+    let mut out = || *ev.outputs.get_or_insert_with(|| sim.outputs());
     match slot {
         Slot::Time => sim.t,
         Slot::ArmMass => modal.mass,
@@ -667,18 +840,19 @@ pub fn get(sim: &Simulation, out: &Outputs, slot: Slot) -> f64 {
         Slot::VoltageC => inp.u[2],
         Slot::Force => inp.force,
         Slot::BaseAccel => inp.base_a,
-        Slot::Speed => out.speed,
-        Slot::Theta => out.theta,
-        Slot::CurrentA => out.i[0],
-        Slot::CurrentB => out.i[1],
-        Slot::CurrentC => out.i[2],
-        Slot::Torque => out.torque,
-        Slot::SliderX => out.x,
-        Slot::SliderV => out.v,
-        Slot::SliderA => out.a,
-        Slot::TipDeflection => out.w_tip,
-        Slot::ModeDeflection(i) => out.w_mode.get(i).copied().unwrap_or(0.0),
-        Slot::BaseForce => out.f_base,
+        Slot::Speed => out().speed,
+        Slot::Theta => out().theta,
+        Slot::CurrentA => out().i[0],
+        Slot::CurrentB => out().i[1],
+        Slot::CurrentC => out().i[2],
+        Slot::Torque => out().torque,
+        Slot::SliderX => out().x,
+        Slot::SliderV => out().v,
+        Slot::SliderA => out().a,
+        Slot::TipDeflection => out().w_tip,
+        Slot::ModeDeflection(i) => out().w_mode.get(i).copied().unwrap_or(0.0),
+        Slot::State(i) => sim.x[i],
+        Slot::BaseForce => out().f_base,
         // Parameters were answered above.
         _ => f64::NAN,
     }

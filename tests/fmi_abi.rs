@@ -96,17 +96,6 @@ fn instantiate_rejects_bad_arguments_with_a_message() {
         );
         assert!(c.is_null());
         assert!(log.any("is not one of this library's models"));
-        let c = fmi2Instantiate(
-            name.as_ptr(),
-            fmi2ModelExchange,
-            g.as_ptr(),
-            ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(c.is_null());
-        assert!(log.any("co-simulation only"));
         let c = fmi2Instantiate(name.as_ptr(), 7, g.as_ptr(), ptr::null(), &cb, 0, 0);
         assert!(c.is_null());
         assert!(log.any("fmuType 7"));
@@ -454,13 +443,9 @@ fn status_queries() {
 }
 
 #[test]
-fn capabilities_not_declared_say_so() {
+fn functions_of_the_other_interface_are_refused() {
     let fmu = Fmu::new(ModelKind::RpSystem);
     fmu.init();
-    let mut st: fmi2FMUstate = ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut st) }, fmi2Error);
-    fmu.expect_log("canGetAndSetFMUstate");
-    unsafe { fmi2Reset(fmu.c) };
     assert_eq!(
         unsafe { fmi2GetDerivatives(fmu.c, ptr::null_mut(), 0) },
         fmi2Error
@@ -469,6 +454,9 @@ fn capabilities_not_declared_say_so() {
     unsafe { fmi2Reset(fmu.c) };
     assert_eq!(unsafe { fmi2CancelStep(fmu.c) }, fmi2Error);
     fmu.expect_log("illegal call sequence");
+    let me = Fmu::new_me(ModelKind::RpSystem);
+    assert_eq!(me.step(0.0, 1e-3), fmi2Error);
+    me.expect_log("co-simulation function");
 }
 
 #[test]

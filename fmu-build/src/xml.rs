@@ -88,6 +88,7 @@ pub fn causality_name(c: Causality) -> &'static str {
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Independent => "independent",
+        Causality::Local => "local",
     }
 }
 

@@ -23,15 +23,39 @@ pub struct Capabilities {
 /// The co-simulation capabilities of every model.
 pub const CO_SIMULATION: Capabilities = Capabilities {
     can_handle_variable_communication_step_size: true,
-    can_interpolate_inputs: false,
-    max_output_derivative_order: 0,
+    // fmi2SetRealInputDerivatives: inputs follow their Taylor polynomial inside DoStep.
+    can_interpolate_inputs: true,
+    // fmi2GetRealOutputDerivatives, exact by forward-mode differentiation.
+    max_output_derivative_order: 1,
     can_run_asynchronuously: false,
     can_be_instantiated_only_once_per_process: false,
     // The instance lives on the Rust heap; the importer's allocator is never called.
     can_not_use_memory_management_functions: true,
-    can_get_and_set_fmu_state: false,
-    can_serialize_fmu_state: false,
-    provides_directional_derivative: false,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: true,
+};
+
+/// Model-exchange capability flags (`<ModelExchange>` attributes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ModelExchangeCapabilities {
+    pub completed_integrator_step_not_needed: bool,
+    pub can_be_instantiated_only_once_per_process: bool,
+    pub can_not_use_memory_management_functions: bool,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// The model-exchange capabilities of every model.
+pub const MODEL_EXCHANGE: ModelExchangeCapabilities = ModelExchangeCapabilities {
+    // There are no step events.
+    completed_integrator_step_not_needed: true,
+    can_be_instantiated_only_once_per_process: false,
+    can_not_use_memory_management_functions: true,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: true,
 };
 
 /// Log categories (name, description). Messages of the status categories are always sent;
@@ -62,13 +86,20 @@ pub const GENERATION_TOOL: &str = concat!("rp-fmu ", env!("CARGO_PKG_VERSION"), 
 /// (identifier, version, capabilities, units, types, every variable), so that any change of
 /// the interface changes the GUID.
 pub fn guid(kind: ModelKind) -> String {
+    static GUIDS: std::sync::OnceLock<[String; 3]> = std::sync::OnceLock::new();
+    let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
+    GUIDS.get_or_init(|| ModelKind::ALL.map(compute_guid))[i].clone()
+}
+
+fn compute_guid(kind: ModelKind) -> String {
     let mut text = String::new();
     let _ = write!(
         text,
-        "{}|{}|{:?}|{:?}|",
+        "{}|{}|{:?}|{:?}|{:?}|",
         kind.identifier(),
         VERSION,
         CO_SIMULATION,
+        MODEL_EXCHANGE,
         LOG_CATEGORIES
     );
     let _ = write!(

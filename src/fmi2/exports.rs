@@ -6,7 +6,7 @@
 #![allow(non_upper_case_globals)]
 
 use super::description;
-use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
+use super::instance::{status_not_available, CallResult, Fail, Function, Instance, Snapshot};
 use super::logger::{log_raw, Category, Logger};
 use super::types::*;
 use crate::variables::{ModelKind, Type};
@@ -239,27 +239,22 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 description::guid(ModelKind::RpSystem)
             ));
         };
-        match fmu_type {
-            fmi2CoSimulation => {}
-            fmi2ModelExchange => {
-                return error(&format!(
-                    "{} provides co-simulation only; fmuType fmi2ModelExchange was requested",
-                    kind.identifier()
-                ))
-            }
+        let model_exchange = match fmu_type {
+            fmi2CoSimulation => false,
+            fmi2ModelExchange => true,
             other => {
                 return error(&format!(
                     "fmuType {other} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
                 ))
             }
-        }
+        };
         let logger = Logger::new(
             cb.logger,
             cb.componentEnvironment,
             name_c.clone(),
             logging_on != fmi2False,
         );
-        let mut inst = match Instance::new(kind, logger) {
+        let mut inst = match Instance::new(kind, model_exchange, logger) {
             Ok(i) => i,
             Err(e) => return error(&e),
         };
@@ -508,102 +503,167 @@ pub unsafe extern "C" fn fmi2SetString(
 }
 
 // ---------------------------------------------------------------------------------------------
-// FMU state and directional derivatives (capabilities not declared)
+// FMU state and directional derivatives
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `state` points to an fmi2FMUstate that is NULL or from this library.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2GetFMUstate(
-    c: fmi2Component,
-    _state: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2GetFMUstate", Function::FmuState, |inst| {
-        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+        // SAFETY: FMI contract for the out-pointer.
+        let slot = unsafe { out(state, "FMUstate") }?;
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
+        } else {
+            // SAFETY: a non-NULL *FMUstate is one this library handed out and has not freed.
+            let existing = unsafe { &mut *(*slot as *mut Snapshot) };
+            inst.snapshot_into(existing);
+        }
+        Ok(())
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `state` is NULL or from fmi2GetFMUstate / fmi2DeSerializeFMUstate.
 #[no_mangle]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, _state: fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2SetFMUstate", Function::FmuState, |inst| {
-        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+        // SAFETY: NULL is checked; otherwise a snapshot this library handed out (FMI contract).
+        let s = unsafe { (state as *const Snapshot).as_ref() }
+            .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
+        inst.restore(s)
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `state` points to NULL or to an fmi2FMUstate from this library.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
-    _state: *mut fmi2FMUstate,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", Function::FmuState, |inst| {
-        Err(inst.unsupported("canGetAndSetFMUstate is false"))
+    call(c, "fmi2FreeFMUstate", Function::FmuState, |_| {
+        // SAFETY: FMI contract for the pointer argument.
+        let slot = unsafe { out(state, "FMUstate") }?;
+        if !slot.is_null() {
+            // SAFETY: from Box::into_raw in fmi2GetFMUstate / fmi2DeSerializeFMUstate, freed once
+            // because the slot is cleared.
+            drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
+            *slot = ptr::null_mut();
+        }
+        Ok(())
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `state` from this library; `size` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _size: *mut usize,
+    state: fmi2FMUstate,
+    size: *mut usize,
 ) -> fmi2Status {
     call(
         c,
         "fmi2SerializedFMUstateSize",
         Function::FmuState,
-        |inst| Err(inst.unsupported("canSerializeFMUstate is false")),
+        |inst| {
+            // SAFETY: NULL checked; otherwise a snapshot from this library.
+            let s = unsafe { (state as *const Snapshot).as_ref() }
+                .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
+            // SAFETY: FMI contract for the out-pointer.
+            *unsafe { out(size, "size") }? = inst.serialize(s).len();
+            Ok(())
+        },
     )
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `state` from this library; `bytes` holds `size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
-    _state: fmi2FMUstate,
-    _bytes: *mut fmi2Byte,
-    _size: usize,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
 ) -> fmi2Status {
     call(c, "fmi2SerializeFMUstate", Function::FmuState, |inst| {
-        Err(inst.unsupported("canSerializeFMUstate is false"))
+        // SAFETY: NULL checked; otherwise a snapshot from this library.
+        let s = unsafe { (state as *const Snapshot).as_ref() }
+            .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
+        let data = inst.serialize(s);
+        if data.len() != size {
+            return Err(Fail::error(format!(
+                "buffer of {size} bytes given; the state takes {} (ask fmi2SerializedFMUstateSize)",
+                data.len()
+            )));
+        }
+        // SAFETY: FMI contract for the buffer.
+        let buf = unsafe { slice_mut(bytes as *mut u8, size, "serializedState") }?;
+        buf.copy_from_slice(&data);
+        Ok(())
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: `bytes` holds `size` readable bytes; `state` writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     c: fmi2Component,
-    _bytes: *const fmi2Byte,
-    _size: usize,
-    _state: *mut fmi2FMUstate,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
 ) -> fmi2Status {
     call(c, "fmi2DeSerializeFMUstate", Function::FmuState, |inst| {
-        Err(inst.unsupported("canSerializeFMUstate is false"))
+        // SAFETY: FMI contract for the buffer and the out-pointer.
+        let (data, slot) = unsafe {
+            (
+                slice(bytes as *const u8, size, "serializedState")?,
+                out(state, "FMUstate")?,
+            )
+        };
+        let snapshot = inst.deserialize(data)?;
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
+        } else {
+            // SAFETY: a non-NULL *FMUstate is one this library handed out and has not freed.
+            unsafe { *(*slot as *mut Snapshot) = snapshot };
+        }
+        Ok(())
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: the arrays hold `n_unknown` and `n_known` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
-    _unknown: *const fmi2ValueReference,
-    _n_unknown: usize,
-    _known: *const fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const fmi2Real,
-    _dv_unknown: *mut fmi2Real,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
 ) -> fmi2Status {
     call(
         c,
         "fmi2GetDirectionalDerivative",
         Function::DirectionalDerivative,
-        |inst| Err(inst.unsupported("providesDirectionalDerivative is false")),
+        |inst| {
+            // SAFETY: FMI contract for the array arguments.
+            let (u, k, seed, res) = unsafe {
+                (
+                    slice(unknown, n_unknown, "vUnknown_ref")?,
+                    slice(known, n_known, "vKnown_ref")?,
+                    slice(dv_known, n_known, "dvKnown")?,
+                    slice_mut(dv_unknown, n_unknown, "dvUnknown")?,
+                )
+            };
+            if let Some(v) = seed.iter().find(|v| !v.is_finite()) {
+                return Err(Fail::error(format!("dvKnown holds a non-finite value {v}")));
+            }
+            inst.directional_derivative(u, k, seed, res)
+        },
     )
 }
 
@@ -611,38 +671,58 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 // Co-simulation
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: the arrays hold `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
     call(
         c,
         "fmi2SetRealInputDerivatives",
         Function::InputDerivatives,
-        |inst| Err(inst.unsupported("canInterpolateInputs is false")),
+        |inst| {
+            // SAFETY: FMI contract for the array arguments.
+            let (v, o, x) = unsafe {
+                (
+                    slice(vr, nvr, "vr")?,
+                    slice(order, nvr, "order")?,
+                    slice(value, nvr, "value")?,
+                )
+            };
+            inst.set_input_derivatives(v, o, x)
+        },
     )
 }
 
 /// # Safety
-/// FMI 2.0 contract: `c` from fmi2Instantiate.
+/// FMI 2.0 contract: the arrays hold `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
     call(
         c,
         "fmi2GetRealOutputDerivatives",
         Function::OutputDerivatives,
-        |inst| Err(inst.unsupported("maxOutputDerivativeOrder is 0")),
+        |inst| {
+            // SAFETY: FMI contract for the array arguments.
+            let (v, o, x) = unsafe {
+                (
+                    slice(vr, nvr, "vr")?,
+                    slice(order, nvr, "order")?,
+                    slice_mut(value, nvr, "value")?,
+                )
+            };
+            inst.output_derivatives(v, o, x)
+        },
     )
 }
 
@@ -748,33 +828,177 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 }
 
 // ---------------------------------------------------------------------------------------------
-// Model exchange (not provided: instances are co-simulation only)
+// Model exchange
 
-fn model_exchange_only(name: &str) -> Fail {
-    Fail::error(format!(
-        "{name} is a model-exchange function; this instance is a co-simulation instance"
-    ))
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterEventMode",
+        Function::EnterEventMode,
+        Instance::enter_event_mode,
+    )
 }
 
-macro_rules! model_exchange_export {
-    ($name:ident ( $($arg:ident : $ty:ty),* )) => {
-        /// # Safety
-        /// FMI 2.0 contract: `c` from fmi2Instantiate.
-        #[no_mangle]
-        pub unsafe extern "C" fn $name(c: fmi2Component, $($arg: $ty),*) -> fmi2Status {
-            $(let _ = $arg;)*
-            call(c, stringify!($name), Function::ModelExchange, |_| Err(model_exchange_only(stringify!($name))))
-        }
-    };
+/// # Safety
+/// FMI 2.0 contract: `info` points to a writable fmi2EventInfo.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2NewDiscreteStates",
+        Function::NewDiscreteStates,
+        |inst| {
+            // SAFETY: FMI contract for the out-pointer.
+            let slot = unsafe { out(info, "fmi2eventInfo") }?;
+            *slot = inst.new_discrete_states()?;
+            Ok(())
+        },
+    )
 }
 
-model_exchange_export!(fmi2EnterEventMode());
-model_exchange_export!(fmi2NewDiscreteStates(event_info: *mut fmi2EventInfo));
-model_exchange_export!(fmi2EnterContinuousTimeMode());
-model_exchange_export!(fmi2CompletedIntegratorStep(no_set_prior: fmi2Boolean, enter_event_mode: *mut fmi2Boolean, terminate: *mut fmi2Boolean));
-model_exchange_export!(fmi2SetTime(time: fmi2Real));
-model_exchange_export!(fmi2SetContinuousStates(x: *const fmi2Real, nx: usize));
-model_exchange_export!(fmi2GetDerivatives(dx: *mut fmi2Real, nx: usize));
-model_exchange_export!(fmi2GetEventIndicators(z: *mut fmi2Real, nz: usize));
-model_exchange_export!(fmi2GetContinuousStates(x: *mut fmi2Real, nx: usize));
-model_exchange_export!(fmi2GetNominalsOfContinuousStates(x_nominal: *mut fmi2Real, nx: usize));
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+    call(
+        c,
+        "fmi2EnterContinuousTimeMode",
+        Function::EnterContinuousTimeMode,
+        Instance::enter_continuous_time_mode,
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: the out-pointers are writable.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2CompletedIntegratorStep",
+        Function::CompletedIntegratorStep,
+        |_| {
+            // SAFETY: FMI contract for the out-pointers.
+            let (e, t) = unsafe {
+                (
+                    out(enter_event_mode, "enterEventMode")?,
+                    out(terminate, "terminateSimulation")?,
+                )
+            };
+            // No state events and no step events.
+            *e = fmi2False;
+            *t = fmi2False;
+            Ok(())
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    call(c, "fmi2SetTime", Function::SetTime, |inst| {
+        inst.set_time(time)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x` holds `nx` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetContinuousStates(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2SetContinuousStates",
+        Function::SetContinuousStates,
+        |inst| {
+            // SAFETY: FMI contract for the array argument.
+            inst.set_continuous_states(unsafe { slice(x, nx, "x") }?)
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `dx` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDerivatives(
+    c: fmi2Component,
+    dx: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(c, "fmi2GetDerivatives", Function::GetStateValues, |inst| {
+        // SAFETY: FMI contract for the array argument.
+        inst.derivatives(unsafe { slice_mut(dx, nx, "derivatives") }?)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract: `z` holds `nz` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetEventIndicators(
+    c: fmi2Component,
+    z: *mut fmi2Real,
+    nz: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetEventIndicators",
+        Function::GetStateValues,
+        |inst| {
+            // SAFETY: FMI contract for the array argument.
+            unsafe { slice_mut(z, nz, "eventIndicators") }?;
+            inst.event_indicators(nz)
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetContinuousStates(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetContinuousStates",
+        Function::GetStateValues,
+        |inst| {
+            // SAFETY: FMI contract for the array argument.
+            inst.continuous_states(unsafe { slice_mut(x, nx, "x") }?)
+        },
+    )
+}
+
+/// # Safety
+/// FMI 2.0 contract: `x_nominal` holds `nx` writable elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+    c: fmi2Component,
+    x_nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    call(
+        c,
+        "fmi2GetNominalsOfContinuousStates",
+        Function::GetNominals,
+        |inst| {
+            // SAFETY: FMI contract for the array argument.
+            inst.nominals(unsafe { slice_mut(x_nominal, nx, "x_nominal") }?)
+        },
+    )
+}

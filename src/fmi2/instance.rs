@@ -1,5 +1,6 @@
-//! One FMU instance: the co-simulation state machine and the safe Rust behind every export.
-//! Every method returns `Result<_, Fail>`; the exports turn that into an `fmi2Status` once.
+//! One FMU instance: the co-simulation and model-exchange state machines and the safe Rust
+//! behind every export. Every method returns `Result<_, Fail>`; the exports turn that into an
+//! `fmi2Status` once.
 
 // The C constants keep their FMI spelling, also in patterns.
 #![allow(non_upper_case_globals)]
@@ -7,12 +8,13 @@
 use super::description;
 use super::logger::{Category, Logger};
 use super::types::*;
-use crate::model::{Outputs, Params, Simulation};
-use crate::variables::{self, Causality, ModelKind, Type, Variability, Variable};
+use crate::model::simulation::{MAX_INPUT_ORDER, N_INPUTS};
+use crate::model::{Params, Simulation, SupplyMode, NX};
+use crate::variables::{self, Causality, Evaluated, ModelKind, Slot, Type, Variability, Variable};
 use std::fmt;
 
-/// Co-simulation states (FMI 2.0 §4.2.4). `stepInProgress` and `stepCanceled` are never
-/// entered: DoStep runs to completion before it returns.
+/// Instance states (FMI 2.0 §4.2.4 for co-simulation, §3.2.3 for model exchange).
+/// `stepInProgress` and `stepCanceled` are never entered: DoStep runs to completion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum State {
     Instantiated = 1 << 0,
@@ -21,6 +23,8 @@ pub enum State {
     StepFailed = 1 << 3,
     Terminated = 1 << 4,
     Error = 1 << 5,
+    EventMode = 1 << 6,
+    ContinuousTimeMode = 1 << 7,
 }
 
 impl fmt::Display for State {
@@ -32,12 +36,14 @@ impl fmt::Display for State {
             State::StepFailed => "stepFailed",
             State::Terminated => "terminated",
             State::Error => "error",
+            State::EventMode => "eventMode",
+            State::ContinuousTimeMode => "continuousTimeMode",
         };
         f.write_str(s)
     }
 }
 
-/// The exported functions that take an instance, for the state table.
+/// The exported functions that take an instance, for the state tables.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Function {
     SetDebugLogging,
@@ -50,12 +56,21 @@ pub enum Function {
     SetValues,
     FmuState,
     DirectionalDerivative,
+    // Co-simulation only.
     DoStep,
     CancelStep,
     GetStatus,
     InputDerivatives,
     OutputDerivatives,
-    ModelExchange,
+    // Model exchange only.
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetStateValues,
+    GetNominals,
 }
 
 const INSTANTIATED: u32 = State::Instantiated as u32;
@@ -64,30 +79,74 @@ const COMPLETE: u32 = State::StepComplete as u32;
 const FAILED: u32 = State::StepFailed as u32;
 const TERMINATED: u32 = State::Terminated as u32;
 const ERROR: u32 = State::Error as u32;
-const ANY: u32 = INSTANTIATED | INIT | COMPLETE | FAILED | TERMINATED | ERROR;
+const EVENT: u32 = State::EventMode as u32;
+const CONTINUOUS: u32 = State::ContinuousTimeMode as u32;
+const ANY: u32 = u32::MAX;
 
-/// The state machine in one table: the states each function may be called in.
-fn allowed_states(f: Function) -> u32 {
+/// The co-simulation state machine in one table: the states each function may be called in.
+fn cs_allowed(f: Function) -> u32 {
+    use Function::*;
     match f {
-        Function::SetDebugLogging => ANY,
-        Function::SetupExperiment => INSTANTIATED,
-        Function::EnterInitializationMode => INSTANTIATED,
-        Function::ExitInitializationMode => INIT,
-        Function::Terminate => COMPLETE | FAILED,
-        Function::Reset => ANY,
-        Function::GetValues => INIT | COMPLETE | FAILED | TERMINATED | ERROR,
-        Function::SetValues => INSTANTIATED | INIT | COMPLETE,
-        Function::FmuState => INSTANTIATED | INIT | COMPLETE | FAILED | TERMINATED | ERROR,
-        Function::DirectionalDerivative => INIT | COMPLETE | FAILED | TERMINATED | ERROR,
-        Function::DoStep => COMPLETE,
+        SetDebugLogging | Reset | FmuState => ANY,
+        SetupExperiment | EnterInitializationMode => INSTANTIATED,
+        ExitInitializationMode => INIT,
+        Terminate => COMPLETE | FAILED,
+        GetValues | DirectionalDerivative => INIT | COMPLETE | FAILED | TERMINATED | ERROR,
+        SetValues => INSTANTIATED | INIT | COMPLETE,
+        DoStep => COMPLETE,
         // Only while a step is in progress, which never happens here.
-        Function::CancelStep => 0,
-        Function::GetStatus => COMPLETE | FAILED | TERMINATED,
-        Function::InputDerivatives => INIT | COMPLETE,
-        Function::OutputDerivatives => COMPLETE | FAILED,
-        // Refused in the call itself, with a message that says why.
-        Function::ModelExchange => ANY,
+        CancelStep => 0,
+        GetStatus => COMPLETE | FAILED | TERMINATED,
+        InputDerivatives => INIT | COMPLETE,
+        OutputDerivatives => COMPLETE | FAILED,
+        // Model-exchange functions are refused in the call, with a message that says why.
+        _ => ANY,
     }
+}
+
+/// The model-exchange state machine in one table.
+fn me_allowed(f: Function) -> u32 {
+    use Function::*;
+    match f {
+        SetDebugLogging | Reset | FmuState => ANY,
+        SetupExperiment | EnterInitializationMode => INSTANTIATED,
+        ExitInitializationMode => INIT,
+        Terminate => EVENT | CONTINUOUS,
+        GetValues | DirectionalDerivative | GetStateValues => {
+            INIT | EVENT | CONTINUOUS | TERMINATED | ERROR
+        }
+        GetNominals => INSTANTIATED | INIT | EVENT | CONTINUOUS | TERMINATED | ERROR,
+        SetValues => INSTANTIATED | INIT | EVENT | CONTINUOUS,
+        EnterEventMode => EVENT | CONTINUOUS,
+        NewDiscreteStates | EnterContinuousTimeMode => EVENT,
+        CompletedIntegratorStep | SetContinuousStates => CONTINUOUS,
+        SetTime => EVENT | CONTINUOUS,
+        // Co-simulation functions are refused in the call.
+        _ => ANY,
+    }
+}
+
+fn is_cs_only(f: Function) -> bool {
+    use Function::*;
+    matches!(
+        f,
+        DoStep | CancelStep | GetStatus | InputDerivatives | OutputDerivatives
+    )
+}
+
+fn is_me_only(f: Function) -> bool {
+    use Function::*;
+    matches!(
+        f,
+        EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep
+            | SetTime
+            | SetContinuousStates
+            | GetStateValues
+            | GetNominals
+    )
 }
 
 /// A failed call: the status to return and the message to log.
@@ -118,11 +177,9 @@ impl Fail {
 /// Result of the safe instance methods.
 pub type CallResult<T = ()> = Result<T, Fail>;
 
-/// A co-simulation instance of one of the models.
-#[derive(Debug)]
-pub struct Instance {
-    kind: ModelKind,
-    pub(crate) logger: Logger,
+/// Everything an FMU state saves: the instance less its identity and logger.
+#[derive(Clone, Debug)]
+struct Core {
     state: State,
     /// Parameter values as set; always a valid set.
     params: Params,
@@ -134,13 +191,12 @@ pub struct Instance {
     tolerance: f64,
     /// Set by a Discard that the simulation cannot recover from.
     terminate_requested: bool,
-    /// A warning was logged during the current call.
-    warned: bool,
+    /// Model exchange: a retune moved the continuous states since the last event iteration.
+    states_changed: bool,
 }
 
-impl Instance {
-    /// A new instance of `kind` in state instantiated, with default parameters.
-    pub fn new(kind: ModelKind, logger: Logger) -> Result<Instance, String> {
+impl Core {
+    fn new(kind: ModelKind) -> Result<Core, String> {
         let params = Params::default();
         let sim = Simulation::new(
             kind.variant(),
@@ -149,9 +205,7 @@ impl Instance {
             description::DEFAULT_TOLERANCE,
         )
         .map_err(|e| format!("default parameters rejected: {e}"))?;
-        Ok(Instance {
-            kind,
-            logger,
+        Ok(Core {
             state: State::Instantiated,
             params,
             sim,
@@ -160,6 +214,38 @@ impl Instance {
             stop_time: None,
             tolerance: description::DEFAULT_TOLERANCE,
             terminate_requested: false,
+            states_changed: false,
+        })
+    }
+}
+
+/// A saved FMU state (fmi2GetFMUstate), tagged with the model it belongs to.
+#[derive(Clone, Debug)]
+pub struct Snapshot {
+    kind: ModelKind,
+    model_exchange: bool,
+    core: Core,
+}
+
+/// An instance of one of the models.
+#[derive(Debug)]
+pub struct Instance {
+    kind: ModelKind,
+    model_exchange: bool,
+    pub(crate) logger: Logger,
+    core: Core,
+    /// A warning was logged during the current call.
+    warned: bool,
+}
+
+impl Instance {
+    /// A new instance of `kind` in state instantiated, with default parameters.
+    pub fn new(kind: ModelKind, model_exchange: bool, logger: Logger) -> Result<Instance, String> {
+        Ok(Instance {
+            kind,
+            model_exchange,
+            logger,
+            core: Core::new(kind)?,
             warned: false,
         })
     }
@@ -171,22 +257,37 @@ impl Instance {
 
     /// The current state.
     pub fn state(&self) -> State {
-        self.state
+        self.core.state
     }
 
     /// The simulation (for tests and debugging).
     pub fn simulation(&self) -> &Simulation {
-        &self.sim
+        &self.core.sim
     }
 
-    /// Checks that `f` may be called now.
+    /// Checks that `f` may be called now, for this kind of instance.
     pub fn check_state(&self, f: Function) -> CallResult {
-        if allowed_states(f) & self.state as u32 != 0 {
+        if self.model_exchange && is_cs_only(f) {
+            return Err(Fail::error(
+                "a co-simulation function; this instance was instantiated for model exchange",
+            ));
+        }
+        if !self.model_exchange && is_me_only(f) {
+            return Err(Fail::error(
+                "a model-exchange function; this instance was instantiated for co-simulation",
+            ));
+        }
+        let allowed = if self.model_exchange {
+            me_allowed(f)
+        } else {
+            cs_allowed(f)
+        };
+        if allowed & self.core.state as u32 != 0 {
             Ok(())
         } else {
             Err(Fail::error(format!(
                 "illegal call sequence: not allowed in state {}",
-                self.state
+                self.core.state
             )))
         }
     }
@@ -203,7 +304,7 @@ impl Instance {
         self.logger
             .log(fail.status, cat, &format!("{function}: {}", fail.message));
         if fail.status == fmi2Error || fail.status == fmi2Fatal {
-            self.state = State::Error;
+            self.core.state = State::Error;
         }
         fail.status
     }
@@ -231,17 +332,18 @@ impl Instance {
     }
 
     fn rebuild_if_stale(&mut self) -> CallResult {
-        if self.stale {
-            let inputs = self.sim.inputs;
-            self.sim = Simulation::new(
+        let c = &mut self.core;
+        if c.stale {
+            let inputs = c.sim.inputs;
+            c.sim = Simulation::new(
                 self.kind.variant(),
-                self.params.clone(),
-                self.start_time,
-                self.tolerance,
+                c.params.clone(),
+                c.start_time,
+                c.tolerance,
             )
             .map_err(|e| Fail::error(e.to_string()))?;
-            self.sim.inputs = inputs;
-            self.stale = false;
+            c.sim.inputs = inputs;
+            c.stale = false;
         }
         Ok(())
     }
@@ -279,51 +381,42 @@ impl Instance {
                 )));
             }
         }
-        self.tolerance = tolerance.unwrap_or(description::DEFAULT_TOLERANCE);
-        self.start_time = start;
-        self.stop_time = stop;
-        self.stale = true;
+        let c = &mut self.core;
+        c.tolerance = tolerance.unwrap_or(description::DEFAULT_TOLERANCE);
+        c.start_time = start;
+        c.stop_time = stop;
+        c.stale = true;
         Ok(())
     }
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> CallResult {
         self.rebuild_if_stale()?;
-        self.state = State::InitializationMode;
+        self.core.state = State::InitializationMode;
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode.
+    /// fmi2ExitInitializationMode: to stepComplete (co-simulation) or eventMode (model exchange).
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.rebuild_if_stale()?;
         self.check_outputs_finite()?;
-        self.state = State::StepComplete;
+        self.core.state = if self.model_exchange {
+            State::EventMode
+        } else {
+            State::StepComplete
+        };
         Ok(())
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> CallResult {
-        self.state = State::Terminated;
+        self.core.state = State::Terminated;
         Ok(())
     }
 
     /// fmi2Reset: back to the state after fmi2Instantiate (debug-logging settings kept).
     pub fn reset(&mut self) -> CallResult {
-        let params = Params::default();
-        self.sim = Simulation::new(
-            self.kind.variant(),
-            params.clone(),
-            description::DEFAULT_START,
-            description::DEFAULT_TOLERANCE,
-        )
-        .map_err(|e| Fail::error(format!("default parameters rejected: {e}")))?;
-        self.params = params;
-        self.state = State::Instantiated;
-        self.stale = false;
-        self.start_time = description::DEFAULT_START;
-        self.stop_time = None;
-        self.tolerance = description::DEFAULT_TOLERANCE;
-        self.terminate_requested = false;
+        self.core = Core::new(self.kind).map_err(Fail::error)?;
         Ok(())
     }
 
@@ -351,7 +444,7 @@ impl Instance {
         }
     }
 
-    /// Reads the variables `vrs` of type `want` into `values`.
+    /// Reads the variables `vrs` of type `want`, handing each value to `write`.
     pub fn get(
         &mut self,
         vrs: &[fmi2ValueReference],
@@ -364,17 +457,45 @@ impl Instance {
         } else {
             "fmi2GetInteger"
         };
-        let mut out: Option<Outputs> = None;
+        let mut ev = Evaluated::default();
         for (k, &vr) in vrs.iter().enumerate() {
             let var = self.lookup(vr)?;
             Self::check_type(var, want, function)?;
-            let outputs = match var.causality {
-                Causality::Output => *out.get_or_insert_with(|| self.sim.outputs()),
-                _ => Outputs::default(),
-            };
-            write(k, variables::get(&self.sim, &outputs, var.slot));
+            write(k, variables::get(&self.core.sim, &mut ev, var.slot));
         }
         Ok(())
+    }
+
+    fn settable(&self, var: &Variable) -> CallResult {
+        let state = self.core.state;
+        let running = matches!(
+            state,
+            State::StepComplete | State::EventMode | State::ContinuousTimeMode
+        );
+        let ok = match (var.causality, var.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => state != State::ContinuousTimeMode,
+            (Causality::Parameter, _) => !running,
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let why = match var.causality {
+            Causality::Parameter if var.variability == Variability::Tunable => {
+                "a tunable parameter: in model exchange settable in event mode, not in continuous-time mode"
+            }
+            Causality::Parameter => "a fixed parameter, settable only before fmi2ExitInitializationMode",
+            Causality::CalculatedParameter => "a calculated parameter and cannot be set",
+            Causality::Output => "an output and cannot be set",
+            Causality::Local => "a state or derivative: set states with fmi2SetContinuousStates",
+            Causality::Independent => "the independent variable and cannot be set",
+            Causality::Input => "an input",
+        };
+        Err(Fail::error(format!(
+            "{} (vr {}) is {why}",
+            var.name, var.vr
+        )))
     }
 
     /// Writes `values` to the variables `vrs` of type `want`: all of them or, on any error,
@@ -390,43 +511,31 @@ impl Instance {
         } else {
             "fmi2SetInteger"
         };
-        let mut params = self.params.clone();
-        let mut inputs = self.sim.inputs;
+        let mut params = self.core.params.clone();
+        let mut inputs = self.core.sim.inputs;
         for (k, &vr) in vrs.iter().enumerate() {
             let var = self.lookup(vr)?;
             Self::check_type(var, want, function)?;
+            self.settable(var)?;
             let v = value(k);
-            let settable = match (var.causality, var.variability) {
-                (Causality::Parameter, Variability::Tunable) | (Causality::Input, _) => true,
-                (Causality::Parameter, _) => self.state != State::StepComplete,
-                _ => false,
-            };
-            if !settable {
-                let why = match var.causality {
-                    Causality::Parameter => {
-                        "a fixed parameter, settable only before fmi2ExitInitializationMode"
-                    }
-                    Causality::CalculatedParameter => "a calculated parameter and cannot be set",
-                    Causality::Output => "an output and cannot be set",
-                    _ => "the independent variable and cannot be set",
-                };
-                return Err(Fail::error(format!("{} (vr {vr}) is {why}", var.name)));
-            }
             let r = match var.causality {
                 Causality::Parameter => variables::set_parameter(&mut params, var.slot, v),
                 _ => variables::set_input(&mut inputs, var.slot, v),
             };
             r.map_err(|e| Fail::error(format!("{} (vr {vr}) = {v} rejected: {e}", var.name)))?;
         }
-        if params != self.params {
-            if self.state == State::StepComplete {
-                variables::retune(&mut self.sim, &params);
+        let c = &mut self.core;
+        if params != c.params {
+            if matches!(c.state, State::StepComplete | State::EventMode) {
+                let before = c.sim.x;
+                variables::retune(&mut c.sim, &params);
+                c.states_changed |= before != c.sim.x;
             } else {
-                self.stale = true;
+                c.stale = true;
             }
-            self.params = params;
+            c.params = params;
         }
-        self.sim.inputs = inputs;
+        c.sim.inputs = inputs;
         Ok(())
     }
 
@@ -437,7 +546,7 @@ impl Instance {
                 "communication step size must be finite and > 0, got {h}"
             )));
         }
-        let now = self.sim.t;
+        let now = self.core.sim.t;
         // Communication points are sums of steps: compare them with a tolerance, not ==.
         let eps = 1e-9 * now.abs().max(1.0);
         if !t.is_finite() || (t - now).abs() > eps {
@@ -446,37 +555,42 @@ impl Instance {
             )));
         }
         let t_end = t + h;
-        if let Some(stop) = self.stop_time {
+        if let Some(stop) = self.core.stop_time {
             if t_end > stop + eps {
                 return Err(Fail::error(format!(
                     "step to {t_end} goes past the stop time {stop}"
                 )));
             }
         }
-        self.sim.t = t;
-        let result = self.sim.advance_to(t_end);
+        self.core.sim.t = t;
+        let result = self.core.sim.advance_to(t_end);
         self.debug(Category::Solver, || {
-            format!("t = {}: {:?}", self.sim.t, self.sim.stats())
+            format!("t = {}: {:?}", self.core.sim.t, self.core.sim.stats())
         });
+        let c = &mut self.core;
         match result {
-            Ok(()) => self.check_outputs_finite().inspect_err(|_| {
-                self.state = State::StepFailed;
-                self.terminate_requested = true;
-            }),
+            Ok(()) => {
+                let finite = self.check_outputs_finite();
+                if finite.is_err() {
+                    self.core.state = State::StepFailed;
+                    self.core.terminate_requested = true;
+                }
+                finite
+            }
             Err(e) => {
-                self.state = State::StepFailed;
-                self.terminate_requested =
+                c.state = State::StepFailed;
+                c.terminate_requested =
                     matches!(e, crate::model::solver::SolverError::NonFinite { .. });
                 Err(Fail::discard(format!(
                     "integration from {t} to {t_end} stopped: {e}; the last successful time is {}",
-                    self.sim.t
+                    c.sim.t
                 )))
             }
         }
     }
 
     fn check_outputs_finite(&self) -> CallResult {
-        let o = self.sim.outputs();
+        let o = self.core.sim.outputs();
         let finite = [o.speed, o.theta, o.torque, o.x, o.v, o.a, o.w_tip, o.f_base]
             .iter()
             .chain(o.i.iter())
@@ -487,7 +601,7 @@ impl Instance {
         } else {
             Err(Fail::discard(format!(
                 "outputs became non-finite at t = {}",
-                self.sim.t
+                self.core.sim.t
             )))
         }
     }
@@ -495,7 +609,7 @@ impl Instance {
     /// fmi2GetRealStatus.
     pub fn real_status(&self, kind: fmi2StatusKind) -> CallResult<f64> {
         match kind {
-            fmi2LastSuccessfulTime => Ok(self.sim.t),
+            fmi2LastSuccessfulTime => Ok(self.core.sim.t),
             _ => Err(status_not_available(kind, "fmi2GetRealStatus")),
         }
     }
@@ -503,16 +617,349 @@ impl Instance {
     /// fmi2GetBooleanStatus.
     pub fn boolean_status(&self, kind: fmi2StatusKind) -> CallResult<bool> {
         match kind {
-            fmi2Terminated => Ok(self.terminate_requested),
+            fmi2Terminated => Ok(self.core.terminate_requested),
             _ => Err(status_not_available(kind, "fmi2GetBooleanStatus")),
         }
     }
 
-    /// A capability this FMU does not declare.
-    pub fn unsupported(&self, what: &str) -> Fail {
-        Fail::error(format!(
-            "not supported: {what} (see the <CoSimulation> flags of the model description)"
-        ))
+    // -- FMU state -------------------------------------------------------------------------
+
+    /// fmi2GetFMUstate: a copy of everything that evolves.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            kind: self.kind,
+            model_exchange: self.model_exchange,
+            core: self.core.clone(),
+        }
+    }
+
+    /// fmi2GetFMUstate into an existing snapshot, reusing its memory.
+    pub fn snapshot_into(&self, s: &mut Snapshot) {
+        s.kind = self.kind;
+        s.model_exchange = self.model_exchange;
+        s.core.clone_from(&self.core);
+    }
+
+    /// fmi2SetFMUstate.
+    pub fn restore(&mut self, s: &Snapshot) -> CallResult {
+        if s.kind != self.kind || s.model_exchange != self.model_exchange {
+            return Err(Fail::error(format!(
+                "the FMU state belongs to a {} {} instance, not to this {} {} instance",
+                s.kind.identifier(),
+                if s.model_exchange {
+                    "model-exchange"
+                } else {
+                    "co-simulation"
+                },
+                self.kind.identifier(),
+                if self.model_exchange {
+                    "model-exchange"
+                } else {
+                    "co-simulation"
+                },
+            )));
+        }
+        self.core.clone_from(&s.core);
+        Ok(())
+    }
+
+    /// fmi2SerializeFMUstate's bytes for `s`.
+    pub fn serialize(&self, s: &Snapshot) -> Vec<u8> {
+        super::serial::serialize(s.kind, s.model_exchange, &|e| {
+            let c = &s.core;
+            e.u8(c.state as u8);
+            crate::model::codec::put_params(e, &c.params);
+            c.sim.encode(e);
+            e.u8(u8::from(c.stale));
+            e.f64(c.start_time);
+            e.u8(u8::from(c.stop_time.is_some()));
+            e.f64(c.stop_time.unwrap_or(0.0));
+            e.f64(c.tolerance);
+            e.u8(u8::from(c.terminate_requested));
+            e.u8(u8::from(c.states_changed));
+        })
+    }
+
+    /// fmi2DeSerializeFMUstate: checks identity, length and checksum, then every value.
+    pub fn deserialize(&self, bytes: &[u8]) -> CallResult<Snapshot> {
+        let core = super::serial::deserialize(self.kind, self.model_exchange, bytes, &|d| {
+            let state = match d.u8()? {
+                s if s == State::Instantiated as u8 => State::Instantiated,
+                s if s == State::InitializationMode as u8 => State::InitializationMode,
+                s if s == State::StepComplete as u8 => State::StepComplete,
+                s if s == State::StepFailed as u8 => State::StepFailed,
+                s if s == State::Terminated as u8 => State::Terminated,
+                s if s == State::Error as u8 => State::Error,
+                s if s == State::EventMode as u8 => State::EventMode,
+                s if s == State::ContinuousTimeMode as u8 => State::ContinuousTimeMode,
+                s => return Err(format!("bad instance state {s}")),
+            };
+            let params = crate::model::codec::get_params(d)?;
+            let sim = Simulation::decode(self.kind.variant(), d)?;
+            let flag = |v: u8| match v {
+                0 => Ok(false),
+                1 => Ok(true),
+                _ => Err(format!("bad flag {v}")),
+            };
+            let stale = flag(d.u8()?)?;
+            let start_time = d.f64()?;
+            let has_stop = flag(d.u8()?)?;
+            let stop = d.f64()?;
+            let tolerance = d.f64()?;
+            let terminate_requested = flag(d.u8()?)?;
+            let states_changed = flag(d.u8()?)?;
+            if !(start_time.is_finite() && stop.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+                return Err("experiment settings out of range".to_string());
+            }
+            Ok(Core {
+                state,
+                params,
+                sim,
+                stale,
+                start_time,
+                stop_time: has_stop.then_some(stop),
+                tolerance,
+                terminate_requested,
+                states_changed,
+            })
+        })
+        .map_err(|e| Fail::error(format!("the serialized FMU state is not usable: {e}")))?;
+        Ok(Snapshot {
+            kind: self.kind,
+            model_exchange: self.model_exchange,
+            core,
+        })
+    }
+
+    // -- Derivatives ------------------------------------------------------------------------
+
+    /// fmi2GetDirectionalDerivative: sum_j d unknown_i / d known_j * seed_j, exactly.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        self.rebuild_if_stale()?;
+        let mut seed_x = [0.0; NX];
+        let mut seed_u = [0.0; N_INPUTS];
+        for (&vr, &dv) in knowns.iter().zip(seed) {
+            let var = self.lookup(vr)?;
+            if var.causality == Causality::Input {
+                seed_u[variables::input_index(var.slot).unwrap_or(0)] += dv;
+            } else if let Some(i) = variables::state_index(var.slot) {
+                seed_x[i] += dv;
+            } else {
+                return Err(Fail::error(format!(
+                    "known {} (vr {vr}) is neither an input nor a continuous state",
+                    var.name
+                )));
+            }
+        }
+        let (outputs, dx) = self.core.sim.directional(&seed_x, &seed_u);
+        for (k, &vr) in unknowns.iter().enumerate() {
+            let var = self.lookup(vr)?;
+            out[k] = match var.slot {
+                Slot::Derivative(i) => dx[i].d,
+                Slot::State(i) => seed_x[i],
+                s => match variables::output_value(&outputs, s) {
+                    Some(v) if var.causality == Causality::Output => v.d,
+                    _ => {
+                        return Err(Fail::error(format!(
+                            "unknown {} (vr {vr}) is neither an output nor a state derivative",
+                            var.name
+                        )))
+                    }
+                },
+            };
+        }
+        Ok(())
+    }
+
+    /// fmi2GetRealOutputDerivatives (orders up to 1).
+    pub fn output_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> CallResult {
+        let mut derivs = None;
+        for (k, (&vr, &order)) in vrs.iter().zip(orders).enumerate() {
+            let var = self.lookup(vr)?;
+            if var.causality != Causality::Output || var.ty != Type::Real {
+                return Err(Fail::error(format!(
+                    "{} (vr {vr}) is not a Real output",
+                    var.name
+                )));
+            }
+            if order != 1 {
+                return Err(Fail::error(format!(
+                    "derivative order {order} of {} requested; maxOutputDerivativeOrder is 1",
+                    var.name
+                )));
+            }
+            let d = derivs.get_or_insert_with(|| self.core.sim.output_derivatives());
+            out[k] = variables::output_value(d, var.slot)
+                .map(|v| v.d)
+                .unwrap_or(0.0);
+        }
+        Ok(())
+    }
+
+    /// fmi2SetRealInputDerivatives: the inputs follow their Taylor polynomial over the next
+    /// steps (re-based at every communication point) until set again.
+    pub fn set_input_derivatives(
+        &mut self,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> CallResult {
+        let mut sets = Vec::with_capacity(vrs.len());
+        for ((&vr, &order), &v) in vrs.iter().zip(orders).zip(values) {
+            let var = self.lookup(vr)?;
+            let i = variables::input_index(var.slot)
+                .filter(|_| var.causality == Causality::Input)
+                .ok_or_else(|| Fail::error(format!("{} (vr {vr}) is not an input", var.name)))?;
+            if !(1..=MAX_INPUT_ORDER as i32).contains(&order) {
+                return Err(Fail::error(format!(
+                    "derivative order {order} of {} is not in 1..={MAX_INPUT_ORDER}",
+                    var.name
+                )));
+            }
+            if !v.is_finite() {
+                return Err(Fail::error(format!(
+                    "derivative of {} is not finite: {v}",
+                    var.name
+                )));
+            }
+            sets.push((i, order as usize, v));
+        }
+        for (i, order, v) in sets {
+            self.core.sim.set_input_derivative(i, order, v);
+        }
+        Ok(())
+    }
+
+    // -- Model exchange ---------------------------------------------------------------------
+
+    fn states(&self) -> std::ops::Range<usize> {
+        variables::state_indices(self.kind)
+    }
+
+    fn check_nx(&self, nx: usize) -> CallResult {
+        let n = self.states().len();
+        if nx == n {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "{} has {n} continuous states, not {nx}",
+                self.kind.identifier()
+            )))
+        }
+    }
+
+    /// fmi2SetTime.
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(Fail::error(format!("time must be finite, got {t}")));
+        }
+        self.core.sim.t = t;
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        self.check_nx(x.len())?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::error(format!("state {k} is not finite: {}", x[k])));
+        }
+        let r = self.states();
+        self.core.sim.x[r].copy_from_slice(x);
+        Ok(())
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        self.check_nx(x.len())?;
+        self.rebuild_if_stale()?;
+        x.copy_from_slice(&self.core.sim.x[self.states()]);
+        Ok(())
+    }
+
+    /// fmi2GetDerivatives.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        self.check_nx(dx.len())?;
+        self.rebuild_if_stale()?;
+        let d = self.core.sim.derivatives();
+        dx.copy_from_slice(&d[self.states()]);
+        if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::discard(format!(
+                "derivative {k} is not finite at t = {}",
+                self.core.sim.t
+            )));
+        }
+        Ok(())
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn nominals(&self, out: &mut [f64]) -> CallResult {
+        self.check_nx(out.len())?;
+        out.copy_from_slice(&crate::model::system::NOMINALS[self.states()]);
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators: the models have none.
+    pub fn event_indicators(&self, n: usize) -> CallResult {
+        if n == 0 {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "{} has no event indicators, not {n}",
+                self.kind.identifier()
+            )))
+        }
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.core.state = State::EventMode;
+        Ok(())
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.core.state = State::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2NewDiscreteStates: nothing discrete; the end of the V/f ramp is a time event (the
+    /// supply's frequency has a kink there).
+    pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
+        let c = &mut self.core;
+        let p = c.sim.model.params();
+        let ramp_end = (self.kind != ModelKind::FlexibleArm
+            && p.supply.mode == SupplyMode::Ramp
+            && c.sim.t < p.supply.t_ramp * (1.0 - 1e-12))
+            .then_some(p.supply.t_ramp);
+        let info = fmi2EventInfo {
+            newDiscreteStatesNeeded: fmi2False,
+            terminateSimulation: fmi2False,
+            nominalsOfContinuousStatesChanged: fmi2False,
+            valuesOfContinuousStatesChanged: if c.states_changed {
+                fmi2True
+            } else {
+                fmi2False
+            },
+            nextEventTimeDefined: if ramp_end.is_some() {
+                fmi2True
+            } else {
+                fmi2False
+            },
+            nextEventTime: ramp_end.unwrap_or(0.0),
+        };
+        c.states_changed = false;
+        Ok(info)
     }
 }
 

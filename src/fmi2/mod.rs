@@ -6,4 +6,5 @@ pub mod description;
 pub mod exports;
 pub mod instance;
 pub mod logger;
+pub mod serial;
 pub mod types;

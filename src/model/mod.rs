@@ -1,6 +1,7 @@
 //! The physics of the RP manipulator's translational axis. Knows nothing of FMI.
 
 pub mod arm;
+pub mod codec;
 pub mod params;
 pub mod pmsm;
 pub mod scalar;

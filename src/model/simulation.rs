@@ -1,8 +1,34 @@
-//! A model in time: state, time, inputs and the integrator that advances them.
+//! A model in time: state, time, inputs (with optional time derivatives) and the integrator
+//! that advances them.
 
+use super::codec::{get_params, put_params, Dec, Enc};
 use super::params::{ParamError, Params};
-use super::solver::{Dopri5, SolverError, Stats, Tolerance};
+use super::scalar::Dual;
+use super::solver::{Dopri5, Memory, SolverError, Stats, Tolerance};
 use super::system::{Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
+
+/// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration.
+pub const N_INPUTS: usize = 5;
+
+/// Highest input derivative order used to extrapolate inputs over a step.
+pub const MAX_INPUT_ORDER: usize = 3;
+
+/// Input `i` (in the order of [`N_INPUTS`]) of `inputs`.
+fn input_mut<T>(inputs: &mut Inputs<T>, i: usize) -> &mut T {
+    match i {
+        0..=2 => &mut inputs.u[i],
+        3 => &mut inputs.force,
+        _ => &mut inputs.base_a,
+    }
+}
+
+fn input<T: Copy>(inputs: &Inputs<T>, i: usize) -> T {
+    match i {
+        0..=2 => inputs.u[i],
+        3 => inputs.force,
+        _ => inputs.base_a,
+    }
+}
 
 /// A running model. Plain data: cloning it saves everything needed to continue bit-identically.
 #[derive(Clone, Debug)]
@@ -13,8 +39,11 @@ pub struct Simulation {
     pub x: State,
     /// Time [s].
     pub t: f64,
-    /// Inputs, held over each `advance_to`.
+    /// Inputs at `t`.
     pub inputs: Inputs,
+    /// Time derivatives of the inputs at `t`, orders 1..=MAX_INPUT_ORDER: over a step the
+    /// inputs follow their Taylor polynomial.
+    input_derivatives: [[f64; MAX_INPUT_ORDER]; N_INPUTS],
     tol: Tolerance<NX>,
     solver: Dopri5<NX>,
 }
@@ -30,27 +59,99 @@ impl Simulation {
             x,
             t: t0,
             inputs: Inputs::default(),
+            input_derivatives: [[0.0; MAX_INPUT_ORDER]; N_INPUTS],
             tol: Tolerance::from_nominals(rtol, &NOMINALS),
             solver: Dopri5::new(),
         })
     }
 
+    /// Relative tolerance.
+    pub fn rtol(&self) -> f64 {
+        self.tol.rtol
+    }
+
+    /// Sets the `order`-th time derivative (1..=MAX_INPUT_ORDER) of input `i` at the current time.
+    pub fn set_input_derivative(&mut self, i: usize, order: usize, value: f64) {
+        self.input_derivatives[i][order - 1] = value;
+    }
+
+    /// The `order`-th time derivative of input `i`.
+    pub fn input_derivative(&self, i: usize, order: usize) -> f64 {
+        self.input_derivatives[i][order - 1]
+    }
+
+    fn has_input_derivatives(&self) -> bool {
+        self.input_derivatives.iter().flatten().any(|d| *d != 0.0)
+    }
+
     /// Integrates to exactly `t_end` [s]. On error the simulation holds the last accepted step.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
         let model = &self.model;
-        let inputs = &self.inputs;
-        self.solver.advance(
-            |t, x, dx| model.rhs(t, x, inputs, dx),
-            &mut self.t,
-            &mut self.x,
-            t_end,
-            &self.tol,
-        )
+        let t0 = self.t;
+        let result = if self.has_input_derivatives() {
+            let (base, d) = (self.inputs, self.input_derivatives);
+            self.solver.advance(
+                |t, x, dx| model.rhs(t, x, &extrapolate(&base, &d, t - t0).0, dx),
+                &mut self.t,
+                &mut self.x,
+                t_end,
+                &self.tol,
+            )
+        } else {
+            let inputs = &self.inputs;
+            self.solver.advance(
+                |t, x, dx| model.rhs(t, x, inputs, dx),
+                &mut self.t,
+                &mut self.x,
+                t_end,
+                &self.tol,
+            )
+        };
+        if self.has_input_derivatives() {
+            // Re-base the input polynomials at the time reached.
+            (self.inputs, self.input_derivatives) =
+                extrapolate(&self.inputs, &self.input_derivatives, self.t - t0);
+        }
+        result
     }
 
     /// Outputs at the current time.
     pub fn outputs(&self) -> Outputs {
         self.model.outputs(self.t, &self.x, &self.inputs)
+    }
+
+    /// State derivatives at the current time.
+    pub fn derivatives(&self) -> State {
+        let mut dx = [0.0; NX];
+        self.model.rhs(self.t, &self.x, &self.inputs, &mut dx);
+        dx
+    }
+
+    /// Directional derivative at the current point: outputs and state derivatives with their
+    /// derivative along the state direction `seed_x` and input direction `seed_u`
+    /// (forward-mode differentiation: exact, one evaluation).
+    pub fn directional(
+        &self,
+        seed_x: &State,
+        seed_u: &[f64; N_INPUTS],
+    ) -> (Outputs<Dual>, [Dual; NX]) {
+        let mut x = [Dual::default(); NX];
+        for i in 0..NX {
+            x[i] = Dual::new(self.x[i], seed_x[i]);
+        }
+        let mut u = Inputs::<Dual>::default();
+        for (i, s) in seed_u.iter().enumerate() {
+            *input_mut(&mut u, i) = Dual::new(input(&self.inputs, i), *s);
+        }
+        let mut dx = [Dual::default(); NX];
+        self.model.rhs_t(self.t, &x, &u, &mut dx);
+        (self.model.outputs_t(self.t, &x, &u), dx)
+    }
+
+    /// First time derivatives of the outputs at the current time: dy/dt = dy/dx f + dy/du du/dt.
+    pub fn output_derivatives(&self) -> Outputs<Dual> {
+        let du: [f64; N_INPUTS] = std::array::from_fn(|i| self.input_derivatives[i][0]);
+        self.directional(&self.derivatives(), &du).0
     }
 
     /// Retunes the supply frequency [Hz] at the current time (see [`Model::set_supply_frequency`]).
@@ -69,4 +170,100 @@ impl Simulation {
     pub fn set_step_budget(&mut self, steps: u64) {
         self.solver.max_steps = steps;
     }
+
+    /// Appends the whole simulation to `e` (see [`Simulation::decode`]).
+    pub fn encode(&self, e: &mut Enc) {
+        put_params(e, self.model.params());
+        e.f64(self.model.phase_offset());
+        e.f64s(&self.x);
+        e.f64(self.t);
+        for i in 0..N_INPUTS {
+            e.f64(input(&self.inputs, i));
+            e.f64s(&self.input_derivatives[i]);
+        }
+        e.f64(self.tol.rtol);
+        let m = self.solver.memory();
+        e.f64s(&[m.h, m.fac_old, m.h_max]);
+        e.u64(m.max_steps);
+        e.u64(m.stats.accepted);
+        e.u64(m.stats.rejected);
+        e.u64(m.stats.rhs_evals);
+    }
+
+    /// Reads a simulation of `variant` that [`Simulation::encode`] wrote, checking every value.
+    pub fn decode(variant: Variant, d: &mut Dec) -> Result<Simulation, String> {
+        let params = get_params(d)?;
+        let phase_offset = d.f64()?;
+        let x: State = d.f64s()?;
+        let t = d.f64()?;
+        let mut inputs = Inputs::default();
+        let mut input_derivatives = [[0.0; MAX_INPUT_ORDER]; N_INPUTS];
+        for (i, deriv) in input_derivatives.iter_mut().enumerate() {
+            *input_mut(&mut inputs, i) = d.f64()?;
+            *deriv = d.f64s()?;
+        }
+        let rtol = d.f64()?;
+        let [h, fac_old, h_max] = d.f64s()?;
+        let max_steps = d.u64()?;
+        let stats = Stats {
+            accepted: d.u64()?,
+            rejected: d.u64()?,
+            rhs_evals: d.u64()?,
+        };
+        let finite = x
+            .iter()
+            .chain(input_derivatives.iter().flatten())
+            .chain(&[t, phase_offset, h, fac_old])
+            .all(|v| v.is_finite())
+            && (0..N_INPUTS).all(|i| input(&inputs, i).is_finite());
+        if !finite {
+            return Err("non-finite value in the saved state".to_string());
+        }
+        if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) || h < 0.0 || h_max.is_nan() || h_max <= 0.0 {
+            return Err("integrator settings out of range in the saved state".to_string());
+        }
+        let mut sim = Simulation::new(variant, params, t, rtol).map_err(|e| e.to_string())?;
+        sim.model.set_phase_offset(phase_offset);
+        sim.x = x;
+        sim.inputs = inputs;
+        sim.input_derivatives = input_derivatives;
+        sim.solver.set_memory(&Memory {
+            h,
+            fac_old,
+            h_max,
+            max_steps,
+            stats,
+        });
+        Ok(sim)
+    }
+}
+
+/// Inputs and their derivatives `dt` later, by the Taylor polynomial of each input.
+fn extrapolate(
+    base: &Inputs,
+    d: &[[f64; MAX_INPUT_ORDER]; N_INPUTS],
+    dt: f64,
+) -> (Inputs, [[f64; MAX_INPUT_ORDER]; N_INPUTS]) {
+    let mut out = *base;
+    let mut nd = [[0.0; MAX_INPUT_ORDER]; N_INPUTS];
+    for i in 0..N_INPUTS {
+        // c[0] = value, c[k] = k-th derivative; the k-th derivative of the polynomial at dt is
+        // sum_{j >= k} c[j] dt^(j-k) / (j-k)!.
+        let mut c = [0.0; MAX_INPUT_ORDER + 1];
+        c[0] = input(base, i);
+        c[1..].copy_from_slice(&d[i]);
+        let mut shifted = [0.0; MAX_INPUT_ORDER + 1];
+        for (k, s) in shifted.iter_mut().enumerate() {
+            let mut term = 1.0;
+            for (n, cj) in c[k..].iter().enumerate() {
+                if n > 0 {
+                    term *= dt / n as f64;
+                }
+                *s += cj * term;
+            }
+        }
+        *input_mut(&mut out, i) = shifted[0];
+        nd[i].copy_from_slice(&shifted[1..]);
+    }
+    (out, nd)
 }

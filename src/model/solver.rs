@@ -117,6 +117,21 @@ const EXPO1: f64 = 0.2 - BETA * 0.75;
 const FAC_MIN: f64 = 0.2; // the step shrinks at most 5 x
 const FAC_MAX: f64 = 10.0; // and grows at most 10 x
 
+/// The integrator's memory between calls.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Memory {
+    /// Next step size to try [s].
+    pub h: f64,
+    /// Previous error norm of the PI controller.
+    pub fac_old: f64,
+    /// Largest internal step [s].
+    pub h_max: f64,
+    /// Step budget per call.
+    pub max_steps: u64,
+    /// Counters.
+    pub stats: Stats,
+}
+
 /// The integrator: step-size memory, stage storage and counters. Copying it copies everything
 /// needed to continue bit-identically.
 #[derive(Clone, Debug)]
@@ -165,6 +180,27 @@ impl<const N: usize> Dopri5<N> {
     /// The step size the next step will try [s] (0 before the first step).
     pub fn next_step_size(&self) -> f64 {
         self.h
+    }
+
+    /// What carries over from one `advance` call to the next (the stage storage does not):
+    /// saving and restoring this continues bit-identically.
+    pub fn memory(&self) -> Memory {
+        Memory {
+            h: self.h,
+            fac_old: self.fac_old,
+            h_max: self.h_max,
+            max_steps: self.max_steps,
+            stats: self.stats,
+        }
+    }
+
+    /// Restores what [`Dopri5::memory`] saved.
+    pub fn set_memory(&mut self, m: &Memory) {
+        self.h = m.h;
+        self.fac_old = m.fac_old;
+        self.h_max = m.h_max;
+        self.max_steps = m.max_steps;
+        self.stats = m.stats;
     }
 
     /// Integrates `x' = f(t, x)` from `*t` to exactly `t_end`, updating `t` and `x` step by step.

@@ -225,6 +225,16 @@ impl Model {
         }
     }
 
+    /// Offset added to the supply phase after retuning [rad] (part of the saved state).
+    pub fn phase_offset(&self) -> f64 {
+        self.phase_offset
+    }
+
+    /// Restores a saved supply phase offset [rad].
+    pub fn set_phase_offset(&mut self, offset: f64) {
+        self.phase_offset = offset;
+    }
+
     /// Retunes the amplitude rule k_u [-].
     pub fn set_supply_amplitude_rule(&mut self, k_u: f64) {
         self.params.supply.k_u = k_u;

@@ -108,6 +108,14 @@ pub struct Fmu {
 
 impl Fmu {
     pub fn new(kind: ModelKind) -> Fmu {
+        Self::with_type(kind, fmi2CoSimulation)
+    }
+
+    pub fn new_me(kind: ModelKind) -> Fmu {
+        Self::with_type(kind, fmi2ModelExchange)
+    }
+
+    pub fn with_type(kind: ModelKind, fmu_type: fmi2Type) -> Fmu {
         let log = Box::<Log>::default();
         let cb = callbacks(&log);
         let name = CString::new("test").unwrap();
@@ -115,7 +123,7 @@ impl Fmu {
         let c = unsafe {
             fmi2Instantiate(
                 name.as_ptr(),
-                fmi2CoSimulation,
+                fmu_type,
                 g.as_ptr(),
                 c"file:///tmp/x".as_ptr(),
                 &cb,
@@ -154,8 +162,13 @@ impl Fmu {
 
     /// Setup (tolerance 1e-6, start 0, no stop time), enter and exit initialization.
     pub fn init(&self) {
+        self.init_tol(1e-6)
+    }
+
+    /// Setup with tolerance `tol`, enter and exit initialization.
+    pub fn init_tol(&self, tol: f64) {
         unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 1, 1e-6, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2SetupExperiment(self.c, 1, tol, 0.0, 0, 0.0), fmi2OK);
             assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
             assert_eq!(
                 fmi2ExitInitializationMode(self.c),
