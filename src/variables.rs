@@ -970,3 +970,72 @@ pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
     let i = ModelKind::ALL.iter().position(|k| *k == kind)?;
     tables[i].get(vr as usize).copied().flatten()
 }
+
+/// The knowns (inputs and continuous states, by value reference) that an output or state
+/// derivative of `kind` depends on directly, for ModelStructure's `dependencies`.
+///
+/// Found by probing the exact Jacobian (forward-mode differentiation) at a generic point where
+/// every state and input is non-zero, with the external supply and every mode retained, so the
+/// pattern is the union over all parameter settings and cannot drift from the equations.
+pub fn dependencies(kind: ModelKind, unknown: u32) -> &'static [u32] {
+    static DEPS: OnceLock<[Vec<(u32, Vec<u32>)>; 3]> = OnceLock::new();
+    let all = DEPS.get_or_init(|| ModelKind::ALL.map(probe_dependencies));
+    let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
+    all[i]
+        .iter()
+        .find(|(u, _)| *u == unknown)
+        .map(|(_, d)| d.as_slice())
+        .unwrap_or(&[])
+}
+
+/// The knowns of `kind`: its inputs and its state variables, ordered by value reference.
+pub fn knowns(kind: ModelKind) -> Vec<&'static Variable> {
+    variables(kind)
+        .filter(|v| {
+            v.causality == Causality::Input
+                || (state_index(v.slot).is_some()
+                    && state_indices(kind).contains(&state_index(v.slot).unwrap_or(NX)))
+        })
+        .collect()
+}
+
+fn probe_dependencies(kind: ModelKind) -> Vec<(u32, Vec<u32>)> {
+    let mut p = Params::default();
+    p.supply.mode = SupplyMode::External;
+    p.arm.n_modes = MAX_MODES;
+    let Ok(mut sim) = Simulation::new(kind.variant(), p, 0.0123, 1e-6) else {
+        return Vec::new();
+    };
+    for (i, x) in sim.x.iter_mut().enumerate() {
+        *x = crate::model::system::NOMINALS[i] * (0.37 + 0.11 * i as f64);
+    }
+    sim.inputs = Inputs {
+        u: [3.1, -1.7, 2.3],
+        force: 0.9,
+        base_a: 1.3,
+    };
+    let unknowns: Vec<&Variable> = variables(kind)
+        .filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
+        .collect();
+    let mut deps: Vec<(u32, Vec<u32>)> = unknowns.iter().map(|u| (u.vr, Vec::new())).collect();
+    for known in knowns(kind) {
+        let mut seed_x = [0.0; NX];
+        let mut seed_u = [0.0; crate::model::simulation::N_INPUTS];
+        match (input_index(known.slot), state_index(known.slot)) {
+            (Some(i), _) if known.causality == Causality::Input => seed_u[i] = 1.0,
+            (_, Some(i)) => seed_x[i] = 1.0,
+            _ => continue,
+        }
+        let (out, dx) = sim.directional(&seed_x, &seed_u);
+        for (u, (_, d)) in unknowns.iter().zip(deps.iter_mut()) {
+            let deriv = match u.slot {
+                Slot::Derivative(i) => dx[i].d,
+                s => output_value(&out, s).map(|v| v.d).unwrap_or(0.0),
+            };
+            if deriv != 0.0 {
+                d.push(known.vr);
+            }
+        }
+    }
+    deps
+}
