@@ -978,7 +978,7 @@ pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
 /// every state and input is non-zero, with the external supply and every mode retained, so the
 /// pattern is the union over all parameter settings and cannot drift from the equations.
 pub fn dependencies(kind: ModelKind, unknown: u32) -> &'static [u32] {
-    static DEPS: OnceLock<[Vec<(u32, Vec<u32>)>; 3]> = OnceLock::new();
+    static DEPS: OnceLock<[Dependencies; 3]> = OnceLock::new();
     let all = DEPS.get_or_init(|| ModelKind::ALL.map(probe_dependencies));
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     all[i]
@@ -999,7 +999,10 @@ pub fn knowns(kind: ModelKind) -> Vec<&'static Variable> {
         .collect()
 }
 
-fn probe_dependencies(kind: ModelKind) -> Vec<(u32, Vec<u32>)> {
+/// Per unknown (by value reference), the knowns it depends on.
+type Dependencies = Vec<(u32, Vec<u32>)>;
+
+fn probe_dependencies(kind: ModelKind) -> Dependencies {
     let mut p = Params::default();
     p.supply.mode = SupplyMode::External;
     p.arm.n_modes = MAX_MODES;
