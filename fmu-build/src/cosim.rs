@@ -23,9 +23,13 @@ pub const DRIVE_PAYLOAD: &str = "slider.m_payload";
 /// Options of [`cosimulate`]; None takes the drive's DefaultExperiment.
 #[derive(Clone, Debug, Default)]
 pub struct CosimOptions {
+    /// Start time [s].
     pub start: Option<f64>,
+    /// Stop time [s].
     pub stop: Option<f64>,
+    /// Communication step [s].
     pub step: Option<f64>,
+    /// Relative tolerance passed to both FMUs.
     pub tolerance: Option<f64>,
     /// Start values of the drive.
     pub drive_start_values: StartValues,

@@ -21,18 +21,26 @@ use std::sync::{Arc, Mutex};
 /// The value type of a scalar variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum VarType {
+    /// `<Real>`: fmi2GetReal/fmi2SetReal.
     Real,
+    /// `<Integer>`: fmi2GetInteger/fmi2SetInteger.
     Integer,
+    /// `<Boolean>`: fmi2GetBoolean/fmi2SetBoolean.
     Boolean,
+    /// `<String>`: not read or written by this importer.
     String,
+    /// `<Enumeration>`: an Integer on the C side.
     Enumeration,
 }
 
 /// One `<ScalarVariable>` as an importer sees it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScalarVariable {
+    /// `name`.
     pub name: String,
+    /// `valueReference`.
     pub vr: u32,
+    /// The type element.
     pub ty: VarType,
     /// The FMI spelling (`parameter`, `output`, ...); `local` when absent.
     pub causality: String,
@@ -47,21 +55,30 @@ pub struct ScalarVariable {
 /// `<DefaultExperiment>`; every attribute is optional.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct DefaultExperiment {
+    /// `startTime` [s].
     pub start: Option<f64>,
+    /// `stopTime` [s].
     pub stop: Option<f64>,
+    /// `stepSize` [s].
     pub step: Option<f64>,
+    /// `tolerance` (relative).
     pub tolerance: Option<f64>,
 }
 
 /// The parts of `modelDescription.xml` the importer uses.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ModelDescription {
+    /// `fmiVersion` (checked to be 2.0).
     pub fmi_version: String,
+    /// `modelName`.
     pub model_name: String,
+    /// `guid`, passed to fmi2Instantiate.
     pub guid: String,
     /// `modelIdentifier` of `<CoSimulation>`.
     pub model_identifier: String,
+    /// `<ModelVariables>`, in order.
     pub variables: Vec<ScalarVariable>,
+    /// `<DefaultExperiment>` (all None if absent).
     pub default_experiment: DefaultExperiment,
 }
 
@@ -234,11 +251,17 @@ impl ModelDescription {
 /// An `fmi2Status`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Status {
+    /// fmi2OK.
     Ok,
+    /// fmi2Warning.
     Warning,
+    /// fmi2Discard.
     Discard,
+    /// fmi2Error.
     Error,
+    /// fmi2Fatal.
     Fatal,
+    /// fmi2Pending (asynchronous DoStep only).
     Pending,
     /// A value outside the enumeration (a broken FMU).
     Invalid(i32),
@@ -277,9 +300,13 @@ impl fmt::Display for Status {
 /// One message the FMU sent to the logger callback.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LogMessage {
+    /// The instance name the FMU passed.
     pub instance: String,
+    /// The status the message is about.
     pub status: Status,
+    /// The log category.
     pub category: String,
+    /// The message, formatted.
     pub text: String,
 }
 
@@ -619,7 +646,9 @@ impl Fmu {
 /// A variable by name or value reference.
 #[derive(Clone, Copy, Debug)]
 pub enum Var<'a> {
+    /// By name, looked up in the model description (and type-checked).
     Name(&'a str),
+    /// By value reference, passed on as it is.
     Vr(u32),
 }
 
@@ -985,6 +1014,7 @@ impl Drop for Instance {
 pub struct Table {
     /// Column names, time excluded.
     pub names: Vec<String>,
+    /// The time column [s].
     pub time: Vec<f64>,
     /// One Vec per name, as long as `time`.
     pub columns: Vec<Vec<f64>>,
@@ -1115,9 +1145,13 @@ pub type StartValues = Vec<(String, f64)>;
 /// Options of [`simulate`]; None takes the FMU's DefaultExperiment (or 0, 1, 1e-3, none).
 #[derive(Clone, Debug, Default)]
 pub struct SimOptions {
+    /// Start time [s].
     pub start: Option<f64>,
+    /// Stop time [s].
     pub stop: Option<f64>,
+    /// Communication step [s].
     pub step: Option<f64>,
+    /// Relative tolerance passed to fmi2SetupExperiment.
     pub tolerance: Option<f64>,
     /// Start values by name, set before initialization.
     pub start_values: StartValues,

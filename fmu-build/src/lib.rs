@@ -5,6 +5,8 @@
 //! binary ([`package`]), checks the binary's exports ([`symbols`]) and runs the result through
 //! the C ABI like any other importer would ([`importer`], [`cosim`]).
 
+#![warn(missing_docs)]
+
 pub mod cosim;
 pub mod importer;
 pub mod package;
