@@ -5,8 +5,8 @@
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
-use rp_fmu::fmi2::description::{self, Capabilities};
-use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
+use rp_fmu::fmi2::description::{self, Capabilities, ModelExchangeCapabilities};
+use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type, Variability, Variable};
 use std::io;
 
 /// The generation date written when `SOURCE_DATE_EPOCH` is not set; a constant rather than the
@@ -161,10 +161,57 @@ pub fn output_unknowns(kind: ModelKind) -> Vec<OutputUnknown> {
         .collect()
 }
 
-/// The `<InitialUnknowns>` of `kind`: 1-based indices of every output and calculated
-/// parameter, ascending.
+/// The state vector component whose time derivative `v` is, if it is a derivative.
+fn derivative_of(v: &Variable) -> Option<usize> {
+    match v.slot {
+        Slot::Derivative(i) => Some(i),
+        _ => None,
+    }
+}
+
+/// One `<Unknown>` of `<Derivatives>`: the derivative's and its state's 1-based indices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DerivativeUnknown {
+    /// 1-based index of the `der(...)` variable.
+    pub index: usize,
+    /// 1-based index of the state variable (its `derivative` attribute).
+    pub state: usize,
+    /// The component of the model's state vector.
+    pub state_index: usize,
+}
+
+/// The `<Derivatives>` of `kind`, in the order of the model-exchange state vector
+/// ([`variables::state_indices`]): FMI 2.0 takes the order of this list as the order of
+/// fmi2GetContinuousStates.
+///
+/// # Panics
+/// If a state of the model has no derivative variable or no state variable, or has several:
+/// a bug of the variable table.
+pub fn derivative_unknowns(kind: ModelKind) -> Vec<DerivativeUnknown> {
+    let vars: Vec<&Variable> = variables::variables(kind).collect();
+    let one = |what: &str, i: usize, pred: &dyn Fn(&Variable) -> bool| -> usize {
+        let found: Vec<usize> = (0..vars.len()).filter(|&j| pred(vars[j])).collect();
+        assert!(
+            found.len() == 1,
+            "{kind:?}: state {i} has {} {what} variables",
+            found.len()
+        );
+        found[0] + 1
+    };
+    variables::state_indices(kind)
+        .map(|i| DerivativeUnknown {
+            index: one("derivative", i, &|v| derivative_of(v) == Some(i)),
+            state: one("state", i, &|v| variables::state_index(v.slot) == Some(i)),
+            state_index: i,
+        })
+        .collect()
+}
+
+/// The `<InitialUnknowns>` of `kind`, ascending 1-based indices: every output and calculated
+/// parameter, and the continuous states and derivatives that are not outputs (locals whose
+/// `initial` defaults to calculated).
 pub fn initial_unknowns(kind: ModelKind) -> Vec<usize> {
-    variables::variables(kind)
+    let mut set: Vec<usize> = variables::variables(kind)
         .enumerate()
         .filter(|(_, v)| {
             matches!(
@@ -173,7 +220,13 @@ pub fn initial_unknowns(kind: ModelKind) -> Vec<usize> {
             )
         })
         .map(|(i, _)| i + 1)
-        .collect()
+        .collect();
+    for d in derivative_unknowns(kind) {
+        set.extend([d.index, d.state]);
+    }
+    set.sort_unstable();
+    set.dedup();
+    set
 }
 
 type Attrs = Vec<(&'static str, String)>;
@@ -232,6 +285,7 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
             ("numberOfEventIndicators", "0".into()),
         ],
     )?;
+    write_model_exchange(doc, kind)?;
     write_co_simulation(doc, kind)?;
     write_units(doc, kind)?;
     write_types(doc, kind)?;
@@ -248,6 +302,42 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
     write_variables(doc, kind)?;
     write_structure(doc, kind)?;
     doc.end("fmiModelDescription")
+}
+
+fn write_model_exchange(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    // Destructured without `..`, as in write_co_simulation.
+    let ModelExchangeCapabilities {
+        completed_integrator_step_not_needed,
+        can_be_instantiated_only_once_per_process,
+        can_not_use_memory_management_functions,
+        can_get_and_set_fmu_state,
+        can_serialize_fmu_state,
+        provides_directional_derivative,
+    } = description::MODEL_EXCHANGE;
+    doc.empty(
+        "ModelExchange",
+        &vec![
+            ("modelIdentifier", kind.identifier().into()),
+            (
+                "completedIntegratorStepNotNeeded",
+                flag(completed_integrator_step_not_needed),
+            ),
+            (
+                "canBeInstantiatedOnlyOncePerProcess",
+                flag(can_be_instantiated_only_once_per_process),
+            ),
+            (
+                "canNotUseMemoryManagementFunctions",
+                flag(can_not_use_memory_management_functions),
+            ),
+            ("canGetAndSetFMUstate", flag(can_get_and_set_fmu_state)),
+            ("canSerializeFMUstate", flag(can_serialize_fmu_state)),
+            (
+                "providesDirectionalDerivative",
+                flag(provides_directional_derivative),
+            ),
+        ],
+    )
 }
 
 fn write_co_simulation(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
@@ -369,6 +459,10 @@ fn write_log_categories(doc: &mut Doc) -> io::Result<()> {
 }
 
 fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let states: Vec<(usize, usize)> = derivative_unknowns(kind)
+        .iter()
+        .map(|d| (d.index, d.state))
+        .collect();
     doc.start("ModelVariables", &vec![])?;
     for (i, v) in variables::variables(kind).enumerate() {
         doc.w
@@ -397,6 +491,9 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
                 attrs.extend(v.min.map(|x| ("min", real(x))));
                 attrs.extend(v.max.map(|x| ("max", real(x))));
                 attrs.extend(v.start().map(|x| ("start", real(x))));
+                if let Some((_, state)) = states.iter().find(|(d, _)| *d == i + 1) {
+                    attrs.push(("derivative", state.to_string()));
+                }
                 "Real"
             }
             Type::Integer | Type::Enumeration(_) => {
@@ -445,6 +542,16 @@ fn write_structure(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
             )?;
         }
         doc.end("Outputs")?;
+    }
+    let derivatives = derivative_unknowns(kind);
+    if !derivatives.is_empty() {
+        doc.start("Derivatives", &vec![])?;
+        // Without a dependencies attribute a derivative depends on every state and input:
+        // true enough for the coupled equations, and conservative where it is not.
+        for d in &derivatives {
+            doc.empty("Unknown", &vec![("index", d.index.to_string())])?;
+        }
+        doc.end("Derivatives")?;
     }
     let initial = initial_unknowns(kind);
     if !initial.is_empty() {

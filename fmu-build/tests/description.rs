@@ -180,10 +180,23 @@ fn descriptions_are_well_formed_fmi2() {
         for required in ["CoSimulation", "ModelVariables", "ModelStructure"] {
             assert!(names.contains(&required), "{id}: no {required}");
         }
-        assert!(
-            !names.contains(&"ModelExchange"),
-            "{id}: declares ModelExchange"
-        );
+        let me = root
+            .child("ModelExchange")
+            .unwrap_or_else(|| panic!("{id}: no ModelExchange"));
+        assert_eq!(me.attr("modelIdentifier"), Some(id));
+        for flag in [
+            "completedIntegratorStepNotNeeded",
+            "canBeInstantiatedOnlyOncePerProcess",
+            "canNotUseMemoryManagementFunctions",
+            "canGetAndSetFMUstate",
+            "canSerializeFMUstate",
+            "providesDirectionalDerivative",
+        ] {
+            assert!(
+                matches!(me.attr(flag), Some("true" | "false")),
+                "{id}: ModelExchange {flag}"
+            );
+        }
         for list in [
             "UnitDefinitions",
             "TypeDefinitions",
@@ -278,6 +291,7 @@ fn descriptions_are_well_formed_fmi2() {
                 "input" => &["discrete", "continuous"],
                 "output" => &["constant", "discrete", "continuous"],
                 "independent" => &["continuous"],
+                "local" => &["constant", "fixed", "tunable", "discrete", "continuous"],
                 other => panic!("{id}: {name} causality {other}"),
             };
             assert!(
@@ -385,9 +399,65 @@ fn descriptions_are_well_formed_fmi2() {
             initial.windows(2).all(|w| w[0] < w[1]),
             "{id}: InitialUnknowns ascending"
         );
-        let expected_initial: Vec<usize> = (1..=vars.len())
-            .filter(|&i| matches!(causality(i), "output" | "calculatedParameter"))
+        // Model exchange: the derivatives (variables with a derivative attribute) and their
+        // states join the outputs and calculated parameters, unless they are inputs or
+        // parameters (none here) or declare initial exact (no initial is written).
+        let derivative = |i: usize| {
+            vars[i - 1].children[0]
+                .attr("derivative")
+                .map(|s| s.parse::<usize>().expect("a derivative index"))
+        };
+        let with_derivative: Vec<usize> = (1..=vars.len())
+            .filter(|&i| derivative(i).is_some())
             .collect();
+        let state_vars: Vec<usize> = with_derivative
+            .iter()
+            .map(|&i| derivative(i).unwrap())
+            .collect();
+        let expected_initial: Vec<usize> = (1..=vars.len())
+            .filter(|&i| {
+                matches!(causality(i), "output" | "calculatedParameter")
+                    || with_derivative.contains(&i)
+                    || state_vars.contains(&i)
+            })
+            .collect();
+        let derivatives: Vec<usize> = ms
+            .child("Derivatives")
+            .map(|d| {
+                d.all("Unknown")
+                    .map(|u| u.attr("index").unwrap().parse().unwrap())
+                    .collect()
+            })
+            .unwrap_or_default();
+        assert_eq!(
+            derivatives, with_derivative,
+            "{id}: Derivatives are exactly the variables with a derivative attribute"
+        );
+        assert_eq!(
+            derivatives.len(),
+            variables::state_indices(kind).len(),
+            "{id}: one derivative per continuous state"
+        );
+        let distinct: HashSet<usize> = state_vars.iter().copied().collect();
+        assert_eq!(
+            distinct.len(),
+            state_vars.len(),
+            "{id}: a state has two derivatives"
+        );
+        for (&d, &x) in with_derivative.iter().zip(&state_vars) {
+            let (dv, xv) = (vars[d - 1], vars[x - 1]);
+            assert_eq!(xv.children[0].name, "Real", "{id}: state {x} is not Real");
+            assert_eq!(
+                xv.attr("variability"),
+                Some("continuous"),
+                "{id}: state {x}"
+            );
+            assert_eq!(
+                dv.attr("name").unwrap(),
+                format!("der({})", xv.attr("name").unwrap()),
+                "{id}: derivative {d} names its state"
+            );
+        }
         assert_eq!(initial, expected_initial, "{id}: InitialUnknowns");
         for list in ["Outputs", "InitialUnknowns", "Derivatives"] {
             if let Some(n) = ms.child(list) {
