@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{577a3a22-20d3-8972-9e7d-d11d8d9dde24}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{4317ee84-b4e9-2e1e-d27b-4620d7e1015b}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="FlexibleArm" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -148,6 +149,102 @@
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
+      <Real derivative="27"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+      <Real derivative="28"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+      <Real derivative="29"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+      <Real derivative="30"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+      <Real derivative="31"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+      <Real derivative="32"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+      <Real derivative="33"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+      <Real derivative="34"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+      <Real derivative="35"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+      <Real derivative="36"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+      <Real derivative="37"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="38"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -160,6 +257,20 @@
       <Unknown index="25" dependencies="" dependenciesKind=""/>
       <Unknown index="26" dependencies="" dependenciesKind=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>
       <Unknown index="11"/>
@@ -177,6 +288,30 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

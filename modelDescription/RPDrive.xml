@@ -1,7 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{60541f3e-d930-acd2-22cb-555bfed3f87b}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{3901eee3-1ce1-78bc-3a52-c9fb61dffe03}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -214,6 +221,34 @@
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="26"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="27"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="33"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="24"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="30"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="31"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -227,6 +262,14 @@
       <Unknown index="31" dependencies="" dependenciesKind=""/>
       <Unknown index="32" dependencies="23" dependenciesKind="fixed"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="24"/>
       <Unknown index="25"/>
@@ -237,6 +280,13 @@
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,14 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{abbf3f64-5bf5-75f6-cf1b-a1b2e90d63a9}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="false" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{8215e376-8b1b-10df-afea-d8de8335b799}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -309,6 +316,130 @@
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="40"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="41"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="55"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="38"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="44"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="45"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
+      <Real derivative="56"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+      <Real derivative="57"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+      <Real derivative="58"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+      <Real derivative="59"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+      <Real derivative="60"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+      <Real derivative="61"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+      <Real derivative="62"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+      <Real derivative="63"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+      <Real derivative="64"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+      <Real derivative="65"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+      <Real derivative="66"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="67"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -330,6 +461,26 @@
       <Unknown index="53" dependencies="" dependenciesKind=""/>
       <Unknown index="54" dependencies="" dependenciesKind=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -356,6 +507,37 @@
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
