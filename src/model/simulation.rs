@@ -219,7 +219,11 @@ impl Simulation {
         if !finite {
             return Err("non-finite value in the saved state".to_string());
         }
-        if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) || h < 0.0 || h_max.is_nan() || h_max <= 0.0 {
+        if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0)
+            || h < 0.0
+            || h_max.is_nan()
+            || h_max <= 0.0
+        {
             return Err("integrator settings out of range in the saved state".to_string());
         }
         let mut sim = Simulation::new(variant, params, t, rtol).map_err(|e| e.to_string())?;
