@@ -125,38 +125,60 @@ pub fn enumerations_used(kind: ModelKind) -> Vec<&'static variables::Enumeration
         .collect()
 }
 
-/// One `<Unknown>` of `<Outputs>`: the output's 1-based index and the indices of the inputs it
-/// depends on directly.
+/// The knowns an output or derivative of `kind` depends on directly, as ascending 1-based
+/// indices with their `dependenciesKind`, from [`variables::dependencies`] (the pattern of the
+/// exact Jacobian). Inputs enter the equations linearly with coefficients fixed at
+/// initialization (inductances, masses, modal participation), so their kind is `fixed`; the
+/// states enter non-linearly and are `dependent`.
+///
+/// # Panics
+/// If a dependency is not a variable of `kind`: a bug of the variable table.
+fn dependencies(
+    kind: ModelKind,
+    vars: &[&Variable],
+    unknown: &Variable,
+) -> Vec<(usize, &'static str)> {
+    let mut deps: Vec<(usize, &'static str)> = variables::dependencies(kind, unknown.vr)
+        .iter()
+        .map(|vr| {
+            let j = vars.iter().position(|v| v.vr == *vr).unwrap_or_else(|| {
+                panic!(
+                    "{kind:?}: {} depends on vr {vr}, no variable of the model",
+                    unknown.name
+                )
+            });
+            let dep_kind = if vars[j].causality == Causality::Input {
+                "fixed"
+            } else {
+                "dependent"
+            };
+            (j + 1, dep_kind)
+        })
+        .collect();
+    deps.sort_unstable();
+    deps.dedup();
+    deps
+}
+
+/// One `<Unknown>` of `<Outputs>`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct OutputUnknown {
     /// 1-based index in ModelVariables.
     pub index: usize,
-    /// 1-based indices of the inputs, ascending.
-    pub dependencies: Vec<usize>,
+    /// The knowns (inputs, and continuous states for model exchange) it depends on directly:
+    /// ascending 1-based indices with their `dependenciesKind`.
+    pub dependencies: Vec<(usize, &'static str)>,
 }
 
-/// The `<Outputs>` list of `kind`. A dependency is a slot; it names the input of this model
-/// that writes that slot (RPDrive's slider.F_arm, RPSystem's slider.F_ext for the same force).
-/// A slot that no input of this model writes is no dependency here.
+/// The `<Outputs>` list of `kind`, in ModelVariables order.
 pub fn output_unknowns(kind: ModelKind) -> Vec<OutputUnknown> {
     let vars: Vec<&Variable> = variables::variables(kind).collect();
     vars.iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| {
-            let mut dependencies: Vec<usize> = vars
-                .iter()
-                .enumerate()
-                .filter(|(_, u)| {
-                    u.causality == Causality::Input && v.output_dependencies().contains(&u.slot)
-                })
-                .map(|(j, _)| j + 1)
-                .collect();
-            dependencies.sort_unstable();
-            OutputUnknown {
-                index: i + 1,
-                dependencies,
-            }
+        .map(|(i, v)| OutputUnknown {
+            index: i + 1,
+            dependencies: dependencies(kind, &vars, v),
         })
         .collect()
 }
@@ -170,7 +192,7 @@ fn derivative_of(v: &Variable) -> Option<usize> {
 }
 
 /// One `<Unknown>` of `<Derivatives>`: the derivative's and its state's 1-based indices.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct DerivativeUnknown {
     /// 1-based index of the `der(...)` variable.
     pub index: usize,
@@ -178,6 +200,8 @@ pub struct DerivativeUnknown {
     pub state: usize,
     /// The component of the model's state vector.
     pub state_index: usize,
+    /// As [`OutputUnknown::dependencies`].
+    pub dependencies: Vec<(usize, &'static str)>,
 }
 
 /// The `<Derivatives>` of `kind`, in the order of the model-exchange state vector
@@ -199,10 +223,14 @@ pub fn derivative_unknowns(kind: ModelKind) -> Vec<DerivativeUnknown> {
         found[0] + 1
     };
     variables::state_indices(kind)
-        .map(|i| DerivativeUnknown {
-            index: one("derivative", i, &|v| derivative_of(v) == Some(i)),
-            state: one("state", i, &|v| variables::state_index(v.slot) == Some(i)),
-            state_index: i,
+        .map(|i| {
+            let index = one("derivative", i, &|v| derivative_of(v) == Some(i));
+            DerivativeUnknown {
+                index,
+                state: one("state", i, &|v| variables::state_index(v.slot) == Some(i)),
+                state_index: i,
+                dependencies: dependencies(kind, &vars, vars[index - 1]),
+            }
         })
         .collect()
 }
@@ -520,36 +548,38 @@ fn join(items: impl IntoIterator<Item = String>) -> String {
     items.into_iter().collect::<Vec<_>>().join(" ")
 }
 
+/// The attributes of an Outputs or Derivatives `<Unknown>`. The dependencies are always
+/// written, empty too: absent would mean "depends on every known", which makes a master see
+/// algebraic loops that are not there.
+fn unknown_attrs(index: usize, deps: &[(usize, &'static str)]) -> Attrs {
+    vec![
+        ("index", index.to_string()),
+        (
+            "dependencies",
+            join(deps.iter().map(|(j, _)| j.to_string())),
+        ),
+        (
+            "dependenciesKind",
+            join(deps.iter().map(|(_, k)| k.to_string())),
+        ),
+    ]
+}
+
 fn write_structure(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     doc.start("ModelStructure", &vec![])?;
     let outputs = output_unknowns(kind);
     if !outputs.is_empty() {
         doc.start("Outputs", &vec![])?;
         for o in &outputs {
-            doc.empty(
-                "Unknown",
-                &vec![
-                    ("index", o.index.to_string()),
-                    (
-                        "dependencies",
-                        join(o.dependencies.iter().map(|d| d.to_string())),
-                    ),
-                    (
-                        "dependenciesKind",
-                        join(o.dependencies.iter().map(|_| "fixed".to_string())),
-                    ),
-                ],
-            )?;
+            doc.empty("Unknown", &unknown_attrs(o.index, &o.dependencies))?;
         }
         doc.end("Outputs")?;
     }
     let derivatives = derivative_unknowns(kind);
     if !derivatives.is_empty() {
         doc.start("Derivatives", &vec![])?;
-        // Without a dependencies attribute a derivative depends on every state and input:
-        // true enough for the coupled equations, and conservative where it is not.
         for d in &derivatives {
-            doc.empty("Unknown", &vec![("index", d.index.to_string())])?;
+            doc.empty("Unknown", &unknown_attrs(d.index, &d.dependencies))?;
         }
         doc.end("Derivatives")?;
     }

@@ -351,57 +351,20 @@ fn descriptions_are_well_formed_fmi2() {
         // Model structure.
         let causality = |i: usize| vars[i - 1].attr("causality").unwrap();
         let ms = root.child("ModelStructure").unwrap();
-        let expected_outputs: Vec<usize> = (1..=vars.len())
-            .filter(|&i| causality(i) == "output")
-            .collect();
-        let outputs: Vec<&Node> = ms
-            .child("Outputs")
-            .map(|o| o.all("Unknown").collect())
-            .unwrap_or_default();
-        let output_indices: Vec<usize> = outputs
-            .iter()
-            .map(|u| u.attr("index").unwrap().parse().unwrap())
-            .collect();
-        assert_eq!(output_indices, expected_outputs, "{id}: Outputs");
-        for u in &outputs {
-            let deps = indices(u.attr("dependencies").expect("dependencies"));
-            let kinds: Vec<&str> = u
-                .attr("dependenciesKind")
-                .expect("dependenciesKind")
-                .split_whitespace()
-                .collect();
-            assert_eq!(deps.len(), kinds.len(), "{id}: dependenciesKind length");
-            assert!(kinds.iter().all(|k| *k == "fixed"));
-            assert!(
-                deps.windows(2).all(|w| w[0] < w[1]),
-                "{id}: dependencies ascending"
-            );
-            for d in deps {
-                assert_eq!(
-                    causality(d),
-                    "input",
-                    "{id}: dependency {d} is not an input"
-                );
+        for list in ["Outputs", "InitialUnknowns", "Derivatives"] {
+            if let Some(n) = ms.child(list) {
+                assert!(!n.children.is_empty(), "{id}: empty {list}");
             }
         }
-        let initial: Vec<usize> = ms
-            .child("InitialUnknowns")
-            .map(|o| {
-                o.all("Unknown")
-                    .map(|u| {
-                        assert!(u.attr("dependencies").is_none());
-                        u.attr("index").unwrap().parse().unwrap()
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
-        assert!(
-            initial.windows(2).all(|w| w[0] < w[1]),
-            "{id}: InitialUnknowns ascending"
-        );
-        // Model exchange: the derivatives (variables with a derivative attribute) and their
-        // states join the outputs and calculated parameters, unless they are inputs or
-        // parameters (none here) or declare initial exact (no initial is written).
+        let list = |name: &str| -> Vec<&Node> {
+            ms.child(name)
+                .map(|o| o.all("Unknown").collect())
+                .unwrap_or_default()
+        };
+        let index = |u: &Node| -> usize { u.attr("index").unwrap().parse().unwrap() };
+
+        // Model exchange: a variable with a derivative attribute is the derivative of the
+        // state it points at.
         let derivative = |i: usize| {
             vars[i - 1].children[0]
                 .attr("derivative")
@@ -414,21 +377,7 @@ fn descriptions_are_well_formed_fmi2() {
             .iter()
             .map(|&i| derivative(i).unwrap())
             .collect();
-        let expected_initial: Vec<usize> = (1..=vars.len())
-            .filter(|&i| {
-                matches!(causality(i), "output" | "calculatedParameter")
-                    || with_derivative.contains(&i)
-                    || state_vars.contains(&i)
-            })
-            .collect();
-        let derivatives: Vec<usize> = ms
-            .child("Derivatives")
-            .map(|d| {
-                d.all("Unknown")
-                    .map(|u| u.attr("index").unwrap().parse().unwrap())
-                    .collect()
-            })
-            .unwrap_or_default();
+        let derivatives: Vec<usize> = list("Derivatives").into_iter().map(index).collect();
         assert_eq!(
             derivatives, with_derivative,
             "{id}: Derivatives are exactly the variables with a derivative attribute"
@@ -458,32 +407,118 @@ fn descriptions_are_well_formed_fmi2() {
                 "{id}: derivative {d} names its state"
             );
         }
-        assert_eq!(initial, expected_initial, "{id}: InitialUnknowns");
-        for list in ["Outputs", "InitialUnknowns", "Derivatives"] {
-            if let Some(n) = ms.child(list) {
-                assert!(!n.children.is_empty(), "{id}: empty {list}");
+
+        // Outputs: exactly the outputs; dependencies on inputs (fixed) and states (dependent).
+        let expected_outputs: Vec<usize> = (1..=vars.len())
+            .filter(|&i| causality(i) == "output")
+            .collect();
+        let outputs = list("Outputs");
+        assert_eq!(
+            outputs.iter().map(|u| index(u)).collect::<Vec<_>>(),
+            expected_outputs,
+            "{id}: Outputs"
+        );
+        for u in outputs.iter().chain(&list("Derivatives")) {
+            let me = index(u);
+            let deps = indices(u.attr("dependencies").expect("dependencies"));
+            let kinds: Vec<&str> = u
+                .attr("dependenciesKind")
+                .expect("dependenciesKind")
+                .split_whitespace()
+                .collect();
+            assert_eq!(deps.len(), kinds.len(), "{id}: dependenciesKind length");
+            assert!(
+                deps.windows(2).all(|w| w[0] < w[1]),
+                "{id}: dependencies ascending"
+            );
+            for (d, k) in deps.iter().zip(&kinds) {
+                match causality(*d) {
+                    "input" => assert_eq!(*k, "fixed", "{id}: {me} on input {d}"),
+                    _ if state_vars.contains(d) => {
+                        assert_eq!(*k, "dependent", "{id}: {me} on state {d}")
+                    }
+                    other => panic!("{id}: {me} depends on {d}, a {other} that is no known"),
+                }
+            }
+            if state_vars.contains(&me) {
+                assert!(
+                    deps.contains(&me),
+                    "{id}: output {me} is a state, not its own dependency"
+                );
             }
         }
+
+        // InitialUnknowns: outputs, calculated parameters, and the states and derivatives
+        // (none of them has initial exact: no initial is written).
+        let initial: Vec<usize> = list("InitialUnknowns")
+            .into_iter()
+            .map(|u| {
+                assert!(u.attr("dependencies").is_none());
+                index(u)
+            })
+            .collect();
+        assert!(
+            initial.windows(2).all(|w| w[0] < w[1]),
+            "{id}: InitialUnknowns ascending"
+        );
+        let expected_initial: Vec<usize> = (1..=vars.len())
+            .filter(|&i| {
+                matches!(causality(i), "output" | "calculatedParameter")
+                    || with_derivative.contains(&i)
+                    || state_vars.contains(&i)
+            })
+            .collect();
+        assert_eq!(initial, expected_initial, "{id}: InitialUnknowns");
     }
 }
 
 #[test]
-fn slider_acceleration_depends_on_the_force_input() {
-    // The one direct feedthrough; a master needs it to order the coupling correctly.
-    for (kind, input) in [
-        (ModelKind::RpDrive, "slider.F_arm"),
-        (ModelKind::RpSystem, "slider.F_ext"),
-    ] {
-        let names: Vec<String> = variables::variables(kind).map(|v| v.name.clone()).collect();
-        let idx = |n: &str| names.iter().position(|x| x == n).unwrap() + 1;
-        let unknowns = fmu_build::xml::output_unknowns(kind);
-        for u in unknowns {
-            let expected = if u.index == idx("slider.a") {
-                vec![idx(input)]
-            } else {
-                vec![]
-            };
-            assert_eq!(u.dependencies, expected, "{kind:?} {}", names[u.index - 1]);
+fn input_dependencies_agree_with_the_stated_feedthrough() {
+    // Two statements of the same fact: the dependency pattern probed from the Jacobian and
+    // the table's output_dependencies (slider.a = F / m_eff, the one direct feedthrough). A
+    // master orders the coupling by it, so they must agree.
+    for kind in ModelKind::ALL {
+        let vars: Vec<&variables::Variable> = variables::variables(kind).collect();
+        for u in fmu_build::xml::output_unknowns(kind) {
+            let out = vars[u.index - 1];
+            let inputs: Vec<&str> = u
+                .dependencies
+                .iter()
+                .map(|(j, _)| vars[j - 1])
+                .filter(|v| v.causality == variables::Causality::Input)
+                .map(|v| v.name.as_str())
+                .collect();
+            let stated: Vec<&str> = vars
+                .iter()
+                .filter(|v| {
+                    v.causality == variables::Causality::Input
+                        && out.output_dependencies().contains(&v.slot)
+                })
+                .map(|v| v.name.as_str())
+                .collect();
+            assert_eq!(inputs, stated, "{kind:?} {}", out.name);
+        }
+    }
+    let drive: Vec<String> = variables::variables(ModelKind::RpDrive)
+        .map(|v| v.name.clone())
+        .collect();
+    let idx = |n: &str| drive.iter().position(|x| x == n).unwrap() + 1;
+    let a = fmu_build::xml::output_unknowns(ModelKind::RpDrive)
+        .into_iter()
+        .find(|u| u.index == idx("slider.a"))
+        .unwrap();
+    assert!(a.dependencies.contains(&(idx("slider.F_arm"), "fixed")));
+}
+
+#[test]
+fn every_derivative_depends_on_something() {
+    for kind in ModelKind::ALL {
+        for d in fmu_build::xml::derivative_unknowns(kind) {
+            assert!(
+                !d.dependencies.is_empty(),
+                "{kind:?}: derivative {} depends on nothing (the probe failed?)",
+                d.index
+            );
         }
     }
 }
