@@ -248,28 +248,28 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies="" dependenciesKind=""/>
-      <Unknown index="20" dependencies="" dependenciesKind=""/>
-      <Unknown index="21" dependencies="" dependenciesKind=""/>
-      <Unknown index="22" dependencies="" dependenciesKind=""/>
-      <Unknown index="23" dependencies="" dependenciesKind=""/>
-      <Unknown index="24" dependencies="" dependenciesKind=""/>
-      <Unknown index="25" dependencies="" dependenciesKind=""/>
-      <Unknown index="26" dependencies="" dependenciesKind=""/>
+      <Unknown index="19" dependencies="27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="20" dependencies="27" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="28" dependenciesKind="dependent"/>
+      <Unknown index="22" dependencies="29" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="24" dependencies="31" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="32" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="27 28 29 30 31 32 33 34 35 36 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
+      <Unknown index="39" dependencies="33" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="34" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="35" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="36" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="37" dependenciesKind="dependent"/>
+      <Unknown index="44" dependencies="38" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="18 27 33" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="46" dependencies="18 28 34" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="47" dependencies="18 29 35" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="48" dependencies="18 30 36" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="49" dependencies="18 31 37" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="50" dependencies="18 32 38" dependenciesKind="fixed dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>

@@ -252,23 +252,23 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies="" dependenciesKind=""/>
-      <Unknown index="25" dependencies="" dependenciesKind=""/>
-      <Unknown index="26" dependencies="" dependenciesKind=""/>
-      <Unknown index="27" dependencies="" dependenciesKind=""/>
-      <Unknown index="28" dependencies="" dependenciesKind=""/>
-      <Unknown index="29" dependencies="" dependenciesKind=""/>
-      <Unknown index="30" dependencies="" dependenciesKind=""/>
-      <Unknown index="31" dependencies="" dependenciesKind=""/>
-      <Unknown index="32" dependencies="23" dependenciesKind="fixed"/>
+      <Unknown index="24" dependencies="24" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="30 33" dependenciesKind="dependent dependent"/>
+      <Unknown index="26" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="27" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="26 27" dependenciesKind="dependent dependent"/>
+      <Unknown index="29" dependencies="26 27 30 33" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="31" dependencies="31" dependenciesKind="dependent"/>
+      <Unknown index="32" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
+      <Unknown index="34" dependencies="20 21 22 24 26 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="35" dependencies="20 21 22 24 27 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="24 31" dependenciesKind="dependent dependent"/>
+      <Unknown index="37" dependencies="24 26 27 30 33" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="38" dependencies="31" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="24"/>

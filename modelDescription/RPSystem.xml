@@ -443,43 +443,43 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies="" dependenciesKind=""/>
-      <Unknown index="39" dependencies="" dependenciesKind=""/>
-      <Unknown index="40" dependencies="" dependenciesKind=""/>
-      <Unknown index="41" dependencies="" dependenciesKind=""/>
-      <Unknown index="42" dependencies="" dependenciesKind=""/>
-      <Unknown index="43" dependencies="" dependenciesKind=""/>
-      <Unknown index="44" dependencies="" dependenciesKind=""/>
-      <Unknown index="45" dependencies="" dependenciesKind=""/>
-      <Unknown index="46" dependencies="37" dependenciesKind="fixed"/>
-      <Unknown index="47" dependencies="" dependenciesKind=""/>
-      <Unknown index="48" dependencies="" dependenciesKind=""/>
-      <Unknown index="49" dependencies="" dependenciesKind=""/>
-      <Unknown index="50" dependencies="" dependenciesKind=""/>
-      <Unknown index="51" dependencies="" dependenciesKind=""/>
-      <Unknown index="52" dependencies="" dependenciesKind=""/>
-      <Unknown index="53" dependencies="" dependenciesKind=""/>
-      <Unknown index="54" dependencies="" dependenciesKind=""/>
+      <Unknown index="38" dependencies="38" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="44 55" dependenciesKind="dependent dependent"/>
+      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
+      <Unknown index="41" dependencies="41" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="40 41" dependenciesKind="dependent dependent"/>
+      <Unknown index="43" dependencies="40 41 44 55" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="53" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
+      <Unknown index="68" dependencies="34 35 36 38 40 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="34 35 36 38 41 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="38 45" dependenciesKind="dependent dependent"/>
+      <Unknown index="71" dependencies="38 40 41 44 55" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="45" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="78" dependencies="66" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="67" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>
