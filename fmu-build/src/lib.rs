@@ -8,9 +8,11 @@
 #![warn(missing_docs)]
 
 pub mod cosim;
+pub mod experiments;
 pub mod importer;
 pub mod package;
 pub mod pipeline;
+pub mod plot;
 pub mod symbols;
 pub mod xml;
 

@@ -3,9 +3,11 @@
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use fmu_build::cosim::{self, CosimOptions};
+use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
 use fmu_build::pipeline::{self, BuildOptions};
 use fmu_build::symbols;
+use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -92,6 +94,48 @@ enum Cmd {
         /// Turn on the FMUs' debug logging and print every message
         #[arg(long)]
         log: bool,
+    },
+    /// Build the FMUs and rerun the study's experiments through them (figures 6-10, soft start,
+    /// summary table)
+    Experiments {
+        /// Folder for the CSV files, SVG figures and summary.md
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        out: PathBuf,
+        /// Use the FMUs in this folder instead of building them into <out>/fmus
+        #[arg(long, value_name = "DIR")]
+        fmus: Option<PathBuf>,
+    },
+    /// Simulate an FMU once per value of a parameter; write one CSV and one figure
+    Sweep {
+        /// The .fmu file
+        fmu: PathBuf,
+        /// The parameter to vary, e.g. supply.f
+        #[arg(long, value_name = "NAME")]
+        param: String,
+        /// First value
+        #[arg(long)]
+        from: f64,
+        /// Last value
+        #[arg(long)]
+        to: f64,
+        /// Number of values, evenly spaced
+        #[arg(long, default_value_t = 11)]
+        count: usize,
+        /// Stop time of each run [s]
+        #[arg(long, default_value_t = 1.0)]
+        stop: f64,
+        /// Communication step [s]
+        #[arg(long, default_value_t = 1e-4)]
+        step: f64,
+        /// Other start values, e.g. --set supply.mode=2 (repeatable)
+        #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        /// Output to plot (repeatable; default: the first output)
+        #[arg(long = "plot", value_name = "NAME")]
+        plot: Vec<String>,
+        /// Folder for the CSV and the figure
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        out: PathBuf,
     },
     /// Check that a shared object exports exactly the 44 FMI 2.0 functions
     Check {
@@ -226,6 +270,62 @@ fn run(cli: Cli) -> Result<()> {
             summary(&table);
             save(&table, csv)?;
         }
+        Cmd::Experiments { out, fmus } => {
+            let dir = match fmus {
+                Some(d) => d,
+                None => {
+                    let d = out.join("fmus");
+                    let built = pipeline::build(&d)?;
+                    for p in &built.fmus {
+                        println!("built {}", p.display());
+                    }
+                    d
+                }
+            };
+            let bar = progress_bar();
+            let report = experiments::run(&dir, &out, &|done, total, what| {
+                bar.set_length(total as u64);
+                bar.set_position(done as u64);
+                bar.set_message(what.to_string());
+            })?;
+            bar.finish_and_clear();
+            println!("{}", experiments::summary_markdown(&report));
+            for p in &report.files {
+                println!("wrote {}", p.display());
+            }
+        }
+        Cmd::Sweep {
+            fmu,
+            param,
+            from,
+            to,
+            count,
+            stop,
+            step,
+            set,
+            plot,
+            out,
+        } => {
+            let sweep = experiments::Sweep {
+                fmu,
+                param,
+                from,
+                to,
+                count,
+                start_values: set,
+                stop,
+                step,
+                plot,
+            };
+            let bar = progress_bar();
+            let (csv, svg) = experiments::sweep(&sweep, &out, &|done, total, what| {
+                bar.set_length(total as u64);
+                bar.set_position(done as u64);
+                bar.set_message(what.to_string());
+            })?;
+            bar.finish_and_clear();
+            println!("wrote {}\nwrote {}", csv.display(), svg.display());
+        }
         Cmd::Check { so } => {
             let report = symbols::check(&so)?;
             println!(
@@ -242,6 +342,16 @@ fn run(cli: Cli) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// A progress bar on stderr (hidden when stderr is not a terminal).
+fn progress_bar() -> ProgressBar {
+    let bar = ProgressBar::new(1);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {elapsed} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
 }
 
 fn main() -> ExitCode {

@@ -27,6 +27,8 @@ fn every_subcommand_has_help() {
         ("run", "--set"),
         ("cosim", "--set-drive"),
         ("check", "<SO>"),
+        ("experiments", "--fmus"),
+        ("sweep", "--param"),
     ] {
         let o = fmu_build(&[cmd, "--help"]);
         assert!(o.status.success(), "{cmd} --help: {}", stderr(&o));

@@ -1,0 +1,287 @@
+//! Line plots as self-contained SVG: stacked panels sharing an x axis, with ticks at round
+//! numbers, axis labels with units, a legend and a title. Enough for the study's figures,
+//! without a plotting dependency that would need system fonts.
+
+use std::fmt::Write;
+
+/// One line of a panel.
+pub struct Series {
+    /// Legend text.
+    pub label: String,
+    /// x values.
+    pub x: Vec<f64>,
+    /// y values.
+    pub y: Vec<f64>,
+    /// Dashed line.
+    pub dashed: bool,
+}
+
+impl Series {
+    /// A solid line.
+    pub fn new(label: impl Into<String>, x: Vec<f64>, y: Vec<f64>) -> Series {
+        Series {
+            label: label.into(),
+            x,
+            y,
+            dashed: false,
+        }
+    }
+
+    /// The same line, dashed.
+    pub fn dashed(mut self) -> Series {
+        self.dashed = true;
+        self
+    }
+}
+
+/// One panel: its y label and lines.
+pub struct Panel {
+    /// y-axis label with unit.
+    pub y_label: String,
+    /// Lines.
+    pub series: Vec<Series>,
+}
+
+/// A figure of panels stacked vertically.
+pub struct Figure {
+    /// Title.
+    pub title: String,
+    /// x-axis label with unit (under the last panel).
+    pub x_label: String,
+    /// Panels, top to bottom.
+    pub panels: Vec<Panel>,
+}
+
+const COLORS: [&str; 6] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf",
+];
+const WIDTH: f64 = 760.0;
+const PANEL_H: f64 = 250.0;
+const LEFT: f64 = 80.0;
+const RIGHT: f64 = 20.0;
+const TOP: f64 = 44.0;
+const GAP: f64 = 36.0;
+const BOTTOM: f64 = 50.0;
+// Points per line: enough to look continuous at this width, small enough for a light file.
+const MAX_POINTS: usize = 2000;
+
+/// Round tick values covering [lo, hi], about `n` of them.
+pub fn ticks(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let span = (hi - lo).abs().max(1e-300);
+    let raw = span / n.max(1) as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0]
+        .iter()
+        .map(|m| m * mag)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * mag);
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    (first..=last).map(|k| k as f64 * step).collect()
+}
+
+fn fmt_tick(v: f64, step: f64) -> String {
+    let decimals = if step >= 1.0 {
+        0
+    } else {
+        (-step.log10().floor()) as usize
+            + usize::from(step * 10f64.powf(-step.log10().floor()) % 1.0 != 0.0)
+    };
+    let s = format!("{v:.decimals$}");
+    if s == "-0" {
+        "0".into()
+    } else {
+        s
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    if hi - lo < 1e-12 * hi.abs().max(1e-300) {
+        let pad = if hi == 0.0 { 1.0 } else { 0.05 * hi.abs() };
+        return (lo - pad, hi + pad);
+    }
+    let pad = 0.04 * (hi - lo);
+    (lo - pad, hi + pad)
+}
+
+impl Figure {
+    /// The figure as an SVG document.
+    pub fn to_svg(&self) -> String {
+        let height = TOP + self.panels.len() as f64 * (PANEL_H + GAP) - GAP + BOTTOM;
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH}" height="{height}" viewBox="0 0 {WIDTH} {height}" font-family="DejaVu Sans, Arial, sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(s, r#"<rect width="100%" height="100%" fill="white"/>"#);
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="24" text-anchor="middle" font-size="15" font-weight="bold">{}</text>"#,
+            WIDTH / 2.0,
+            escape(&self.title)
+        );
+        let (x_lo, x_hi) = {
+            let (lo, hi) = range(
+                self.panels
+                    .iter()
+                    .flat_map(|p| p.series.iter().flat_map(|s| s.x.iter().copied())),
+            );
+            // The x axis starts where the data starts: no padding on the left of t = 0.
+            let pad = 0.04 * (hi - lo) / 1.08;
+            (lo + pad, hi - pad)
+        };
+        let plot_w = WIDTH - LEFT - RIGHT;
+        let xt = ticks(x_lo, x_hi, 8);
+        let x_step = if xt.len() > 1 { xt[1] - xt[0] } else { 1.0 };
+        for (k, panel) in self.panels.iter().enumerate() {
+            let top = TOP + k as f64 * (PANEL_H + GAP);
+            let (y_lo, y_hi) = range(panel.series.iter().flat_map(|s| s.y.iter().copied()));
+            let px = |x: f64| LEFT + (x - x_lo) / (x_hi - x_lo) * plot_w;
+            let py = |y: f64| top + PANEL_H - (y - y_lo) / (y_hi - y_lo) * PANEL_H;
+            let _ = writeln!(
+                s,
+                r##"<rect x="{LEFT}" y="{top}" width="{plot_w}" height="{PANEL_H}" fill="none" stroke="#333"/>"##
+            );
+            let yt = ticks(y_lo, y_hi, 6);
+            let y_step = if yt.len() > 1 { yt[1] - yt[0] } else { 1.0 };
+            for y in &yt {
+                let yy = py(*y);
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{LEFT}" y1="{yy:.1}" x2="{:.1}" y2="{yy:.1}" stroke="#ddd"/>"##,
+                    LEFT + plot_w
+                );
+                let _ = writeln!(
+                    s,
+                    r#"<text x="{:.1}" y="{:.1}" text-anchor="end">{}</text>"#,
+                    LEFT - 6.0,
+                    yy + 4.0,
+                    fmt_tick(*y, y_step)
+                );
+            }
+            for x in &xt {
+                let xx = px(*x);
+                let _ = writeln!(
+                    s,
+                    r##"<line x1="{xx:.1}" y1="{top}" x2="{xx:.1}" y2="{:.1}" stroke="#ddd"/>"##,
+                    top + PANEL_H
+                );
+                if k + 1 == self.panels.len() {
+                    let _ = writeln!(
+                        s,
+                        r#"<text x="{xx:.1}" y="{:.1}" text-anchor="middle">{}</text>"#,
+                        top + PANEL_H + 16.0,
+                        fmt_tick(*x, x_step)
+                    );
+                }
+            }
+            let _ = writeln!(
+                s,
+                r#"<text transform="translate(18 {:.1}) rotate(-90)" text-anchor="middle">{}</text>"#,
+                top + PANEL_H / 2.0,
+                escape(&panel.y_label)
+            );
+            // Legend width from the longest label (about 6.6 px per character at 12 px).
+            let longest = panel
+                .series
+                .iter()
+                .map(|s| s.label.chars().count())
+                .max()
+                .unwrap_or(0) as f64;
+            let lx = LEFT + plot_w - 44.0 - 6.6 * longest;
+            for (i, series) in panel.series.iter().enumerate() {
+                let color = COLORS[i % COLORS.len()];
+                let stride = series.x.len().div_ceil(MAX_POINTS).max(1);
+                let mut points = String::new();
+                for (x, y) in series.x.iter().zip(&series.y).step_by(stride) {
+                    if x.is_finite() && y.is_finite() {
+                        let _ = write!(points, "{:.1},{:.1} ", px(*x), py(*y));
+                    }
+                }
+                let dash = if series.dashed {
+                    r#" stroke-dasharray="6 4""#
+                } else {
+                    ""
+                };
+                let _ = writeln!(
+                    s,
+                    r#"<polyline points="{}" fill="none" stroke="{color}" stroke-width="1.4"{dash}/>"#,
+                    points.trim_end()
+                );
+                // Legend, top right, one row per series.
+                let ly = top + 16.0 + 16.0 * i as f64;
+                let _ = writeln!(
+                    s,
+                    r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{color}" stroke-width="2"{dash}/>"#,
+                    lx + 24.0
+                );
+                let _ = writeln!(
+                    s,
+                    r#"<text x="{}" y="{}">{}</text>"#,
+                    lx + 30.0,
+                    ly + 4.0,
+                    escape(&series.label)
+                );
+            }
+        }
+        let _ = writeln!(
+            s,
+            r#"<text x="{}" y="{:.1}" text-anchor="middle">{}</text>"#,
+            LEFT + plot_w / 2.0,
+            height - 12.0,
+            escape(&self.x_label)
+        );
+        s.push_str("</svg>\n");
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_cover_the_range() {
+        assert_eq!(
+            ticks(0.0, 1.0, 5),
+            vec![0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]
+        );
+        assert_eq!(ticks(-3.0, 7.0, 5), vec![-2.0, 0.0, 2.0, 4.0, 6.0]);
+        let t = ticks(440.0, 760.0, 6);
+        assert!(t.first() == Some(&450.0) && t.last() == Some(&750.0));
+    }
+
+    #[test]
+    fn svg_has_every_label() {
+        let f = Figure {
+            title: "T <1>".into(),
+            x_label: "time [s]".into(),
+            panels: vec![Panel {
+                y_label: "speed [r/min]".into(),
+                series: vec![Series::new("30 Hz", vec![0.0, 1.0], vec![0.0, 450.0])],
+            }],
+        };
+        let svg = f.to_svg();
+        assert!(
+            svg.starts_with("<svg")
+                && svg.contains("T &lt;1&gt;")
+                && svg.contains("speed [r/min]")
+                && svg.contains("30 Hz")
+        );
+        assert!(svg.contains("<polyline"));
+    }
+}
