@@ -251,6 +251,21 @@ fn a_wrong_guid_is_refused_with_a_message() {
     let e = fmi_error(&err);
     assert_eq!(e.status, None, "NULL instance");
     assert!(!e.messages.is_empty(), "the refusal is logged: {err:#}");
+    // Each FMU's binary serves only the GUID of its own model description, although the three
+    // carry the same library.
+    let system = Fmu::load(&common::fmu("RPSystem")).unwrap();
+    let err = fmu
+        .instantiate_with("x", &system.model().guid, false)
+        .err()
+        .expect("another model's GUID is refused");
+    let e = fmi_error(&err);
+    assert!(
+        e.messages
+            .iter()
+            .any(|m| m.text.contains("but this binary is RPDrive.so")),
+        "{err:#}"
+    );
+    assert!(system.instantiate("ok", false).is_ok());
 }
 
 #[test]

@@ -239,6 +239,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 description::guid(ModelKind::RpSystem)
             ));
         };
+        if let Some(served) = super::library::served_model().filter(|m| *m != kind) {
+            return error(&format!(
+                "GUID {guid_str} belongs to {}, but this binary is {}.so, whose GUID is {}",
+                kind.identifier(),
+                served.identifier(),
+                description::guid(served)
+            ));
+        }
         let model_exchange = match fmu_type {
             fmi2CoSimulation => false,
             fmi2ModelExchange => true,
