@@ -256,13 +256,16 @@ mod tests {
 
     #[test]
     fn ticks_are_round_and_cover_the_range() {
-        assert_eq!(
-            ticks(0.0, 1.0, 5),
-            vec![0.0, 0.2, 0.4, 0.6000000000000001, 0.8, 1.0]
-        );
-        assert_eq!(ticks(-3.0, 7.0, 5), vec![-2.0, 0.0, 2.0, 4.0, 6.0]);
-        let t = ticks(440.0, 760.0, 6);
-        assert!(t.first() == Some(&450.0) && t.last() == Some(&750.0));
+        let close = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-12)
+        };
+        assert!(close(&ticks(0.0, 1.0, 5), &[0.0, 0.2, 0.4, 0.6, 0.8, 1.0]));
+        assert!(close(&ticks(-3.0, 7.0, 5), &[-2.0, 0.0, 2.0, 4.0, 6.0]));
+        assert!(close(&ticks(440.0, 760.0, 6), &[500.0, 600.0, 700.0]));
+        assert!(close(
+            &ticks(0.0, 0.05, 5),
+            &[0.0, 0.01, 0.02, 0.03, 0.04, 0.05]
+        ));
     }
 
     #[test]
