@@ -9,6 +9,8 @@ mod common;
 mod harness;
 #[path = "reliability/matrix.rs"]
 mod matrix;
+#[path = "reliability/sequences.rs"]
+mod sequences;
 
 use common::{callbacks, Fmu, Log};
 use harness::*;
@@ -367,4 +369,33 @@ fn bad_call_matrix() {
         tally.failures.join("\n")
     );
     assert!(total >= 300, "only {total} cases");
+}
+
+// -- 2. Random call sequences -------------------------------------------------------------------
+
+#[test]
+fn random_call_sequences() {
+    let start = Instant::now();
+    let counts = sequences::run(
+        std::env::var("RP_FMU_SEQUENCES")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(2000),
+        100..300,
+    );
+    println!(
+        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps), \
+         non-finite values under fmi2OK: {} derivatives (F1a), {} after extreme parameters \
+         (F1b); calls per state {:?}; {:.2} s",
+        counts.sequences,
+        counts.calls,
+        counts.ok,
+        counts.not_ok,
+        counts.steps,
+        counts.f1a,
+        counts.f1b,
+        counts.by_state,
+        start.elapsed().as_secs_f64()
+    );
+    assert!(counts.calls >= 100_000, "only {} calls", counts.calls);
 }
