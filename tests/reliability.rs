@@ -399,3 +399,132 @@ fn random_call_sequences() {
     );
     assert!(counts.calls >= 100_000, "only {} calls", counts.calls);
 }
+
+// -- 3. Memory: the workload that tests/valgrind.sh runs under memcheck -------------------------
+
+/// One cycle: instantiate, run, save and restore states, serialize, take the error paths, free.
+fn workload_cycle(i: usize) {
+    let kind = ModelKind::ALL[i % 3];
+    let me = i % 4 == 3;
+    let fmu = if me {
+        Fmu::new_me(kind)
+    } else {
+        Fmu::new(kind)
+    };
+    let c = fmu.c;
+    unsafe {
+        if i.is_multiple_of(5) {
+            let cats = [c"logAll".as_ptr()];
+            assert_eq!(fmi2SetDebugLogging(c, 1, 1, cats.as_ptr()), fmi2OK);
+        }
+        let poison = i % 7 == 6 && has_motor(kind) && !me;
+        if poison {
+            assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
+        }
+        enter_init(&fmu);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        if me {
+            let n = nx(kind);
+            let mut x = vec![0.0; n];
+            assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2OK);
+            assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), n), fmi2OK);
+            assert_eq!(fmi2SetTime(c, 1e-4), fmi2OK);
+            assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), n), fmi2OK);
+            assert_eq!(fmi2GetDerivatives(c, x.as_mut_ptr(), n), fmi2OK);
+            let (mut e, mut t) = (0, 0);
+            assert_eq!(fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t), fmi2OK);
+        } else {
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-4, 1), fmi2OK);
+            assert_eq!(fmi2DoStep(c, 1e-4, 1e-4, 1), fmi2OK);
+        }
+        // FMU states: get, overwrite in place, serialize, deserialize (new and in place), set.
+        let mut s = get_state(&fmu);
+        assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2OK);
+        let bytes = serialize(&fmu, s);
+        let (st, mut s2) = deserialize(&fmu, &bytes);
+        assert_eq!(st, fmi2OK);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s2),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(c, s2), fmi2OK);
+        let (st, none) = deserialize(&fmu, &bytes[..bytes.len() / 2]);
+        assert_eq!((st, none), (fmi2Error, null_mut()));
+        free_state(&fmu, s);
+        free_state(&fmu, s2);
+        // Error paths, each followed by a reset.
+        let mut v = 0.0;
+        assert_eq!(fmi2GetReal(c, &99_999, 1, &mut v), fmi2Error);
+        assert_eq!(fmi2Reset(c), fmi2OK);
+        assert_eq!(fmi2SetReal(c, &input_vr(kind), 1, &f64::NAN), fmi2Error);
+        assert_eq!(fmi2Reset(c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(c), fmi2Error);
+        assert_eq!(fmi2Reset(c), fmi2OK);
+        if poison {
+            assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
+            enter_init(&fmu);
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+            assert_eq!(fmu.set("supply.u_a", 1e308), fmi2OK);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-4, 1), fmi2Discard);
+            assert_eq!(fmi2Terminate(c), fmi2OK);
+        }
+    }
+    // Refused and warned instantiations.
+    let log = Log::default();
+    let cb = callbacks(&log);
+    let g = CString::new(guid(kind)).unwrap();
+    unsafe {
+        let bad = fmi2Instantiate(
+            c"x".as_ptr(),
+            fmi2CoSimulation,
+            c"{bad}".as_ptr(),
+            null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(bad.is_null());
+        if i.is_multiple_of(10) {
+            let w = fmi2Instantiate(
+                c"w".as_ptr(),
+                fmi2CoSimulation,
+                g.as_ptr(),
+                c"http://%zz".as_ptr(),
+                &cb,
+                0,
+                1,
+            );
+            assert!(!w.is_null());
+            fmi2FreeInstance(w);
+        }
+    }
+    drop(fmu);
+}
+
+fn input_vr(kind: ModelKind) -> u32 {
+    find(kind, |v| v.causality == rp_fmu::variables::Causality::Input)
+        .unwrap()
+        .vr
+}
+
+/// Run by tests/valgrind.sh under memcheck; RP_FMU_VALGRIND_CYCLES sets the count (10 000).
+#[test]
+#[ignore = "run under valgrind by tests/valgrind.sh"]
+fn valgrind_workload() {
+    let n: usize = std::env::var("RP_FMU_VALGRIND_CYCLES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
+    for i in 0..n {
+        workload_cycle(i);
+    }
+    println!("valgrind workload: {n} cycles done");
+}
+
+/// The same workload without valgrind, fewer cycles, so that it always runs.
+#[test]
+fn memory_workload() {
+    for i in 0..300 {
+        workload_cycle(i);
+    }
+}
