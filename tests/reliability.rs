@@ -528,3 +528,514 @@ fn memory_workload() {
         workload_cycle(i);
     }
 }
+
+// -- 4. Threads -------------------------------------------------------------------------------
+
+/// An instance that moves between threads (used by one thread at a time, as FMI allows).
+struct Owned(Fmu);
+// SAFETY: the instance has no thread affinity and no shared mutable state; each `Owned` is used
+// by one thread at a time.
+unsafe impl Send for Owned {}
+
+const THREAD_STEPS: usize = 300;
+
+/// Instance number `i` of the thread test: a model and a parameter set of its own.
+fn thread_instance(i: usize) -> Fmu {
+    let kind = ModelKind::ALL[i % 3];
+    let fmu = Fmu::new(kind);
+    if has_motor(kind) {
+        assert_eq!(fmu.set("supply.f", 30.0 + 2.0 * i as f64), fmi2OK);
+    } else {
+        assert_eq!(fmu.set("base.v0", 0.05 * (i + 1) as f64), fmi2OK);
+    }
+    fmu.init();
+    fmu
+}
+
+/// Step `k` of instance `fmu`; the bits of every Real variable afterwards.
+fn thread_step(fmu: &Fmu, k: usize) -> Vec<u64> {
+    if fmu.kind == ModelKind::FlexibleArm {
+        let a = (k as f64 * 0.1).sin();
+        assert_eq!(fmu.set("base.a", a), fmi2OK);
+    }
+    assert_eq!(fmu.step(k as f64 * 1e-3, 1e-3), fmi2OK);
+    let vrs = reals(fmu.kind);
+    let mut v = vec![0.0; vrs.len()];
+    assert_eq!(
+        unsafe { fmi2GetReal(fmu.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
+        fmi2OK
+    );
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn eight_instances_on_two_threads_are_bit_identical_to_a_sequential_run() {
+    let sequential: Vec<Vec<Vec<u64>>> = (0..8)
+        .map(|i| {
+            let fmu = thread_instance(i);
+            (0..THREAD_STEPS).map(|k| thread_step(&fmu, k)).collect()
+        })
+        .collect();
+    // Made on this thread, stepped on two others, interleaved step by step.
+    let mut all: Vec<Option<Owned>> = (0..8).map(|i| Some(Owned(thread_instance(i)))).collect();
+    let barrier = std::sync::Barrier::new(2);
+    let mut concurrent: Vec<Vec<Vec<u64>>> = vec![Vec::new(); 8];
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..2)
+            .map(|t| {
+                let mine: Vec<(usize, Owned)> = (0..8)
+                    .filter(|i| i % 2 == t)
+                    .map(|i| (i, all[i].take().unwrap()))
+                    .collect();
+                let barrier = &barrier;
+                scope.spawn(move || {
+                    let mut rows: Vec<(usize, Vec<Vec<u64>>)> =
+                        mine.iter().map(|(i, _)| (*i, Vec::new())).collect();
+                    for k in 0..THREAD_STEPS {
+                        barrier.wait();
+                        for ((_, fmu), (_, r)) in mine.iter().zip(rows.iter_mut()) {
+                            r.push(thread_step(&fmu.0, k));
+                        }
+                    }
+                    rows
+                })
+            })
+            .collect();
+        for h in handles {
+            for (i, rows) in h.join().unwrap() {
+                concurrent[i] = rows;
+            }
+        }
+    });
+    for i in 0..8 {
+        assert_eq!(
+            sequential[i], concurrent[i],
+            "instance {i} differs between the sequential and the concurrent run"
+        );
+    }
+}
+
+// -- 5. Numerical faults ----------------------------------------------------------------------
+
+/// Reads every output; each must be OK and finite.
+fn assert_outputs_finite(fmu: &Fmu, what: &str) {
+    let vrs = outputs(fmu.kind);
+    let mut v = vec![f64::NAN; vrs.len()];
+    assert_eq!(
+        unsafe { fmi2GetReal(fmu.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
+        fmi2OK,
+        "{what}"
+    );
+    assert!(v.iter().all(|x| x.is_finite()), "{what}: {v:?}");
+}
+
+#[test]
+fn blow_ups_are_discards_with_the_last_successful_time_never_nan() {
+    // Parameter sets that make the model blow up; `true` where the state itself becomes
+    // non-finite (then the FMU asks to terminate).
+    let sets: [(ModelKind, &str, f64, bool); 11] = [
+        (ModelKind::RpDrive, "supply.k_U", 1e300, false),
+        (ModelKind::RpDrive, "supply.f", 1e300, false),
+        (ModelKind::RpDrive, "motor.psi_f", 1e300, false),
+        (ModelKind::RpDrive, "motor.R", 1e300, false),
+        (ModelKind::RpDrive, "slider.m", 1e-300, false),
+        (ModelKind::FlexibleArm, "arm.rho", 1e-300, true),
+        (ModelKind::FlexibleArm, "base.v0", 1e300, false),
+        (ModelKind::RpSystem, "supply.k_U", 1e300, false),
+        (ModelKind::RpSystem, "arm.rho", 1e-300, true),
+        (ModelKind::RpSystem, "arm.E", 1e300, false),
+        (ModelKind::RpSystem, "motor.psi_f", 1e300, false),
+    ];
+    let h = 1e-3;
+    for (kind, name, value, non_finite) in sets {
+        let what = format!("{kind:?} {name} = {value:e}");
+        let fmu = Fmu::new(kind);
+        assert_eq!(fmu.set(name, value), fmi2OK, "{what}");
+        fmu.init();
+        let mut k = 0;
+        let status = loop {
+            let s = fmu.step(k as f64 * h, h);
+            if s != fmi2OK || k == 100 {
+                break s;
+            }
+            assert_outputs_finite(&fmu, &what);
+            k += 1;
+        };
+        assert_eq!(status, fmi2Discard, "{what}: no discard in 100 steps");
+        let msgs = fmu.log.take();
+        assert!(
+            msgs.iter()
+                .any(|m| m.status == fmi2Discard && m.text.contains("the last successful time is")),
+            "{what}: {msgs:?}"
+        );
+        let (mut t, mut term) = (f64::NAN, -1);
+        unsafe {
+            assert_eq!(
+                fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut t),
+                fmi2OK
+            );
+            assert_eq!(
+                fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut term),
+                fmi2OK
+            );
+        }
+        let t0 = k as f64 * h;
+        assert!(
+            (t0..t0 + h).contains(&t),
+            "{what}: last successful time {t}"
+        );
+        assert_eq!(fmu.get("time"), t, "{what}");
+        assert_eq!(
+            term == fmi2True,
+            non_finite,
+            "{what}: terminate flag {term}"
+        );
+        // The outputs are those of the last good point, never NaN.
+        assert_outputs_finite(&fmu, &what);
+        assert_eq!(
+            fmu.step(t, h),
+            fmi2Error,
+            "{what}: no step after a failed one"
+        );
+        fmu.log.take();
+        assert_eq!(unsafe { fmi2Reset(fmu.c) }, fmi2OK);
+        // Model exchange with the same parameters: derivatives are finite or refused.
+        let me = Fmu::new_me(kind);
+        assert_eq!(me.set(name, value), fmi2OK);
+        me.init();
+        unsafe { fmi2EnterContinuousTimeMode(me.c) };
+        let n = nx(kind);
+        let mut dx = vec![0.0; n];
+        let st = unsafe { fmi2GetDerivatives(me.c, dx.as_mut_ptr(), n) };
+        assert!(
+            st == fmi2Discard || (st == fmi2OK && dx.iter().all(|v| v.is_finite())),
+            "{what}: ME derivatives {} {dx:?}",
+            status_name(st)
+        );
+    }
+}
+
+#[test]
+fn a_step_beyond_the_step_budget_is_a_discard_that_says_so() {
+    for kind in [ModelKind::RpDrive, ModelKind::RpSystem] {
+        let fmu = Fmu::new(kind);
+        // An absurdly stiff screw: the drive-train mode is ~1e8 rad/s, far beyond what the
+        // explicit integrator's step budget covers in 10 ms.
+        assert_eq!(fmu.set("screw.K", 1e12), fmi2OK);
+        fmu.init();
+        let saved = get_state(&fmu);
+        let start = Instant::now();
+        assert_eq!(fmu.step(0.0, 0.01), fmi2Discard);
+        let took = start.elapsed();
+        assert!(took.as_secs_f64() < 10.0, "{kind:?}: {took:?}");
+        let msgs = fmu.log.take();
+        assert!(
+            msgs.iter()
+                .any(|m| m.status == fmi2Discard && m.text.contains("step budget")),
+            "{kind:?}: {msgs:?}"
+        );
+        let (mut t, mut term) = (f64::NAN, -1);
+        unsafe {
+            assert_eq!(
+                fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut t),
+                fmi2OK
+            );
+            assert_eq!(
+                fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut term),
+                fmi2OK
+            );
+        }
+        assert!(t > 0.0 && t < 0.01, "{kind:?}: {t}");
+        assert_eq!(term, fmi2False, "a budget is no reason to terminate");
+        assert_outputs_finite(&fmu, "after the budget");
+        // The master rolls back and takes a step the budget covers.
+        assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
+        assert_eq!(state_of(&fmu), State::StepComplete);
+        assert_eq!(fmu.step(0.0, 1e-4), fmi2OK);
+        assert_outputs_finite(&fmu, "after the rollback");
+        free_state(&fmu, saved);
+    }
+}
+
+#[test]
+fn huge_steps_end_in_bounded_time() {
+    for kind in ModelKind::ALL {
+        for h in [1e3, 1e300] {
+            let fmu = Fmu::new(kind);
+            fmu.init();
+            let start = Instant::now();
+            let s = fmu.step(0.0, h);
+            assert!(start.elapsed().as_secs_f64() < 10.0);
+            assert!(s == fmi2OK || s == fmi2Discard, "{kind:?} h = {h}: {s}");
+            if s == fmi2Discard {
+                fmu.expect_log("step budget");
+            }
+            assert_outputs_finite(&fmu, "after a huge step");
+        }
+    }
+}
+
+// -- 6. Loss of nothing: a serialized state resumes bit for bit in a fresh process -------------
+
+const RESUME_ENV: &str = "RP_FMU_RELIABILITY_RESUME_DIR";
+const RESUME_TOTAL: usize = 300;
+const RESUME_AT: usize = 140;
+
+/// Configuration `kind`/`me` of the resume test: a fresh instance at step 0.
+fn resume_instance(kind: ModelKind, me: bool) -> Fmu {
+    let fmu = if me {
+        Fmu::new_me(kind)
+    } else {
+        Fmu::new(kind)
+    };
+    if has_motor(kind) {
+        assert_eq!(fmu.set("supply.f", 45.0), fmi2OK);
+    }
+    fmu.init();
+    if me {
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(fmu.c) }, fmi2OK);
+    }
+    fmu
+}
+
+/// Step `k` of the configuration, from whatever state the instance holds; the bits of the
+/// outputs (and, in model exchange, the states) afterwards. Everything the step needs is read
+/// from the instance, so a resumed instance computes what the uninterrupted one does.
+fn resume_step(fmu: &Fmu, me: bool, k: usize) -> Vec<u64> {
+    let kind = fmu.kind;
+    // Inputs and, in co-simulation, input derivatives and a tunable change: all must survive.
+    let input = input_vr(kind);
+    if k.is_multiple_of(50) {
+        let u = 0.3 * (k as f64 / 50.0);
+        assert_eq!(unsafe { fmi2SetReal(fmu.c, &input, 1, &u) }, fmi2OK);
+        if !me {
+            let d = -0.1 * k as f64;
+            assert_eq!(
+                unsafe { fmi2SetRealInputDerivatives(fmu.c, &input, 1, &1, &d) },
+                fmi2OK
+            );
+        }
+    }
+    let mut row: Vec<u64> = Vec::new();
+    if me {
+        // One explicit RK4 step of 1e-5 s through the model-exchange interface.
+        let n = nx(kind);
+        let h = 1e-5;
+        let t = fmu.get("time");
+        let mut x = vec![0.0; n];
+        unsafe { assert_eq!(fmi2GetContinuousStates(fmu.c, x.as_mut_ptr(), n), fmi2OK) };
+        let f = |t: f64, x: &[f64]| -> Vec<f64> {
+            let mut dx = vec![0.0; n];
+            unsafe {
+                assert_eq!(fmi2SetTime(fmu.c, t), fmi2OK);
+                assert_eq!(fmi2SetContinuousStates(fmu.c, x.as_ptr(), n), fmi2OK);
+                assert_eq!(fmi2GetDerivatives(fmu.c, dx.as_mut_ptr(), n), fmi2OK);
+            }
+            dx
+        };
+        let k1 = f(t, &x);
+        let x2: Vec<f64> = x.iter().zip(&k1).map(|(a, b)| a + 0.5 * h * b).collect();
+        let k2 = f(t + 0.5 * h, &x2);
+        let x3: Vec<f64> = x.iter().zip(&k2).map(|(a, b)| a + 0.5 * h * b).collect();
+        let k3 = f(t + 0.5 * h, &x3);
+        let x4: Vec<f64> = x.iter().zip(&k3).map(|(a, b)| a + h * b).collect();
+        let k4 = f(t + h, &x4);
+        let xn: Vec<f64> = (0..n)
+            .map(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+            .collect();
+        unsafe {
+            assert_eq!(fmi2SetTime(fmu.c, t + h), fmi2OK);
+            assert_eq!(fmi2SetContinuousStates(fmu.c, xn.as_ptr(), n), fmi2OK);
+            let (mut e, mut term) = (0, 0);
+            assert_eq!(
+                fmi2CompletedIntegratorStep(fmu.c, 1, &mut e, &mut term),
+                fmi2OK
+            );
+        }
+        row.extend(xn.iter().map(|v| v.to_bits()));
+    } else {
+        if k == 200 && has_motor(kind) {
+            assert_eq!(fmu.set("supply.f", 50.0), fmi2OK);
+        }
+        let t = fmu.get("time");
+        assert_eq!(fmu.step(t, 1e-3), fmi2OK, "{:?}", fmu.log.take());
+    }
+    let vrs = outputs(kind);
+    let mut v = vec![0.0; vrs.len()];
+    assert_eq!(
+        unsafe { fmi2GetReal(fmu.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) },
+        fmi2OK
+    );
+    row.extend(v.iter().map(|x| x.to_bits()));
+    row
+}
+
+fn resume_name(kind: ModelKind, me: bool) -> String {
+    format!("{}-{}", kind.identifier(), if me { "me" } else { "cs" })
+}
+
+fn rows_text(rows: &[Vec<u64>]) -> String {
+    rows.iter()
+        .map(|r| {
+            r.iter()
+                .map(|b| b.to_string())
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn serialized_states_resume_bit_for_bit_in_a_fresh_process() {
+    let configs: Vec<(ModelKind, bool)> = ModelKind::ALL
+        .into_iter()
+        .flat_map(|k| [(k, false), (k, true)])
+        .collect();
+    if let Ok(dir) = std::env::var(RESUME_ENV) {
+        // The child: a fresh process, fresh instances, only the bytes on disk.
+        for (kind, me) in configs {
+            let path = std::path::Path::new(&dir).join(resume_name(kind, me));
+            let bytes = std::fs::read(path.with_extension("state")).unwrap();
+            let fmu = if me {
+                Fmu::new_me(kind)
+            } else {
+                Fmu::new(kind)
+            };
+            let (st, s) = deserialize(&fmu, &bytes);
+            assert_eq!(st, fmi2OK, "{:?}", fmu.log.take());
+            assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, s) }, fmi2OK);
+            free_state(&fmu, s);
+            let rows: Vec<Vec<u64>> = (RESUME_AT..RESUME_TOTAL)
+                .map(|k| resume_step(&fmu, me, k))
+                .collect();
+            std::fs::write(path.with_extension("out"), rows_text(&rows)).unwrap();
+        }
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("rp-fmu-reliability-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut expected = Vec::new();
+    for &(kind, me) in &configs {
+        // The uninterrupted run, on an instance whose state is never taken.
+        let plain = resume_instance(kind, me);
+        let rows: Vec<Vec<u64>> = (0..RESUME_TOTAL)
+            .map(|k| resume_step(&plain, me, k))
+            .collect();
+        expected.push(rows_text(&rows[RESUME_AT..]));
+        // The interrupted one: run to the save point, serialize, write.
+        let fmu = resume_instance(kind, me);
+        for k in 0..RESUME_AT {
+            resume_step(&fmu, me, k);
+        }
+        let s = get_state(&fmu);
+        let bytes = serialize(&fmu, s);
+        free_state(&fmu, s);
+        let path = dir.join(resume_name(kind, me));
+        std::fs::write(path.with_extension("state"), &bytes).unwrap();
+    }
+    let status = std::process::Command::new(std::env::current_exe().unwrap())
+        .args([
+            "--exact",
+            "serialized_states_resume_bit_for_bit_in_a_fresh_process",
+            "--test-threads",
+            "1",
+        ])
+        .env(RESUME_ENV, &dir)
+        .status()
+        .unwrap();
+    assert!(status.success(), "the child process failed");
+    for (&(kind, me), want) in configs.iter().zip(&expected) {
+        let path = dir.join(resume_name(kind, me)).with_extension("out");
+        let got = std::fs::read_to_string(path).unwrap();
+        assert!(
+            got == *want,
+            "{kind:?} {}: the resumed run differs from the uninterrupted one",
+            if me { "ME" } else { "CS" }
+        );
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+// -- Forged serialized states ------------------------------------------------------------------
+
+#[test]
+fn forged_serialized_states_are_refused_or_harmless() {
+    // Every byte offset of the payload overwritten with a NaN, an infinity or all-ones bytes,
+    // the checksum recomputed so the frame is valid: the decoder is the last line of defence.
+    let start = Instant::now();
+    let (mut tried, mut accepted, mut f1c) = (0, 0, 0);
+    for kind in ModelKind::ALL {
+        for me in [false, true] {
+            let src = reach(
+                kind,
+                me,
+                if me {
+                    State::EventMode
+                } else {
+                    State::StepComplete
+                },
+            );
+            let s = get_state(&src);
+            let bytes = serialize(&src, s);
+            free_state(&src, s);
+            let target = reach(kind, me, State::Instantiated);
+            let p = payload_offset(&bytes);
+            let end = bytes.len() - 8;
+            for off in p..end {
+                for pattern in [
+                    f64::NAN.to_le_bytes(),
+                    f64::INFINITY.to_le_bytes(),
+                    [0xff; 8],
+                ] {
+                    let mut b = bytes.clone();
+                    let n = 8.min(end - off);
+                    b[off..off + n].copy_from_slice(&pattern[..n]);
+                    if b == bytes {
+                        continue;
+                    }
+                    tried += 1;
+                    let (st, fs) = deserialize(&target, &reseal(b));
+                    let msgs = target.log.take();
+                    assert_no_internal_error(&msgs, &|| format!("forged at {off}"));
+                    if st != fmi2OK {
+                        assert_eq!(st, fmi2Error);
+                        assert!(fs.is_null());
+                        assert!(logged(&msgs, fmi2Error, "fmi2DeSerializeFMUstate"));
+                        assert_eq!(unsafe { fmi2Reset(target.c) }, fmi2OK);
+                        continue;
+                    }
+                    // Accepted: a state the FMU must live with. Non-finite outputs with
+                    // fmi2OK are finding F1c, counted; anything else must behave.
+                    accepted += 1;
+                    assert_eq!(unsafe { fmi2SetFMUstate(target.c, fs) }, fmi2OK);
+                    free_state(&target, fs);
+                    let vrs = outputs(kind);
+                    let mut v = vec![0.0; vrs.len()];
+                    let g =
+                        unsafe { fmi2GetReal(target.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+                    assert_eq!(g, fmi2OK);
+                    if !v.iter().all(|x| x.is_finite()) {
+                        f1c += 1;
+                    }
+                    if !me {
+                        let t = sim_time(&target);
+                        let s = unsafe { fmi2DoStep(target.c, t, 1e-3, 1) };
+                        assert!(
+                            [fmi2OK, fmi2Discard, fmi2Error].contains(&s),
+                            "{kind:?} forged at {off}: DoStep {s}"
+                        );
+                    }
+                    let msgs = target.log.take();
+                    assert_no_internal_error(&msgs, &|| format!("forged at {off}"));
+                    assert_eq!(unsafe { fmi2Reset(target.c) }, fmi2OK);
+                }
+            }
+        }
+    }
+    println!(
+        "forged states: {tried} tried, {accepted} accepted, {f1c} of them with non-finite \
+         outputs under fmi2OK (finding F1c); {:.2} s",
+        start.elapsed().as_secs_f64()
+    );
+}
