@@ -3,6 +3,35 @@
 //! `rp_fmu::fmi2::exports`, as an importer makes them; after each call the instance's state is
 //! also read white-box and compared with the state the rules give. Run with `--nocapture` to
 //! see the counts.
+//!
+//! | # | test | what it shows | count (when written) |
+//! |---|---|---|---|
+//! | 1 | `bad_call_matrix` | 40 functions x every reachable state (co-simulation: instantiated, initializationMode, stepComplete, stepFailed, terminated, error; model exchange: instantiated, initializationMode, eventMode, continuousTimeMode, terminated, error) x 292 argument cases (NULL arrays with n > 0, unknown, out-of-range and foreign value references, wrong types, NaN, infinite and huge values, absurd parameters, bad steps and communication points, truncated, flipped, random and resealed serialized states, foreign FMU states, bad status kinds), 3 models: the exact status, the state afterwards, a message for every non-OK status, then fmi2Reset and a fresh start work. Plus every function with a NULL instance, fmi2GetTypesPlatform and fmi2GetVersion, and fmi2Instantiate with bad GUIDs, fmuTypes, names, callbacks and malformed resource URIs | 10 447 cases (10 236 + 43 + 168) in 0.2 s |
+//! | 2 | `random_call_sequences` | proptest, random calls with random arguments (garbage value references, NaN, inf, huge values, bad steps and points, FMU states, re-instantiation) against a model of the state machine: a status the rules allow, the predicted state (no illegal call accepted), a message for non-OK, no panic caught at the boundary, fmi2OK GetReal values finite | 2 000 sequences, ~400 000 calls, 3 s (`RP_FMU_SEQUENCES`, `PROPTEST_RNG_SEED` change them; 20 000 sequences / 4 million calls were run once) |
+//! | 3 | `memory_workload`; `valgrind_workload` via `tests/valgrind.sh` | instantiate/free cycles with steps, FMU state get/set/free, serialize/deserialize, refused and warned instantiation, error paths: 0 memcheck errors, 0 bytes definitely lost | 300 cycles always; 10 000 under valgrind (~40 s) |
+//! | 4 | `eight_instances_on_two_threads_are_bit_identical_to_a_sequential_run` | 8 instances made on one thread, stepped on 2 others in lock step, give every Real variable bit-identical to a run one after another | 8 x 300 steps |
+//! | 5 | `blow_ups_are_discards_...`, `a_step_beyond_the_step_budget_...`, `huge_steps_end_in_bounded_time` | parameter sets that blow the model up give fmi2Discard with fmi2LastSuccessfulTime and fmi2Terminated, never NaN with fmi2OK (also in model exchange); screw.K = 1e12 gives a Discard naming the step budget in bounded time, and a rollback recovers | 11 parameter sets; 2 models; 6 huge steps |
+//! | 6 | `serialized_states_resume_bit_for_bit_in_a_fresh_process` | a state serialized mid-run (inputs, input derivatives, a retuned frequency in it) and resumed by a child process reproduces the uninterrupted run bit for bit | 3 models x CS and ME |
+//! | 7 | `forged_serialized_states_are_refused_or_harmless` | every payload byte offset overwritten with NaN, inf or 0xff bytes and the checksum recomputed: refused with fmi2Error, or a state the FMU lives with | 14 640 forged states |
+//! | F | `finding_*` (ignored) | the right behaviour where the FMU departs from the standard or from "never non-finite with fmi2OK"; they fail today | 7 |
+//!
+//! Findings (the tests above assert the present behaviour exactly and count F1 where it occurs):
+//! - F1a: fmi2GetReal of der(motor.i_a), der(motor.i_b) is +-inf with fmi2OK when a voltage
+//!   input is huge (1e308); fmi2GetDerivatives refuses the same values with fmi2Discard.
+//! - F1b: positive parameters are only checked for finite > 0: screw.lead, arm.length or
+//!   arm.thickness = 5e-324 is accepted, then fmi2GetReal gives NaN outputs (and inf/NaN
+//!   arm.f[i]) with fmi2OK in initializationMode (fmi2ExitInitializationMode then Discards).
+//! - F1c: fmi2DeSerializeFMUstate checks the frame and that every number is finite, not that
+//!   the state's outputs are: a resealed state (e.g. initializationMode with a denormal
+//!   screw.lead relabelled stepComplete, or a state component of -1e308) is accepted and
+//!   fmi2GetReal then gives NaN/inf with fmi2OK.
+//! - F2: fmi2SetRealInputDerivatives is refused in instantiated; FMI 2.0 §4.2.4 allows it.
+//! - F3: fmi2GetRealOutputDerivatives is refused in terminated and error; §4.2.4 allows them.
+//! - F4: in continuousTimeMode fmi2SetInteger/Boolean/String with nvr = 0 return fmi2OK;
+//!   §3.2.3 does not allow these calls there (minor).
+//! - F5: an FMU state the importer did not free outlives fmi2FreeInstance (valgrind: 2 672
+//!   bytes definitely lost per state); §2.1.5 says fmi2FreeInstance frees all memory the
+//!   FMU's functions allocated (minor; importers are told to free states).
 
 mod common;
 #[path = "reliability/harness.rs"]
@@ -1038,4 +1067,124 @@ fn forged_serialized_states_are_refused_or_harmless() {
          outputs under fmi2OK (finding F1c); {:.2} s",
         start.elapsed().as_secs_f64()
     );
+}
+
+// -- Findings ---------------------------------------------------------------------------------
+// What the standard (or the suite's finiteness rule) expects where the FMU departs from it. Each
+// fails today and is ignored; `cargo test --release --test reliability -- --ignored finding`
+// shows them. The suite above asserts the implementation's present behaviour exactly and counts
+// these cases where they occur.
+
+#[test]
+#[ignore = "finding F1a: fmi2GetReal of a state derivative is +-inf with fmi2OK"]
+fn finding_f1a_get_real_of_a_derivative_is_never_non_finite_with_ok() {
+    let fmu = Fmu::new(ModelKind::RpDrive);
+    assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
+    fmu.init();
+    assert_eq!(fmu.set("supply.u_a", 1e308), fmi2OK);
+    let vr = fmu.vr("der(motor.i_a)");
+    let mut v = 0.0;
+    let s = unsafe { fmi2GetReal(fmu.c, &vr, 1, &mut v) };
+    // fmi2GetDerivatives refuses the same value with fmi2Discard.
+    assert!(
+        s != fmi2OK || v.is_finite(),
+        "fmi2GetReal(der(motor.i_a)) = {v} with fmi2OK"
+    );
+}
+
+#[test]
+#[ignore = "finding F1b: a denormal screw.lead or arm.length is accepted, then outputs are NaN with fmi2OK"]
+fn finding_f1b_extreme_parameters_never_give_non_finite_values_with_ok() {
+    for (kind, name, probe) in [
+        (ModelKind::RpDrive, "screw.lead", "motor.theta"),
+        (ModelKind::FlexibleArm, "arm.length", "arm.w_tip"),
+        (ModelKind::FlexibleArm, "arm.thickness", "arm.f[2]"),
+    ] {
+        let fmu = Fmu::new(kind);
+        let set = fmu.set(name, 5e-324);
+        enter_init(&fmu);
+        let vr = fmu.vr(probe);
+        let mut v = 0.0;
+        let s = unsafe { fmi2GetReal(fmu.c, &vr, 1, &mut v) };
+        assert!(
+            set != fmi2OK || s != fmi2OK || v.is_finite(),
+            "{kind:?}: {name} = 5e-324 accepted, then {probe} = {v} with fmi2OK"
+        );
+    }
+}
+
+#[test]
+#[ignore = "finding F1c: a resealed serialized state is accepted although its outputs are NaN"]
+fn finding_f1c_a_serialized_state_with_non_finite_outputs_is_refused() {
+    // A legal state in initializationMode with screw.lead = 5e-324, relabelled stepComplete
+    // and resealed: fmi2ExitInitializationMode would have refused it (fmi2Discard), the
+    // decoder does not.
+    let fmu = Fmu::new(ModelKind::RpDrive);
+    assert_eq!(fmu.set("screw.lead", 5e-324), fmi2OK);
+    enter_init(&fmu);
+    let s = get_state(&fmu);
+    let mut bytes = serialize(&fmu, s);
+    free_state(&fmu, s);
+    let p = payload_offset(&bytes);
+    bytes[p] = State::StepComplete as u8;
+    let other = Fmu::new(ModelKind::RpDrive);
+    let (st, forged) = deserialize(&other, &reseal(bytes));
+    if st != fmi2OK {
+        return;
+    }
+    assert_eq!(unsafe { fmi2SetFMUstate(other.c, forged) }, fmi2OK);
+    free_state(&other, forged);
+    let vr = other.vr("motor.theta");
+    let mut v = 0.0;
+    let g = unsafe { fmi2GetReal(other.c, &vr, 1, &mut v) };
+    assert!(
+        g != fmi2OK || v.is_finite(),
+        "state accepted; in {} motor.theta = {v} with fmi2OK",
+        state_of(&other)
+    );
+}
+
+#[test]
+#[ignore = "finding F2: FMI 2.0 §4.2.4 allows fmi2SetRealInputDerivatives in instantiated"]
+fn finding_f2_set_real_input_derivatives_is_allowed_in_instantiated() {
+    let fmu = Fmu::new(ModelKind::RpDrive);
+    let vr = fmu.vr("slider.F_arm");
+    let s = unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &1, &1.0) };
+    assert_eq!(s, fmi2OK, "{:?}", fmu.log.take());
+}
+
+#[test]
+#[ignore = "finding F3: FMI 2.0 §4.2.4 allows fmi2GetRealOutputDerivatives in terminated and error"]
+fn finding_f3_get_real_output_derivatives_is_allowed_in_terminated_and_error() {
+    for state in [State::Terminated, State::Error] {
+        let fmu = reach(ModelKind::RpDrive, false, state);
+        let vr = fmu.vr("motor.speed");
+        let mut d = 0.0;
+        let s = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &vr, 1, &1, &mut d) };
+        assert_eq!(s, fmi2OK, "in {state}: {:?}", fmu.log.take());
+    }
+}
+
+#[test]
+#[ignore = "finding F4: FMI 2.0 §3.2.3 allows no fmi2SetInteger/Boolean/String in continuousTimeMode"]
+fn finding_f4_set_integer_is_refused_in_continuous_time_mode() {
+    let fmu = reach(ModelKind::RpDrive, true, State::ContinuousTimeMode);
+    let s = unsafe { fmi2SetInteger(fmu.c, null(), 0, null()) };
+    assert_eq!(
+        s, fmi2Error,
+        "fmi2SetInteger with nvr = 0 in continuousTimeMode"
+    );
+}
+
+/// Run under valgrind, this leaks: fmi2FreeInstance does not free FMU states the importer did
+/// not free (FMI 2.0 §2.1.5: fmi2FreeInstance "frees all the allocated memory ... allocated by
+/// the functions of the FMU interface").
+/// `valgrind --leak-check=full <test binary> --ignored --exact finding_f5_free_instance_leaves_no_fmu_state_behind`
+#[test]
+#[ignore = "finding F5: run under valgrind; an FMU state not freed outlives fmi2FreeInstance"]
+fn finding_f5_free_instance_leaves_no_fmu_state_behind() {
+    let fmu = Fmu::new(ModelKind::RpSystem);
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, fmi2OK);
+    drop(fmu);
 }
