@@ -13,6 +13,7 @@ pub mod importer;
 pub mod package;
 pub mod pipeline;
 pub mod plot;
+pub mod ssp;
 pub mod symbols;
 pub mod xml;
 

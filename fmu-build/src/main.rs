@@ -6,6 +6,7 @@ use fmu_build::cosim::{self, CosimOptions};
 use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
 use fmu_build::pipeline::{self, BuildOptions};
+use fmu_build::ssp;
 use fmu_build::symbols;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
@@ -141,6 +142,27 @@ enum Cmd {
     Check {
         /// The .so file
         so: PathBuf,
+    },
+    /// Write an SSP 1.0 package of RPDrive + FlexibleArm (SystemStructure.ssd and the FMUs)
+    Ssp {
+        /// Folder holding RPDrive.fmu and FlexibleArm.fmu
+        #[arg(long, value_name = "DIR")]
+        fmus: PathBuf,
+        /// The .ssp file to write
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
+        /// Stop time of the DefaultExperiment [s]
+        #[arg(long, default_value_t = 1.0)]
+        stop: f64,
+        /// Fixed communication step of the OSP annotation [s]
+        #[arg(long, default_value_t = 1e-4)]
+        step: f64,
+        /// Parameter value of the drive, e.g. --set-drive supply.f=50 (repeatable)
+        #[arg(long = "set-drive", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_drive: Vec<(String, f64)>,
+        /// Parameter value of the arm, e.g. --set-arm arm.zeta=0.02 (repeatable)
+        #[arg(long = "set-arm", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_arm: Vec<(String, f64)>,
     },
 }
 
@@ -339,6 +361,29 @@ fn run(cli: Cli) -> Result<()> {
                     report.exports.toolchain.join(", ")
                 );
             }
+        }
+        Cmd::Ssp {
+            fmus,
+            out,
+            stop,
+            step,
+            set_drive,
+            set_arm,
+        } => {
+            let opts = ssp::SspOptions {
+                start: 0.0,
+                stop,
+                step,
+                drive_values: set_drive,
+                arm_values: set_arm,
+            };
+            let written = ssp::write_ssp(&fmus, &out, &opts)?;
+            println!(
+                "{}: slider.m_payload = arm.m_residual = {} kg",
+                written.path.display(),
+                number(written.m_residual)
+            );
+            println!("wrote {}", written.path.display());
         }
     }
     Ok(())

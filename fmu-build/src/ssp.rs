@@ -1,0 +1,537 @@
+//! An SSP 1.0 package (System Structure and Parameterization) of RPDrive + FlexibleArm.
+//!
+//! The package is a zip archive with `SystemStructure.ssd` at its root and the two FMUs under
+//! `resources/`. The SSD names the two components `drive` and `arm`, declares the connectors the
+//! coupling needs, connects them the way [`crate::cosim`] couples the FMUs (the slider's
+//! acceleration drives the arm's base, the arm's base force loads the slider) and binds one
+//! inline parameter set, [`PARAMETER_SET`], to each component. The drive's payload in that set
+//! is the arm's residual mass as the arm FMU computes it (read through the C ABI, not typed in).
+//!
+//! What the two masters of the tests read from it (see their loaders): libcosim takes the
+//! components, the connections, the first parameter set of each component and the step size
+//! of the `com.opensimulationplatform` annotation of `DefaultExperiment`; ecos takes the
+//! components, the connections and the parameter sets by name (applied when the simulation is
+//! initialized with that name) and needs the step size from its caller. Both match element
+//! names with their `ssd:`/`ssc:`/`ssv:` prefixes literally, so the writer uses exactly those.
+
+use crate::cosim::{
+    ARM_ACCEL, ARM_FORCE, ARM_RESIDUAL_MASS, DRIVE_ACCEL, DRIVE_FORCE, DRIVE_PAYLOAD,
+};
+use crate::importer::{self, Fmu, ModelDescription, StartValues, VarType};
+use anyhow::{bail, ensure, Context, Result};
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+use std::fs::File;
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, DateTime, ZipWriter};
+
+/// Namespace of `ssc:` (SystemStructureCommon).
+pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+/// Namespace of `ssd:` (SystemStructureDescription).
+pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+/// Namespace of `ssv:` (SystemStructureParameterValues).
+pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+/// Namespace of the Open Simulation Platform's annotations (libcosim's step size).
+pub const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// The annotation type libcosim reads.
+pub const OSP_ANNOTATION: &str = "com.opensimulationplatform";
+
+/// Name of the SSD file inside the package.
+pub const SSD_ENTRY: &str = "SystemStructure.ssd";
+/// Name of the inline parameter set of every component.
+pub const PARAMETER_SET: &str = "initialValues";
+/// Component name of RPDrive.
+pub const DRIVE: &str = "drive";
+/// Component name of FlexibleArm.
+pub const ARM: &str = "arm";
+/// The FMU files the package holds, as (component, model identifier).
+pub const COMPONENTS: [(&str, &str); 2] = [(DRIVE, "RPDrive"), (ARM, "FlexibleArm")];
+
+/// Outputs declared as connectors besides the coupled ones, so that a master's tooling shows
+/// them (connections need only the coupled ones).
+const DRIVE_OUTPUTS: [&str; 3] = ["motor.speed", "slider.x", "slider.v"];
+const ARM_OUTPUTS: [&str; 1] = ["arm.w_tip"];
+
+/// Options of [`write_ssp`].
+#[derive(Clone, Debug)]
+pub struct SspOptions {
+    /// `DefaultExperiment` start time [s].
+    pub start: f64,
+    /// `DefaultExperiment` stop time [s].
+    pub stop: f64,
+    /// Fixed communication step [s] of the OSP annotation.
+    pub step: f64,
+    /// Parameter values of the drive (besides the payload, which comes from the arm).
+    pub drive_values: StartValues,
+    /// Parameter values of the arm.
+    pub arm_values: StartValues,
+}
+
+impl Default for SspOptions {
+    fn default() -> Self {
+        SspOptions {
+            start: 0.0,
+            stop: 1.0,
+            step: 1e-4,
+            drive_values: Vec::new(),
+            arm_values: Vec::new(),
+        }
+    }
+}
+
+/// One parameter binding: name, type and value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parameter {
+    /// Variable name in the component's FMU.
+    pub name: String,
+    /// `Real` or `Integer`.
+    pub ty: VarType,
+    /// The value (whole for Integer).
+    pub value: f64,
+}
+
+/// A component of the system.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Component {
+    /// Instance name.
+    pub name: String,
+    /// `resources/<Identifier>.fmu`.
+    pub source: String,
+    /// Connectors: (name, kind, type).
+    pub connectors: Vec<(String, &'static str, VarType)>,
+    /// The inline parameter set [`PARAMETER_SET`] (may be empty).
+    pub parameters: Vec<Parameter>,
+}
+
+/// Everything the SSD states.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SystemSpec {
+    /// The components.
+    pub components: Vec<Component>,
+    /// Connections: (start element, start connector, end element, end connector).
+    pub connections: Vec<(String, String, String, String)>,
+    /// Start time [s].
+    pub start: f64,
+    /// Stop time [s].
+    pub stop: f64,
+    /// Step [s].
+    pub step: f64,
+}
+
+/// A parameter of `md` with `value`, checked: it must be a parameter (not a calculated one) of
+/// type Real or Integer. Enumerations are refused: libcosim and ecos drop Enumeration
+/// variables from the FMU's interface, so a binding to one would be lost.
+fn parameter(md: &ModelDescription, name: &str, value: f64) -> Result<Parameter> {
+    let v = md.require(name)?;
+    ensure!(
+        v.causality == "parameter",
+        "{} {name}: only parameters can be bound, it is a {} variable",
+        md.model_identifier,
+        v.causality
+    );
+    ensure!(value.is_finite(), "{name}: the value must be finite");
+    match v.ty {
+        VarType::Real => {}
+        VarType::Integer => ensure!(
+            value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX),
+            "{name} is an Integer: {value} is not a whole number"
+        ),
+        VarType::Enumeration => bail!(
+            "{name} is an Enumeration: libcosim and ecos ignore Enumeration variables, so \
+             an SSP binding of it would be dropped"
+        ),
+        other => bail!("{name} is a {other:?} variable"),
+    }
+    Ok(Parameter {
+        name: name.to_string(),
+        ty: v.ty,
+        value,
+    })
+}
+
+/// Replaces or appends `p` in `list` (the last value given for a name wins).
+fn put(list: &mut Vec<Parameter>, p: Parameter) {
+    match list.iter_mut().find(|q| q.name == p.name) {
+        Some(q) => *q = p,
+        None => list.push(p),
+    }
+}
+
+/// The arm's residual mass: the FMU is instantiated with `arm_values` set and asked for
+/// `arm.m_residual` in initialization mode, where a calculated parameter is known.
+pub fn residual_mass(arm: &Fmu, arm_values: &[(String, f64)]) -> Result<f64> {
+    let mut inst = arm.instantiate("ssp_residual_mass", false)?;
+    inst.setup_experiment(None, 0.0, None)?;
+    importer::set_start_values(&mut inst, arm_values)?;
+    inst.enter_initialization_mode()?;
+    let m = inst.get_real(ARM_RESIDUAL_MASS)?;
+    inst.exit_initialization_mode()?;
+    inst.terminate()?;
+    ensure!(
+        m.is_finite() && m >= 0.0,
+        "{ARM_RESIDUAL_MASS} = {m} is no mass"
+    );
+    Ok(m)
+}
+
+/// The system of the two FMUs described by `drive` and `arm` (the arm's residual mass is
+/// `m_residual`), with the parameter values of `opts`.
+pub fn system_spec(
+    drive: &ModelDescription,
+    arm: &ModelDescription,
+    m_residual: f64,
+    opts: &SspOptions,
+) -> Result<SystemSpec> {
+    ensure!(
+        opts.step > 0.0 && opts.stop > opts.start,
+        "need step > 0 and stop > start (got step {}, start {}, stop {})",
+        opts.step,
+        opts.start,
+        opts.stop
+    );
+    for (md, names) in [
+        (drive, [DRIVE_FORCE, DRIVE_ACCEL, DRIVE_PAYLOAD]),
+        (arm, [ARM_FORCE, ARM_ACCEL, ARM_RESIDUAL_MASS]),
+    ] {
+        for n in names {
+            md.require(n)
+                .context("these FMUs cannot be coupled as drive and arm")?;
+        }
+    }
+    // The drive's set: its supply frequency as declared (so the set states it), the user's
+    // values, and the payload, which always follows the arm.
+    let mut drive_params = Vec::new();
+    if let Some(f) = drive.variable("supply.f").and_then(|v| v.start.as_deref()) {
+        let f: f64 = f
+            .trim()
+            .parse()
+            .with_context(|| format!("supply.f start=\"{f}\""))?;
+        put(&mut drive_params, parameter(drive, "supply.f", f)?);
+    }
+    for (name, value) in &opts.drive_values {
+        ensure!(
+            name != DRIVE_PAYLOAD,
+            "{DRIVE_PAYLOAD} is the arm's {ARM_RESIDUAL_MASS}; set the arm's parameters instead"
+        );
+        put(&mut drive_params, parameter(drive, name, *value)?);
+    }
+    put(
+        &mut drive_params,
+        parameter(drive, DRIVE_PAYLOAD, m_residual)?,
+    );
+    let mut arm_params = Vec::new();
+    for (name, value) in &opts.arm_values {
+        put(&mut arm_params, parameter(arm, name, *value)?);
+    }
+
+    let connectors = |md: &ModelDescription,
+                      coupled: &[(&str, &'static str)],
+                      outputs: &[&str],
+                      params: &[Parameter]|
+     -> Result<Vec<(String, &'static str, VarType)>> {
+        let mut c = Vec::new();
+        let mut add = |name: &str, kind: &'static str| -> Result<()> {
+            if c.iter().any(|(n, _, _): &(String, _, _)| n == name) {
+                return Ok(());
+            }
+            let v = md.require(name)?;
+            c.push((name.to_string(), kind, v.ty));
+            Ok(())
+        };
+        for (name, kind) in coupled {
+            add(name, kind)?;
+        }
+        for name in outputs {
+            if md.variable(name).is_some() {
+                add(name, "output")?;
+            }
+        }
+        for p in params {
+            add(&p.name, "parameter")?;
+        }
+        Ok(c)
+    };
+    let drive_c = connectors(
+        drive,
+        &[(DRIVE_FORCE, "input"), (DRIVE_ACCEL, "output")],
+        &DRIVE_OUTPUTS,
+        &drive_params,
+    )?;
+    let arm_c = connectors(
+        arm,
+        &[
+            (ARM_ACCEL, "input"),
+            (ARM_FORCE, "output"),
+            (ARM_RESIDUAL_MASS, "calculatedParameter"),
+        ],
+        &ARM_OUTPUTS,
+        &arm_params,
+    )?;
+    let source = |id: &str| format!("resources/{id}.fmu");
+    Ok(SystemSpec {
+        components: vec![
+            Component {
+                name: DRIVE.into(),
+                source: source(&drive.model_identifier),
+                connectors: drive_c,
+                parameters: drive_params,
+            },
+            Component {
+                name: ARM.into(),
+                source: source(&arm.model_identifier),
+                connectors: arm_c,
+                parameters: arm_params,
+            },
+        ],
+        connections: vec![
+            (
+                DRIVE.into(),
+                DRIVE_ACCEL.into(),
+                ARM.into(),
+                ARM_ACCEL.into(),
+            ),
+            (
+                ARM.into(),
+                ARM_FORCE.into(),
+                DRIVE.into(),
+                DRIVE_FORCE.into(),
+            ),
+        ],
+        start: opts.start,
+        stop: opts.stop,
+        step: opts.step,
+    })
+}
+
+fn type_element(ty: VarType, prefix: &str) -> String {
+    let t = match ty {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+        VarType::Enumeration => "Enumeration",
+    };
+    format!("{prefix}:{t}")
+}
+
+/// A double as the shortest text that reads back to the same value.
+fn real(x: f64) -> String {
+    format!("{x}")
+}
+
+struct Doc {
+    w: Writer<Vec<u8>>,
+}
+
+impl Doc {
+    fn tag<'a>(name: &'a str, attrs: &'a [(&'a str, String)]) -> BytesStart<'a> {
+        BytesStart::new(name).with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
+    }
+
+    fn start(&mut self, name: &str, attrs: &[(&str, String)]) -> std::io::Result<()> {
+        self.w.write_event(Event::Start(Self::tag(name, attrs)))
+    }
+
+    fn empty(&mut self, name: &str, attrs: &[(&str, String)]) -> std::io::Result<()> {
+        self.w.write_event(Event::Empty(Self::tag(name, attrs)))
+    }
+
+    fn end(&mut self, name: &str) -> std::io::Result<()> {
+        self.w.write_event(Event::End(BytesEnd::new(name)))
+    }
+}
+
+/// The text of `SystemStructure.ssd` for `spec`.
+pub fn system_structure(spec: &SystemSpec) -> String {
+    let mut doc = Doc {
+        w: Writer::new_with_indent(Vec::new(), b' ', 2),
+    };
+    write_ssd(&mut doc, spec).expect("writing XML into memory cannot fail");
+    let mut text = String::from_utf8(doc.w.into_inner()).expect("the writer writes UTF-8");
+    text.push('\n');
+    text
+}
+
+fn write_ssd(doc: &mut Doc, spec: &SystemSpec) -> std::io::Result<()> {
+    doc.w
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    doc.start(
+        "ssd:SystemStructureDescription",
+        &[
+            ("xmlns:ssc", NS_SSC.into()),
+            ("xmlns:ssd", NS_SSD.into()),
+            ("xmlns:ssv", NS_SSV.into()),
+            ("xmlns:osp", NS_OSP.into()),
+            ("version", "1.0".into()),
+            ("name", "RPManipulator".into()),
+            (
+                "description",
+                "RP flexible manipulator: RPDrive (PMSM, ball screw, slider) coupled with \
+                 FlexibleArm"
+                    .into(),
+            ),
+            (
+                "generationTool",
+                rp_fmu::fmi2::description::GENERATION_TOOL.into(),
+            ),
+        ],
+    )?;
+    doc.start(
+        "ssd:System",
+        &[
+            ("name", "DriveAndArm".into()),
+            (
+                "description",
+                "slider.a drives the arm's base, arm.F_base loads the slider; the drive carries \
+                 the arm's residual mass"
+                    .into(),
+            ),
+        ],
+    )?;
+    doc.start("ssd:Elements", &[])?;
+    for c in &spec.components {
+        doc.start(
+            "ssd:Component",
+            &[
+                ("name", c.name.clone()),
+                ("type", "application/x-fmu-sharedlibrary".into()),
+                ("source", c.source.clone()),
+                ("implementation", "CoSimulation".into()),
+            ],
+        )?;
+        doc.start("ssd:Connectors", &[])?;
+        for (name, kind, ty) in &c.connectors {
+            doc.start(
+                "ssd:Connector",
+                &[("name", name.clone()), ("kind", (*kind).into())],
+            )?;
+            doc.empty(&type_element(*ty, "ssc"), &[])?;
+            doc.end("ssd:Connector")?;
+        }
+        doc.end("ssd:Connectors")?;
+        if !c.parameters.is_empty() {
+            doc.start("ssd:ParameterBindings", &[])?;
+            doc.start(
+                "ssd:ParameterBinding",
+                &[("type", "application/x-ssp-parameter-set".into())],
+            )?;
+            doc.start("ssd:ParameterValues", &[])?;
+            doc.start(
+                "ssv:ParameterSet",
+                &[("version", "1.0".into()), ("name", PARAMETER_SET.into())],
+            )?;
+            doc.start("ssv:Parameters", &[])?;
+            for p in &c.parameters {
+                doc.start("ssv:Parameter", &[("name", p.name.clone())])?;
+                let value = match p.ty {
+                    VarType::Integer => format!("{}", p.value as i64),
+                    _ => real(p.value),
+                };
+                doc.empty(&type_element(p.ty, "ssv"), &[("value", value)])?;
+                doc.end("ssv:Parameter")?;
+            }
+            doc.end("ssv:Parameters")?;
+            doc.end("ssv:ParameterSet")?;
+            doc.end("ssd:ParameterValues")?;
+            doc.end("ssd:ParameterBinding")?;
+            doc.end("ssd:ParameterBindings")?;
+        }
+        doc.end("ssd:Component")?;
+    }
+    doc.end("ssd:Elements")?;
+    doc.start("ssd:Connections", &[])?;
+    for (se, sc, ee, ec) in &spec.connections {
+        doc.empty(
+            "ssd:Connection",
+            &[
+                ("startElement", se.clone()),
+                ("startConnector", sc.clone()),
+                ("endElement", ee.clone()),
+                ("endConnector", ec.clone()),
+            ],
+        )?;
+    }
+    doc.end("ssd:Connections")?;
+    doc.end("ssd:System")?;
+    doc.start(
+        "ssd:DefaultExperiment",
+        &[
+            ("startTime", real(spec.start)),
+            ("stopTime", real(spec.stop)),
+        ],
+    )?;
+    doc.start("ssd:Annotations", &[])?;
+    doc.start("ssc:Annotation", &[("type", OSP_ANNOTATION.into())])?;
+    doc.start("osp:Algorithm", &[])?;
+    doc.empty(
+        "osp:FixedStepAlgorithm",
+        &[("baseStepSize", real(spec.step))],
+    )?;
+    doc.end("osp:Algorithm")?;
+    doc.end("ssc:Annotation")?;
+    doc.end("ssd:Annotations")?;
+    doc.end("ssd:DefaultExperiment")?;
+    doc.end("ssd:SystemStructureDescription")?;
+    Ok(())
+}
+
+/// What [`write_ssp`] wrote.
+#[derive(Clone, Debug)]
+pub struct SspOutput {
+    /// The package.
+    pub path: PathBuf,
+    /// What its SSD states.
+    pub spec: SystemSpec,
+    /// The arm's residual mass bound to the drive's payload [kg].
+    pub m_residual: f64,
+}
+
+/// Writes the SSP package `out` from `RPDrive.fmu` and `FlexibleArm.fmu` in `fmu_dir`.
+pub fn write_ssp(fmu_dir: &Path, out: &Path, opts: &SspOptions) -> Result<SspOutput> {
+    let paths: Vec<PathBuf> = COMPONENTS
+        .iter()
+        .map(|(_, id)| fmu_dir.join(format!("{id}.fmu")))
+        .collect();
+    for p in &paths {
+        ensure!(p.is_file(), "{} is missing", p.display());
+    }
+    let drive = Fmu::load(&paths[0]).context("loading the drive FMU")?;
+    let arm = Fmu::load(&paths[1]).context("loading the arm FMU")?;
+    let m_residual =
+        residual_mass(&arm, &opts.arm_values).context("reading the arm's residual mass")?;
+    let spec = system_spec(drive.model(), arm.model(), m_residual, opts)?;
+    let ssd = system_structure(&spec);
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let write = || -> Result<()> {
+        let mut zip = ZipWriter::new(BufWriter::new(File::create(out)?));
+        let base = SimpleFileOptions::default()
+            .last_modified_time(DateTime::default())
+            .unix_permissions(0o644);
+        zip.start_file(
+            SSD_ENTRY,
+            base.compression_method(CompressionMethod::Deflated),
+        )?;
+        zip.write_all(ssd.as_bytes())?;
+        for (c, p) in spec.components.iter().zip(&paths) {
+            let bytes = std::fs::read(p).with_context(|| format!("reading {}", p.display()))?;
+            // An FMU is compressed already: store it.
+            zip.start_file(
+                c.source.as_str(),
+                base.compression_method(CompressionMethod::Stored),
+            )?;
+            zip.write_all(&bytes)?;
+        }
+        zip.finish()?.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", out.display()))?;
+    Ok(SspOutput {
+        path: out.to_path_buf(),
+        spec,
+        m_residual,
+    })
+}
