@@ -8,6 +8,7 @@
 #![warn(missing_docs)]
 
 pub mod cosim;
+pub mod crosscheck;
 pub mod experiments;
 pub mod importer;
 pub mod package;

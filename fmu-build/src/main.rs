@@ -3,6 +3,7 @@
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use fmu_build::cosim::{self, CosimOptions};
+use fmu_build::crosscheck;
 use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
 use fmu_build::pipeline::{self, BuildOptions};
@@ -163,6 +164,25 @@ enum Cmd {
         /// Parameter value of the arm, e.g. --set-arm arm.zeta=0.02 (repeatable)
         #[arg(long = "set-arm", value_name = "NAME=VALUE", value_parser = parse_assignment)]
         set_arm: Vec<(String, f64)>,
+    },
+    /// Write the FMI cross-check tree fmus/2.0/cs/linux64/rp-fmu/<version>/<Model>/ with
+    /// reference results
+    Crosscheck {
+        /// Folder holding RPDrive.fmu, FlexibleArm.fmu and RPSystem.fmu
+        #[arg(long, value_name = "DIR")]
+        fmus: PathBuf,
+        /// Root of the tree (the fmus/ folder is made inside it)
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Stop time [s]
+        #[arg(long, default_value_t = 1.0)]
+        stop: f64,
+        /// Communication step [s]
+        #[arg(long, default_value_t = 1e-4)]
+        step: f64,
+        /// Relative tolerance of the FMUs' integrator
+        #[arg(long, default_value_t = 1e-6)]
+        tolerance: f64,
     },
 }
 
@@ -384,6 +404,31 @@ fn run(cli: Cli) -> Result<()> {
                 number(written.m_residual)
             );
             println!("wrote {}", written.path.display());
+        }
+        Cmd::Crosscheck {
+            fmus,
+            out,
+            stop,
+            step,
+            tolerance,
+        } => {
+            let opts = crosscheck::CrossCheckOptions {
+                start: 0.0,
+                stop,
+                step,
+                tolerance,
+            };
+            for entry in crosscheck::write_tree(&fmus, &out, &opts)? {
+                println!(
+                    "{}: {} reference rows every {} s",
+                    entry.kind.identifier(),
+                    entry.rows,
+                    number(entry.output_interval)
+                );
+                for f in &entry.files {
+                    println!("wrote {}", f.display());
+                }
+            }
         }
     }
     Ok(())
