@@ -87,6 +87,18 @@ build_venv() {
     requirements_hash >"$STAMP"
 }
 
+# ecos (ecospy) links against Debian's libtbb12. Install it when it is missing: CI runs as
+# root on Debian 12; elsewhere a missing package makes this stage fail with apt's message.
+stage_begin libtbb
+if dpkg-query -W -f='${Status}' libtbb12 2>/dev/null | grep -q 'install ok installed'; then
+    echo "libtbb12 is installed"
+else
+    echo "installing libtbb12 (needed by ecospy)"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libtbb12 >/dev/null
+fi
+stage_end
+
 stage_begin venv
 if [[ -x $VENV/bin/python && -f $STAMP && "$(cat "$STAMP")" == "$(requirements_hash)" ]] &&
     "$VENV/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, numpy, pytest' 2>/dev/null; then
