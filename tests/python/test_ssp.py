@@ -1,0 +1,120 @@
+"""`fmu-build ssp` packs RPDrive + FlexibleArm as an SSP 1.0 system, and both masters run it.
+
+What the engines take from the package (their loaders were read, and this module tests it):
+- libcosim (`CosimExecution.from_ssp_file`): the components, the connections, the first
+  parameter set of each component (inline `ssd:ParameterValues` or a `.ssv` file), and the
+  step size of the `com.opensimulationplatform` annotation of `ssd:DefaultExperiment`
+  (`osp:FixedStepAlgorithm baseStepSize`); it ignores stopTime. A binding that names no
+  variable only draws a warning, hence the read-back.
+- ecos (`EcosSimulation(ssp_path=...)`): the components, the connections and the parameter
+  sets by name, applied by `init(parameter_set=name)` (an unknown name only warns); its Python
+  API takes the step size from the caller, not from the annotation.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+import zipfile
+
+import pytest
+
+from cosim_engines import N_STEPS, STEP_NS, coupled_job, fmu_build, peak, reference, shared
+
+FREQS = (30.0, 50.0)
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
+READBACK = ["drive::supply.f", "drive::slider.m_payload"]
+RECORD = ["drive::motor.speed", "arm::arm.w_tip"]
+
+
+@pytest.fixture(scope="module")
+def ref(fmu_dir):
+    return reference(str(fmu_dir))
+
+
+@pytest.fixture(scope="module")
+def packages(fmu_dir, tmp_path_factory):
+    d = tmp_path_factory.mktemp("ssp")
+    out = {}
+    for f in FREQS:
+        path = d / f"RPDriveArm_{f:g}Hz.ssp"
+        extra = [] if f == 30.0 else ["--set-drive", f"supply.f={f:g}"]
+        proc = fmu_build("ssp", "--fmus", fmu_dir, "--out", path, *extra)
+        print(proc.stdout)
+        out[f] = path
+    return out
+
+
+@pytest.fixture(scope="module")
+def jobs(packages, ref, fmu_dir):
+    out = {}
+    for f, path in packages.items():
+        out[("libcosim", f)] = shared("libcosim", ssp=str(path), step_from_ssp=True, record=RECORD,
+                                      readback=READBACK)
+        out[("ecos", f)] = shared("ecos", ssp=str(path), parameter_set="initialValues", record=RECORD,
+                                  readback=READBACK)
+        for engine in ("libcosim", "ecos"):
+            out[(engine, f, "api")] = coupled_job(str(fmu_dir), engine, f, ref["m_residual"])
+    return out
+
+
+def test_package_holds_the_ssd_and_both_fmus(packages, fmu_dir):
+    with zipfile.ZipFile(packages[30.0]) as z:
+        assert z.namelist() == ["SystemStructure.ssd", "resources/RPDrive.fmu", "resources/FlexibleArm.fmu"]
+        for model in ("RPDrive", "FlexibleArm"):
+            assert z.read(f"resources/{model}.fmu") == (fmu_dir / f"{model}.fmu").read_bytes()
+
+
+@pytest.mark.parametrize("f", FREQS)
+def test_ssd_is_valid_ssp_1_0_with_connections_and_parameters(packages, ref, f):
+    from fmpy.ssp.ssd import read_ssd
+
+    ssd = read_ssd(str(packages[f]), validate=True)  # raises on a schema violation
+    assert ssd.version == "1.0"
+    assert [(e.name, e.source) for e in ssd.system.elements] == [
+        ("drive", "resources/RPDrive.fmu"), ("arm", "resources/FlexibleArm.fmu")]
+    assert [(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections] == [
+        ("drive", "slider.a", "arm", "base.a"), ("arm", "arm.F_base", "drive", "slider.F_arm")]
+
+    with zipfile.ZipFile(packages[f]) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='drive']", NS)
+    pset = drive.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+    assert pset.get("name") == "initialValues"
+    values = {p.get("name"): float(p.find("ssv:Real", NS).get("value")) for p in pset.findall("ssv:Parameters/ssv:Parameter", NS)}
+    assert values == {"supply.f": f, "slider.m_payload": ref["m_residual"]}
+    step = root.find("ssd:DefaultExperiment/ssd:Annotations/ssc:Annotation[@type='com.opensimulationplatform']"
+                     "/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+    assert float(step.get("baseStepSize")) == 1e-4
+    assert float(root.find("ssd:DefaultExperiment", NS).get("stopTime")) == 1.0
+
+
+@pytest.mark.parametrize("f", FREQS)
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_engine_runs_the_ssp_like_the_hand_built_system(jobs, ref, engine, f):
+    r = jobs[(engine, f)].result()
+    api = jobs[(engine, f, "api")].result()
+    # The parameter binding reached the drive.
+    assert r["readback:drive::supply.f"] == f
+    assert r["readback:drive::slider.m_payload"] == ref["m_residual"]
+    if engine == "libcosim":
+        # No step size was passed: libcosim took 1e-4 s from the annotation.
+        assert r["current_time_ns"] == N_STEPS * STEP_NS
+    w, w_api = r["arm::arm.w_tip"], api["arm::arm.w_tip"]
+    diff = float(max(abs(a - b) for a, b in zip(w, w_api)))
+    rel = peak(w) / peak(ref[f]["arm.w_tip"]) - 1
+    print(f"{engine} from SSP at {f} Hz: peak |w_tip| {peak(w) * 1e3:.4f} mm ({rel:+.3%} against RPSystem), "
+          f"largest difference from the run built through the API {diff:.3g} m")
+    assert abs(rel) <= 0.01
+    assert diff <= 1e-9 * peak(w_api)
+
+
+def test_enumeration_parameters_are_refused(fmu_dir, tmp_path):
+    proc = fmu_build("ssp", "--fmus", fmu_dir, "--out", tmp_path / "x.ssp", "--set-drive", "supply.mode=2", check=False)
+    assert proc.returncode == 1
+    assert "Enumeration" in proc.stderr
+    assert not (tmp_path / "x.ssp").exists()
