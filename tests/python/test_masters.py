@@ -13,9 +13,11 @@
 
 from __future__ import annotations
 
+import zipfile
+
 import pytest
 
-from cosim_engines import coupled_job, peak, reference, speed_error, system_job
+from cosim_engines import coupled_job, peak, reference, speed_error, start, system_job
 
 FREQS = (30.0, 50.0)
 ENGINES = ("libcosim", "ecos")
@@ -98,3 +100,21 @@ def test_arm_in_another_process_gives_the_same_result(jobs, how):
     print(f"{how}: peak |w_tip| {peak(r['arm::arm.w_tip']) * 1e3:.6f} mm, largest difference from "
           f"the in-process run {diff:.3g} m (loop {r['wall']:.2f} s against {local['wall']:.2f} s)")
     assert diff <= 1e-9 * peak(local["arm::arm.w_tip"])
+
+
+@pytest.mark.parametrize("engine", ENGINES)
+def test_a_crashing_engine_fails_its_own_run_with_its_output(fmu_dir, tmp_path, engine):
+    """libcosim and ecos kill their process on an FMU whose binary is misnamed (here
+    binaries/linux64/libRPDrive.so): the harness turns that into an AssertionError that carries
+    the exit signal and the engine's output, and pytest goes on."""
+    bad = tmp_path / "BadName.fmu"
+    with zipfile.ZipFile(fmu_dir / "RPDrive.fmu") as zi, zipfile.ZipFile(bad, "w") as zo:
+        for info in zi.infolist():
+            zo.writestr(info.filename.replace("linux64/RPDrive.so", "linux64/libRPDrive.so"), zi.read(info))
+    job = start(engine, models={"d": str(bad)}, record=["d::motor.speed"])
+    with pytest.raises(AssertionError) as failure:
+        job.result()
+    message = str(failure.value)
+    print(message[:400])
+    assert "the child process ended with" in message
+    assert "RPDrive" in message.split("its output:", 1)[1]
