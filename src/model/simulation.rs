@@ -5,7 +5,7 @@ use super::codec::{get_params, put_params, Dec, Enc};
 use super::params::{ParamError, Params};
 use super::scalar::Dual;
 use super::solver::{Dopri5, Memory, SolverError, Stats, Tolerance};
-use super::system::{Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
+use super::system::{pack, unpack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
 
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration.
 pub const N_INPUTS: usize = 5;
@@ -44,8 +44,51 @@ pub struct Simulation {
     /// Time derivatives of the inputs at `t`, orders 1..=MAX_INPUT_ORDER: over a step the
     /// inputs follow their Taylor polynomial.
     input_derivatives: [[f64; MAX_INPUT_ORDER]; N_INPUTS],
+    /// Tolerances in the packed state order the integrator works in.
     tol: Tolerance<NX>,
     solver: Dopri5<NX>,
+    /// Where the last `advance_to` ended, if the integrator's first stage for the next call,
+    /// f(t, x), is still valid: it is when nothing below has changed since.
+    fsal: Option<FsalKey>,
+}
+
+/// Everything the right-hand side depends on: time, state, inputs and the parameters that can
+/// change on a running model (the others are fixed once the [`Model`] is made, and replacing
+/// the model goes through [`Simulation::new`]).
+#[derive(Clone, Debug)]
+struct FsalKey {
+    t: f64,
+    x: State,
+    inputs: Inputs,
+    f: f64,
+    k_u: f64,
+    phase_offset: f64,
+}
+
+impl FsalKey {
+    fn of(sim: &Simulation) -> FsalKey {
+        let s = &sim.model.params().supply;
+        FsalKey {
+            t: sim.t,
+            x: sim.x,
+            inputs: sim.inputs,
+            f: s.f,
+            k_u: s.k_u,
+            phase_offset: sim.model.phase_offset(),
+        }
+    }
+
+    /// Bit for bit (so -0.0 differs from 0.0: the right-hand side could tell them apart).
+    fn matches(&self, sim: &Simulation) -> bool {
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
+        let s = &sim.model.params().supply;
+        same(self.t, sim.t)
+            && self.x.iter().zip(&sim.x).all(|(a, b)| same(*a, *b))
+            && (0..N_INPUTS).all(|i| same(input(&self.inputs, i), input(&sim.inputs, i)))
+            && same(self.f, s.f)
+            && same(self.k_u, s.k_u)
+            && same(self.phase_offset, sim.model.phase_offset())
+    }
 }
 
 impl Simulation {
@@ -54,14 +97,17 @@ impl Simulation {
     pub fn new(variant: Variant, params: Params, t0: f64, rtol: f64) -> Result<Self, ParamError> {
         let model = Model::new(variant, params)?;
         let x = model.initial_state();
+        let mut solver = Dopri5::new();
+        solver.set_active(model.packed_active());
         Ok(Simulation {
             model,
             x,
             t: t0,
             inputs: Inputs::default(),
             input_derivatives: [[0.0; MAX_INPUT_ORDER]; N_INPUTS],
-            tol: Tolerance::from_nominals(rtol, &NOMINALS),
-            solver: Dopri5::new(),
+            tol: Tolerance::from_nominals(rtol, &pack(&NOMINALS)),
+            solver,
+            fsal: None,
         })
     }
 
@@ -85,32 +131,51 @@ impl Simulation {
     }
 
     /// Integrates to exactly `t_end` [s]. On error the simulation holds the last accepted step.
+    ///
+    /// The integrator works on the states in use only, in the packed order (see
+    /// [`super::system`]); `x` keeps the public order. When time, state, inputs and tunable
+    /// parameters are exactly where the previous call left them, its last stage is this call's
+    /// first (one right-hand side evaluation fewer per call).
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
-        let model = &self.model;
         let t0 = self.t;
-        let result = if self.has_input_derivatives() {
+        let derivatives = self.has_input_derivatives();
+        let reuse = !derivatives && self.fsal.as_ref().is_some_and(|k| k.matches(self));
+        let kept = self.fsal.take().filter(|_| reuse);
+        let model = &self.model;
+        let mut x = pack(&self.x);
+        let result = if derivatives {
             let (base, d) = (self.inputs, self.input_derivatives);
             self.solver.advance(
-                |t, x, dx| model.rhs(t, x, &extrapolate(&base, &d, t - t0).0, dx),
+                |t, x, dx| model.rhs_packed(t, x, &extrapolate(&base, &d, t - t0).0, dx),
                 &mut self.t,
-                &mut self.x,
+                &mut x,
                 t_end,
                 &self.tol,
             )
         } else {
             let inputs = &self.inputs;
-            self.solver.advance(
-                |t, x, dx| model.rhs(t, x, inputs, dx),
+            self.solver.advance_with(
+                |t, x, dx| model.rhs_packed(t, x, inputs, dx),
                 &mut self.t,
-                &mut self.x,
+                &mut x,
                 t_end,
                 &self.tol,
+                reuse,
             )
         };
-        if self.has_input_derivatives() {
+        self.x = unpack(&x);
+        if derivatives {
             // Re-base the input polynomials at the time reached.
             (self.inputs, self.input_derivatives) =
                 extrapolate(&self.inputs, &self.input_derivatives, self.t - t0);
+        } else if result.is_ok() {
+            // An advance over nothing (t_end <= t) computed no stage: the first stage is valid
+            // only if it was before.
+            self.fsal = if t_end > t0 {
+                Some(FsalKey::of(self))
+            } else {
+                kept
+            };
         }
         result
     }
@@ -156,6 +221,7 @@ impl Simulation {
 
     /// Retunes the supply frequency [Hz] at the current time (see [`Model::set_supply_frequency`]).
     pub fn set_supply_frequency(&mut self, f: f64) {
+        self.fsal = None;
         self.model.set_supply_frequency(self.t, &mut self.x, f);
         // A speed step in the ideal mode is a discontinuity: start the step size afresh.
         self.solver.reset_step_size();

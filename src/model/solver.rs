@@ -134,6 +134,11 @@ pub struct Memory {
 
 /// The integrator: step-size memory, stage storage and counters. Copying it copies everything
 /// needed to continue bit-identically.
+///
+/// It integrates the components in its active range (all `N` unless [`Dopri5::set_active`]
+/// narrowed it) and holds the others constant: a model whose state array has room for more
+/// states than it uses pays only for those it uses, in the stage arithmetic and in the error
+/// norm (an RMS over the active components).
 #[derive(Clone, Debug)]
 pub struct Dopri5<const N: usize> {
     /// Next step size to try [s]; 0 means choose one.
@@ -145,6 +150,9 @@ pub struct Dopri5<const N: usize> {
     pub max_steps: u64,
     /// Counters.
     pub stats: Stats,
+    /// The active components are `lo..hi`.
+    lo: usize,
+    hi: usize,
     k: [[f64; N]; 7],
     x_stage: [f64; N],
     x_new: [f64; N],
@@ -165,10 +173,31 @@ impl<const N: usize> Dopri5<N> {
             h_max: f64::INFINITY,
             max_steps: 1_000_000,
             stats: Stats::default(),
+            lo: 0,
+            hi: N,
             k: [[0.0; N]; 7],
             x_stage: [0.0; N],
             x_new: [0.0; N],
         }
+    }
+
+    /// Integrates only the components in `active` (a range within 0..N) from now on; the others
+    /// keep their values and their derivatives are not looked at.
+    ///
+    /// # Panics
+    /// If the range is empty or reaches past N.
+    pub fn set_active(&mut self, active: std::ops::Range<usize>) {
+        assert!(
+            active.start < active.end && active.end <= N,
+            "active range {active:?} not within 0..{N}"
+        );
+        self.lo = active.start;
+        self.hi = active.end;
+    }
+
+    /// The components being integrated.
+    pub fn active(&self) -> std::ops::Range<usize> {
+        self.lo..self.hi
     }
 
     /// Forgets the step-size history (after a discontinuity of the state).
@@ -207,7 +236,7 @@ impl<const N: usize> Dopri5<N> {
     /// On error, `t` and `x` hold the last accepted step.
     pub fn advance<F>(
         &mut self,
-        mut f: F,
+        f: F,
         t: &mut f64,
         x: &mut [f64; N],
         t_end: f64,
@@ -216,18 +245,47 @@ impl<const N: usize> Dopri5<N> {
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
+        self.advance_with(f, t, x, t_end, tol, false)
+    }
+
+    /// [`Dopri5::advance`], taking the first stage over from the previous call when
+    /// `reuse_first_stage` is set (first same as last, across calls). The caller promises that
+    /// the previous call returned `Ok` after integrating to the `t` and `x` passed now, and that
+    /// `f` is the same function as then (same inputs, same parameters): the last stage of that
+    /// call, f(t, x), is then exactly the first stage of this one.
+    pub fn advance_with<F>(
+        &mut self,
+        mut f: F,
+        t: &mut f64,
+        x: &mut [f64; N],
+        t_end: f64,
+        tol: &Tolerance<N>,
+        reuse_first_stage: bool,
+    ) -> Result<(), SolverError>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]),
+    {
+        let (lo, hi) = (self.lo, self.hi);
         if let Some(index) = first_non_finite(x) {
             return Err(SolverError::NonFinite { t: *t, index });
         }
         if t_end <= *t {
             return Ok(());
         }
-        // The inputs or parameters may have changed since the last call, so the first stage
-        // cannot be taken over from the previous step (FSAL) across calls.
-        f(*t, x, &mut self.k[0]);
-        self.stats.rhs_evals += 1;
-        if let Some(index) = first_non_finite(&self.k[0]) {
-            return Err(SolverError::NonFinite { t: *t, index });
+        // Components outside the active range keep their values in every stage.
+        self.x_stage = *x;
+        self.x_new = *x;
+        if !reuse_first_stage {
+            // The inputs or parameters may have changed since the last call, so the first
+            // stage cannot be taken over from the previous step.
+            f(*t, x, &mut self.k[0]);
+            self.stats.rhs_evals += 1;
+        }
+        if let Some(index) = first_non_finite(&self.k[0][lo..hi]) {
+            return Err(SolverError::NonFinite {
+                t: *t,
+                index: lo + index,
+            });
         }
         if self.h <= 0.0 {
             self.h = self.initial_step(&mut f, *t, x, tol).min(self.h_max);
@@ -246,35 +304,38 @@ impl<const N: usize> Dopri5<N> {
             if h <= f64::EPSILON * t.abs().max(1e-3) {
                 return Err(SolverError::StepTooSmall { t: *t, h });
             }
-            self.stage_step(&mut f, *t, x, h);
+            // The last step's end is t_end itself, not t + (t_end - t) rounded.
+            let t_new = if last { t_end } else { *t + h };
+            self.stage_step(&mut f, *t, x, h, t_new);
             let err = self.error_norm(x, h, tol);
-            let fac11 = err.powf(EXPO1);
             if err <= 1.0 {
-                if let Some(index) = first_non_finite(&self.x_new) {
-                    return Err(SolverError::NonFinite { t: *t, index });
+                if let Some(index) = first_non_finite(&self.x_new[lo..hi]) {
+                    return Err(SolverError::NonFinite {
+                        t: *t,
+                        index: lo + index,
+                    });
                 }
-                // PI controller (Gustafsson): fac = err^expo1 / err_old^beta.
-                let fac =
-                    (fac11 / self.fac_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let err_old = self.fac_old;
                 self.fac_old = err.max(1e-4);
                 self.stats.accepted += 1;
+                // Whole-array copies (the inactive components of x_new are x's): fixed-size
+                // moves, cheaper than copying a range of run-time length.
                 *x = self.x_new;
                 self.k[0] = self.k[6];
-                let h_new = h / fac;
+                *t = t_new;
                 if last {
-                    *t = t_end;
-                    // A step cut short to land on t_end says little about the natural step size.
+                    // A step cut short to land on t_end says little about the natural step
+                    // size (and then the controller's powers need not be computed at all).
                     if h >= h_natural {
-                        self.h = h_new;
+                        self.h = h / accepted_factor(err, err_old);
                     }
                     return Ok(());
                 }
-                *t += h;
-                self.h = h_new;
+                self.h = h / accepted_factor(err, err_old);
             } else {
                 self.stats.rejected += 1;
                 self.h = if err.is_finite() {
-                    h / (fac11 / SAFETY).min(1.0 / FAC_MIN)
+                    h / (err.powf(EXPO1) / SAFETY).min(1.0 / FAC_MIN)
                 } else {
                     h * 0.1
                 };
@@ -287,73 +348,85 @@ impl<const N: usize> Dopri5<N> {
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
+        self.x_stage = *x;
+        self.x_new = *x;
         f(t, x, &mut self.k[0]);
-        self.stage_step(&mut f, t, x, h);
+        self.stage_step(&mut f, t, x, h, t + h);
         *x = self.x_new;
     }
 
-    /// Stages 2..7 from `self.k[0]` = f(t, x); leaves the 5th-order solution in `x_new`.
-    fn stage_step<F>(&mut self, f: &mut F, t: f64, x: &[f64; N], h: f64)
+    /// Stages 2..7 from `self.k[0]` = f(t, x); leaves the 5th-order solution in `x_new`. The
+    /// last two stages are evaluated at `t_end` (t + h, or the requested end time itself).
+    /// Only the active components of the stage vector are written (the others hold x).
+    fn stage_step<F>(&mut self, f: &mut F, t: f64, x: &[f64; N], h: f64, t_end: f64)
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
-        let k = &mut self.k;
-        let y = &mut self.x_stage;
-        for i in 0..N {
-            y[i] = x[i] + h * A21 * k[0][i];
+        let (lo, hi) = (self.lo, self.hi);
+        let x = &x[lo..hi];
+        let n = x.len();
+        macro_rules! stage {
+            ($out:expr, |$i:ident, $k:ident| $combo:expr) => {{
+                let $k = &self.k;
+                let out = &mut $out[lo..hi][..n];
+                for $i in 0..n {
+                    out[$i] = x[$i] + h * $combo;
+                }
+            }};
         }
-        f(t + C2 * h, y, &mut k[1]);
-        for i in 0..N {
-            y[i] = x[i] + h * (A31 * k[0][i] + A32 * k[1][i]);
+        // k[j][lo + i] through a sub-slice per stage keeps the loops free of bounds checks.
+        macro_rules! k {
+            ($k:ident, $j:literal, $i:ident) => {
+                $k[$j][lo..hi][..n][$i]
+            };
         }
-        f(t + C3 * h, y, &mut k[2]);
-        for i in 0..N {
-            y[i] = x[i] + h * (A41 * k[0][i] + A42 * k[1][i] + A43 * k[2][i]);
-        }
-        f(t + C4 * h, y, &mut k[3]);
-        for i in 0..N {
-            y[i] = x[i] + h * (A51 * k[0][i] + A52 * k[1][i] + A53 * k[2][i] + A54 * k[3][i]);
-        }
-        f(t + C5 * h, y, &mut k[4]);
-        for i in 0..N {
-            y[i] = x[i]
-                + h * (A61 * k[0][i]
-                    + A62 * k[1][i]
-                    + A63 * k[2][i]
-                    + A64 * k[3][i]
-                    + A65 * k[4][i]);
-        }
-        f(t + h, y, &mut k[5]);
-        let xn = &mut self.x_new;
-        for i in 0..N {
-            xn[i] = x[i]
-                + h * (A71 * k[0][i]
-                    + A73 * k[2][i]
-                    + A74 * k[3][i]
-                    + A75 * k[4][i]
-                    + A76 * k[5][i]);
-        }
-        f(t + h, xn, &mut k[6]);
+        stage!(self.x_stage, |i, k| A21 * k!(k, 0, i));
+        f(t + C2 * h, &self.x_stage, &mut self.k[1]);
+        stage!(self.x_stage, |i, k| A31 * k!(k, 0, i) + A32 * k!(k, 1, i));
+        f(t + C3 * h, &self.x_stage, &mut self.k[2]);
+        stage!(self.x_stage, |i, k| A41 * k!(k, 0, i)
+            + A42 * k!(k, 1, i)
+            + A43 * k!(k, 2, i));
+        f(t + C4 * h, &self.x_stage, &mut self.k[3]);
+        stage!(self.x_stage, |i, k| A51 * k!(k, 0, i)
+            + A52 * k!(k, 1, i)
+            + A53 * k!(k, 2, i)
+            + A54 * k!(k, 3, i));
+        f(t + C5 * h, &self.x_stage, &mut self.k[4]);
+        stage!(self.x_stage, |i, k| A61 * k!(k, 0, i)
+            + A62 * k!(k, 1, i)
+            + A63 * k!(k, 2, i)
+            + A64 * k!(k, 3, i)
+            + A65 * k!(k, 4, i));
+        f(t_end, &self.x_stage, &mut self.k[5]);
+        stage!(self.x_new, |i, k| A71 * k!(k, 0, i)
+            + A73 * k!(k, 2, i)
+            + A74 * k!(k, 3, i)
+            + A75 * k!(k, 4, i)
+            + A76 * k!(k, 5, i));
+        f(t_end, &self.x_new, &mut self.k[6]);
         self.stats.rhs_evals += 6;
     }
 
-    /// RMS of the embedded error estimate, each component weighed by its tolerance.
+    /// RMS over the active components of the embedded error estimate, each component weighed
+    /// by its tolerance.
     fn error_norm(&self, x: &[f64; N], h: f64, tol: &Tolerance<N>) -> f64 {
-        let k = &self.k;
+        let (lo, hi) = (self.lo, self.hi);
+        let x = &x[lo..hi];
+        let n = x.len();
+        let xn = &self.x_new[lo..hi][..n];
+        let atol = &tol.atol[lo..hi][..n];
+        let k = |j: usize| &self.k[j][lo..hi][..n];
+        let (k0, k2, k3, k4, k5, k6) = (k(0), k(2), k(3), k(4), k(5), k(6));
         let mut sum = 0.0;
-        for i in 0..N {
-            let e = h
-                * (E1 * k[0][i]
-                    + E3 * k[2][i]
-                    + E4 * k[3][i]
-                    + E5 * k[4][i]
-                    + E6 * k[5][i]
-                    + E7 * k[6][i]);
-            let sc = tol.atol[i] + tol.rtol * x[i].abs().max(self.x_new[i].abs());
+        for i in 0..n {
+            let e =
+                h * (E1 * k0[i] + E3 * k2[i] + E4 * k3[i] + E5 * k4[i] + E6 * k5[i] + E7 * k6[i]);
+            let sc = atol[i] + tol.rtol * x[i].abs().max(xn[i].abs());
             let r = e / sc;
             sum += r * r;
         }
-        (sum / N as f64).sqrt()
+        (sum / n as f64).sqrt()
     }
 
     /// Starting step from the size of x, x' and x'' (Hairer's HINIT).
@@ -361,13 +434,14 @@ impl<const N: usize> Dopri5<N> {
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
+        let (lo, hi) = (self.lo, self.hi);
         let scaled_norm = |v: &[f64; N]| {
             let mut s = 0.0;
-            for i in 0..N {
+            for i in lo..hi {
                 let r = v[i] / (tol.atol[i] + tol.rtol * x[i].abs());
                 s += r * r;
             }
-            (s / N as f64).sqrt()
+            (s / (hi - lo) as f64).sqrt()
         };
         let d0 = scaled_norm(x);
         let d1 = scaled_norm(&self.k[0]);
@@ -376,13 +450,13 @@ impl<const N: usize> Dopri5<N> {
         } else {
             0.01 * d0 / d1
         };
-        for i in 0..N {
+        for i in lo..hi {
             self.x_stage[i] = x[i] + h0 * self.k[0][i];
         }
         f(t + h0, &self.x_stage, &mut self.k[1]);
         self.stats.rhs_evals += 1;
         let mut diff = [0.0; N];
-        for i in 0..N {
+        for i in lo..hi {
             diff[i] = (self.k[1][i] - self.k[0][i]) / h0;
         }
         let d2 = scaled_norm(&diff);
@@ -396,6 +470,22 @@ impl<const N: usize> Dopri5<N> {
     }
 }
 
-fn first_non_finite<const N: usize>(v: &[f64; N]) -> Option<usize> {
-    v.iter().position(|x| !x.is_finite())
+/// Index of the first NaN or infinity in `v`. The common case, none, is decided without a
+/// branch per component.
+fn first_non_finite(v: &[f64]) -> Option<usize> {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let any = v.iter().fold(0u64, |acc, x| {
+        acc | u64::from(x.to_bits() & EXPONENT == EXPONENT)
+    });
+    if any == 0 {
+        None
+    } else {
+        v.iter().position(|x| !x.is_finite())
+    }
+}
+
+/// The PI controller's step-size divisor after an accepted step with error norm `err`, the
+/// previous accepted one having had `err_old` (Gustafsson: err^expo1 / err_old^beta).
+fn accepted_factor(err: f64, err_old: f64) -> f64 {
+    (err.powf(EXPO1) / err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN)
 }

@@ -39,6 +39,65 @@ pub mod ix {
     pub const QD: usize = 6 + super::MAX_MODES;
 }
 
+/// Where the modal coordinates sit in a state vector: the public order ([`ix`]) or the packed
+/// order the integrator works in.
+pub(crate) trait Layout {
+    /// Index of q_i.
+    fn q(i: usize) -> usize;
+    /// Index of q_i'.
+    fn qd(i: usize) -> usize;
+}
+
+/// The public state order: drive states, q_1..q_6, q_1'..q_6' ([`ix`]).
+pub(crate) struct Public;
+
+impl Layout for Public {
+    #[inline(always)]
+    fn q(i: usize) -> usize {
+        ix::Q + i
+    }
+    #[inline(always)]
+    fn qd(i: usize) -> usize {
+        ix::QD + i
+    }
+}
+
+/// The integrator's order: drive states, then (q_i, q_i') pairs, so that the states in use
+/// are contiguous for every variant and number of modes: System 0..6+2n, Drive 0..6,
+/// Arm 6..6+2n ([`Model::packed_active`]).
+pub(crate) struct Packed;
+
+impl Layout for Packed {
+    #[inline(always)]
+    fn q(i: usize) -> usize {
+        ix::Q + 2 * i
+    }
+    #[inline(always)]
+    fn qd(i: usize) -> usize {
+        ix::Q + 2 * i + 1
+    }
+}
+
+/// `x` (public order) in the packed order.
+pub(crate) fn pack(x: &State) -> State {
+    let mut p = *x;
+    for i in 0..MAX_MODES {
+        p[Packed::q(i)] = x[Public::q(i)];
+        p[Packed::qd(i)] = x[Public::qd(i)];
+    }
+    p
+}
+
+/// `p` (packed order) in the public order.
+pub(crate) fn unpack(p: &State) -> State {
+    let mut x = *p;
+    for i in 0..MAX_MODES {
+        x[Public::q(i)] = p[Packed::q(i)];
+        x[Public::qd(i)] = p[Packed::qd(i)];
+    }
+    x
+}
+
 /// Typical magnitudes of the states, for absolute tolerances and model-exchange nominals.
 pub const NOMINALS: State = {
     let mut n = [0.0; NX];
@@ -127,6 +186,8 @@ pub struct Model {
     ratio: f64,
     /// Mass that S'' multiplies after q'' is eliminated [kg].
     m_eff: f64,
+    /// 1 / m_eff, divided once [1/kg].
+    inv_m_eff: f64,
     /// Slider mass plus the whole arm [kg] (kinetic energy).
     m_rigid: f64,
 }
@@ -153,6 +214,7 @@ impl Model {
             j_total: params.j_total(),
             ratio: params.screw_ratio(),
             m_eff,
+            inv_m_eff: 1.0 / m_eff,
             m_rigid,
             phase_offset: 0.0,
             modal,
@@ -240,14 +302,23 @@ impl Model {
         self.params.supply.k_u = k_u;
     }
 
+    /// The states the integrator works on, in the packed order ([`Packed`]).
+    pub(crate) fn packed_active(&self) -> std::ops::Range<usize> {
+        let modes = ix::Q..ix::Q + 2 * self.modal.n;
+        match self.variant {
+            Variant::Drive => 0..ix::Q,
+            Variant::Arm => modes,
+            Variant::System => 0..modes.end,
+        }
+    }
+
     /// Sum of Gamma_i (2 zeta w_i q_i' + w_i^2 q_i): the modes' force on the base [N].
-    fn modal_force<T: Scalar>(&self, x: &[T; NX]) -> T {
+    fn modal_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> T {
         let m = &self.modal;
         let mut f = T::cst(0.0);
         for i in 0..m.n {
             let w = m.omega[i];
-            f += x[ix::QD + i] * (m.gamma[i] * 2.0 * m.zeta * w)
-                + x[ix::Q + i] * (m.gamma[i] * w * w);
+            f += x[L::qd(i)] * (m.gamma[i] * 2.0 * m.zeta * w) + x[L::q(i)] * (m.gamma[i] * w * w);
         }
         f
     }
@@ -268,18 +339,56 @@ impl Model {
     /// The right-hand side in any [`Scalar`] (with [`super::scalar::Dual`]: its directional
     /// derivative).
     pub fn rhs_t<T: Scalar>(&self, t: f64, x: &[T; NX], inputs: &Inputs<T>, dx: &mut [T; NX]) {
+        self.rhs_in::<T, Public>(t, x, inputs, dx)
+    }
+
+    /// The right-hand side on states in the packed order ([`Packed`]): what the integrator
+    /// calls. Writes the derivatives of the states in [`Model::packed_active`] only.
+    pub(crate) fn rhs_packed(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) {
+        self.rhs_in::<f64, Packed>(t, x, inputs, dx)
+    }
+
+    #[inline(always)]
+    fn rhs_in<T: Scalar, L: Layout>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        dx: &mut [T; NX],
+    ) {
         let a = if self.has_drive() {
-            self.drive_rhs(t, x, inputs, dx)
+            self.drive_rhs::<T, L>(t, x, inputs, dx)
         } else {
             inputs.base_a
         };
         if self.has_arm() {
-            self.arm_rhs(x, a, dx);
+            self.arm_rhs::<T, L>(x, a, dx);
         }
     }
 
+    /// Slider acceleration from the screw, friction, the external force and (System) the
+    /// modes' force; not for the ideal start.
+    #[inline(always)]
+    fn slider_acceleration<T: Scalar, L: Layout>(&self, x: &[T; NX], inputs: &Inputs<T>) -> T {
+        let p = &self.params;
+        let mut force = screw::nut_force(self.ratio, p.screw.k, x[ix::TWIST])
+            - x[ix::V] * p.slider.r_f
+            + inputs.force;
+        if self.has_arm() {
+            force += self.modal_force::<T, L>(x);
+        }
+        force * self.inv_m_eff
+    }
+
     /// Drive states' derivatives; returns the slider acceleration.
-    fn drive_rhs<T: Scalar>(&self, t: f64, x: &[T; NX], inputs: &Inputs<T>, dx: &mut [T; NX]) -> T {
+    #[inline(always)]
+    fn drive_rhs<T: Scalar, L: Layout>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        dx: &mut [T; NX],
+    ) -> T {
         let p = &self.params;
         let v = x[ix::V];
         dx[ix::X] = v;
@@ -306,24 +415,20 @@ impl Model {
         dx[ix::OMEGA] =
             screw::rotor_acceleration(self.j_total, t_e, p.motor.r_b, omega, p.screw.k, twist);
         dx[ix::TWIST] = screw::twist_rate(omega, self.ratio, v);
-        let mut force =
-            screw::nut_force(self.ratio, p.screw.k, twist) - v * p.slider.r_f + inputs.force;
-        if self.has_arm() {
-            force += self.modal_force(x);
-        }
-        let a = force * (1.0 / self.m_eff);
+        let a = self.slider_acceleration::<T, L>(x, inputs);
         dx[ix::V] = a;
         a
     }
 
     /// Modal derivatives under base acceleration `a`: q'' = -2 zeta w q' - w^2 q - Gamma a.
-    fn arm_rhs<T: Scalar>(&self, x: &[T; NX], a: T, dx: &mut [T; NX]) {
+    #[inline(always)]
+    fn arm_rhs<T: Scalar, L: Layout>(&self, x: &[T; NX], a: T, dx: &mut [T; NX]) {
         let m = &self.modal;
         for i in 0..m.n {
             let w = m.omega[i];
-            let qd = x[ix::QD + i];
-            dx[ix::Q + i] = qd;
-            dx[ix::QD + i] = qd * (-2.0 * m.zeta * w) - x[ix::Q + i] * (w * w) - a * m.gamma[i];
+            let qd = x[L::qd(i)];
+            dx[L::q(i)] = qd;
+            dx[L::qd(i)] = qd * (-2.0 * m.zeta * w) - x[L::q(i)] * (w * w) - a * m.gamma[i];
         }
     }
 
@@ -335,19 +440,22 @@ impl Model {
     /// Outputs in any [`Scalar`].
     pub fn outputs_t<T: Scalar + Default>(
         &self,
-        t: f64,
+        _t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
     ) -> Outputs<T> {
+        // What DoStep's finiteness check and every GetReal batch compute, so kept lean: the
+        // slider acceleration is the right-hand side's expression without the supply and the
+        // current derivatives (it depends on neither, nor on the time), and one sin_cos serves
+        // the torque.
         let mut o = Outputs::<T>::default();
         if self.has_drive() {
-            let mut dx = [T::cst(0.0); NX];
-            o.a = self.drive_rhs(t, x, inputs, &mut dx);
             o.speed = x[ix::OMEGA];
             o.theta = self.rotor_angle(x);
             o.x = x[ix::X];
             o.v = x[ix::V];
             if !self.ideal() {
+                o.a = self.slider_acceleration::<T, Public>(x, inputs);
                 o.i = Self::currents(x);
                 let pp = f64::from(self.params.motor.p);
                 let (sin_k, _) = pmsm::phase_sin_cos(o.theta * pp);
@@ -362,7 +470,7 @@ impl Model {
                 o.w_mode[i] = x[ix::Q + i] * m.phi_tip[i];
                 o.w_tip += o.w_mode[i];
             }
-            o.f_base = self.modal_force(x);
+            o.f_base = self.modal_force::<T, Public>(x);
         }
         o
     }
