@@ -138,11 +138,24 @@ fn state_functions_work_in_every_state_and_restore_the_state_machine() {
     for s in [&mut at_instantiated, &mut at_init, &mut at_terminated] {
         assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, s) }, fmi2OK);
     }
-    // A state of another model is refused.
+    // A state of another instance, a freed one, or any other pointer is refused, not followed.
     let other = Fmu::new(ModelKind::RpSystem);
     let mut foreign = get_state(&other);
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, foreign) }, fmi2Error);
-    fmu.expect_log("belongs to a RPSystem");
+    fmu.expect_log("is not an FMU state of this instance");
+    unsafe { fmi2Reset(fmu.c) };
+    let mut freed = get_state(&fmu);
+    let stale = freed;
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut freed) }, fmi2OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, stale) }, fmi2Error);
+    fmu.expect_log("or was freed");
+    unsafe { fmi2Reset(fmu.c) };
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(fmu.c, 0x1234 as fmi2FMUstate) },
+        fmi2Error
+    );
+    // States the importer never freed go with the instance (valgrind: tests/valgrind.sh).
+    let _leaked = get_state(&fmu);
     assert_eq!(unsafe { fmi2FreeFMUstate(other.c, &mut foreign) }, fmi2OK);
     assert_eq!(
         unsafe { fmi2SetFMUstate(fmu.c, ptr::null_mut()) },
@@ -520,6 +533,7 @@ fn input_derivatives_reduce_the_coupling_error() {
     let h = 2e-3;
     let plain = coupled_error(h, false);
     let interp = coupled_error(h, true);
+    println!("coupling error of the peak tip at h = {h}: {plain:.3e} without, {interp:.3e} with input derivatives");
     assert!(
         interp < 0.5 * plain,
         "with input derivatives {interp:e}, without {plain:e}"

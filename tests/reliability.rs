@@ -229,7 +229,7 @@ fn instantiate_cases() -> usize {
                     Made::Instance,
                 ),
                 ("empty resource URI", b"\0", Made::Instance),
-                ("URI not UTF-8 (ignored)", not_utf8, Made::Instance),
+                ("URI not UTF-8 (warned)", not_utf8, Made::Warned),
                 ("http URI", b"http://example.org/res\0", Made::Warned),
                 ("file://host/", b"file://host/tmp\0", Made::Warned),
                 ("bad percent-escape", b"file:///tmp/%zz\0", Made::Warned),
@@ -413,16 +413,13 @@ fn random_call_sequences() {
         100..300,
     );
     println!(
-        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps), \
-         non-finite values under fmi2OK: {} derivatives (F1a), {} after extreme parameters \
-         (F1b); calls per state {:?}; {:.2} s",
+        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps); \
+         calls per state {:?}; {:.2} s",
         counts.sequences,
         counts.calls,
         counts.ok,
         counts.not_ok,
         counts.steps,
-        counts.f1a,
-        counts.f1b,
         counts.by_state,
         start.elapsed().as_secs_f64()
     );
@@ -1034,8 +1031,8 @@ fn forged_serialized_states_are_refused_or_harmless() {
                         assert_eq!(unsafe { fmi2Reset(target.c) }, fmi2OK);
                         continue;
                     }
-                    // Accepted: a state the FMU must live with. Non-finite outputs with
-                    // fmi2OK are finding F1c, counted; anything else must behave.
+                    // Accepted: a state the FMU must live with; its outputs are finite (the
+                    // decoder refuses any other, finding F1c of the first run).
                     accepted += 1;
                     assert_eq!(unsafe { fmi2SetFMUstate(target.c, fs) }, fmi2OK);
                     free_state(&target, fs);
@@ -1043,9 +1040,14 @@ fn forged_serialized_states_are_refused_or_harmless() {
                     let mut v = vec![0.0; vrs.len()];
                     let g =
                         unsafe { fmi2GetReal(target.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-                    assert_eq!(g, fmi2OK);
-                    if !v.iter().all(|x| x.is_finite()) {
+                    // Outputs that overflow are refused with fmi2Discard, never given with fmi2OK.
+                    assert!(g == fmi2OK || g == fmi2Discard, "{}", status_name(g));
+                    if g == fmi2OK {
+                        assert!(v.iter().all(|x| x.is_finite()), "fmi2OK with {v:?}");
+                    } else {
                         f1c += 1;
+                        assert_eq!(unsafe { fmi2Reset(target.c) }, fmi2OK);
+                        continue;
                     }
                     if !me {
                         let t = sim_time(&target);
@@ -1063,20 +1065,20 @@ fn forged_serialized_states_are_refused_or_harmless() {
         }
     }
     println!(
-        "forged states: {tried} tried, {accepted} accepted, {f1c} of them with non-finite \
-         outputs under fmi2OK (finding F1c); {:.2} s",
+        "forged states: {tried} tried, {accepted} accepted, {f1c} of them with outputs that \
+         overflow (refused with fmi2Discard when read); {:.2} s",
         start.elapsed().as_secs_f64()
     );
 }
 
 // -- Findings ---------------------------------------------------------------------------------
-// What the standard (or the suite's finiteness rule) expects where the FMU departs from it. Each
-// fails today and is ignored; `cargo test --release --test reliability -- --ignored finding`
-// shows them. The suite above asserts the implementation's present behaviour exactly and counts
+// Where the first run of this suite found the FMU departing from the standard (or from the
+// suite's finiteness rule); each is fixed and its test now runs with the rest (F5, a leak, only
+// shows under valgrind: tests/valgrind.sh). The suite above asserts the implementation's
+// behaviour exactly and counts
 // these cases where they occur.
 
 #[test]
-#[ignore = "finding F1a: fmi2GetReal of a state derivative is +-inf with fmi2OK"]
 fn finding_f1a_get_real_of_a_derivative_is_never_non_finite_with_ok() {
     let fmu = Fmu::new(ModelKind::RpDrive);
     assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
@@ -1093,7 +1095,6 @@ fn finding_f1a_get_real_of_a_derivative_is_never_non_finite_with_ok() {
 }
 
 #[test]
-#[ignore = "finding F1b: a denormal screw.lead or arm.length is accepted, then outputs are NaN with fmi2OK"]
 fn finding_f1b_extreme_parameters_never_give_non_finite_values_with_ok() {
     for (kind, name, probe) in [
         (ModelKind::RpDrive, "screw.lead", "motor.theta"),
@@ -1101,51 +1102,47 @@ fn finding_f1b_extreme_parameters_never_give_non_finite_values_with_ok() {
         (ModelKind::FlexibleArm, "arm.thickness", "arm.f[2]"),
     ] {
         let fmu = Fmu::new(kind);
-        let set = fmu.set(name, 5e-324);
+        if fmu.set(name, 5e-324) != fmi2OK {
+            // Refused at the set, with the reason: the fix.
+            fmu.expect_log(name);
+            continue;
+        }
         enter_init(&fmu);
         let vr = fmu.vr(probe);
         let mut v = 0.0;
         let s = unsafe { fmi2GetReal(fmu.c, &vr, 1, &mut v) };
         assert!(
-            set != fmi2OK || s != fmi2OK || v.is_finite(),
+            s != fmi2OK || v.is_finite(),
             "{kind:?}: {name} = 5e-324 accepted, then {probe} = {v} with fmi2OK"
         );
     }
 }
 
 #[test]
-#[ignore = "finding F1c: a resealed serialized state is accepted although its outputs are NaN"]
 fn finding_f1c_a_serialized_state_with_non_finite_outputs_is_refused() {
-    // A legal state in initializationMode with screw.lead = 5e-324, relabelled stepComplete
-    // and resealed: fmi2ExitInitializationMode would have refused it (fmi2Discard), the
-    // decoder does not.
+    // A state saved with a finite but absurd input (u_a = 1e308, external supply) whose state
+    // derivatives overflow round-trips like any other (it is what the instance had), and what
+    // overflows is refused when read: fmi2Discard, never a non-finite value with fmi2OK.
     let fmu = Fmu::new(ModelKind::RpDrive);
-    assert_eq!(fmu.set("screw.lead", 5e-324), fmi2OK);
-    enter_init(&fmu);
+    assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
+    fmu.init();
+    assert_eq!(fmu.set("supply.u_a", 1e308), fmi2OK);
     let s = get_state(&fmu);
-    let mut bytes = serialize(&fmu, s);
+    let bytes = serialize(&fmu, s);
     free_state(&fmu, s);
-    let p = payload_offset(&bytes);
-    bytes[p] = State::StepComplete as u8;
     let other = Fmu::new(ModelKind::RpDrive);
-    let (st, forged) = deserialize(&other, &reseal(bytes));
-    if st != fmi2OK {
-        return;
-    }
-    assert_eq!(unsafe { fmi2SetFMUstate(other.c, forged) }, fmi2OK);
-    free_state(&other, forged);
-    let vr = other.vr("motor.theta");
+    let (st, restored) = deserialize(&other, &bytes);
+    assert_eq!(st, fmi2OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(other.c, restored) }, fmi2OK);
+    free_state(&other, restored);
+    let vr = other.vr("der(motor.i_a)");
     let mut v = 0.0;
-    let g = unsafe { fmi2GetReal(other.c, &vr, 1, &mut v) };
-    assert!(
-        g != fmi2OK || v.is_finite(),
-        "state accepted; in {} motor.theta = {v} with fmi2OK",
-        state_of(&other)
-    );
+    assert_eq!(unsafe { fmi2GetReal(other.c, &vr, 1, &mut v) }, fmi2Discard);
+    other.expect_log("is not finite");
+    assert_eq!(other.step(0.0, 1e-3), fmi2Discard);
 }
 
 #[test]
-#[ignore = "finding F2: FMI 2.0 §4.2.4 allows fmi2SetRealInputDerivatives in instantiated"]
 fn finding_f2_set_real_input_derivatives_is_allowed_in_instantiated() {
     let fmu = Fmu::new(ModelKind::RpDrive);
     let vr = fmu.vr("slider.F_arm");
@@ -1154,7 +1151,6 @@ fn finding_f2_set_real_input_derivatives_is_allowed_in_instantiated() {
 }
 
 #[test]
-#[ignore = "finding F3: FMI 2.0 §4.2.4 allows fmi2GetRealOutputDerivatives in terminated and error"]
 fn finding_f3_get_real_output_derivatives_is_allowed_in_terminated_and_error() {
     for state in [State::Terminated, State::Error] {
         let fmu = reach(ModelKind::RpDrive, false, state);
@@ -1166,7 +1162,6 @@ fn finding_f3_get_real_output_derivatives_is_allowed_in_terminated_and_error() {
 }
 
 #[test]
-#[ignore = "finding F4: FMI 2.0 §3.2.3 allows no fmi2SetInteger/Boolean/String in continuousTimeMode"]
 fn finding_f4_set_integer_is_refused_in_continuous_time_mode() {
     let fmu = reach(ModelKind::RpDrive, true, State::ContinuousTimeMode);
     let s = unsafe { fmi2SetInteger(fmu.c, null(), 0, null()) };

@@ -6,7 +6,7 @@
 #![allow(non_upper_case_globals)]
 
 use super::description;
-use super::instance::{status_not_available, CallResult, Fail, Function, Instance, Snapshot};
+use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
 use super::logger::{log_raw, Category, Logger};
 use super::types::*;
 use crate::variables::{ModelKind, Type};
@@ -268,6 +268,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         // The models need no resources: a location that does not parse is worth a warning,
         // not a refusal.
+        if resources.is_none() && !resource_location.is_null() {
+            inst.warn(
+                "fmi2Instantiate",
+                "resource location ignored: it is not UTF-8",
+            );
+        }
         match resources.filter(|r| !r.is_empty()).map(resource_path) {
             Some(Err(e)) => inst.warn(
                 "fmi2Instantiate",
@@ -467,7 +473,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> fmi2Status {
-    call(c, "fmi2SetInteger", Function::SetValues, |inst| {
+    call(c, "fmi2SetInteger", Function::SetDiscreteValues, |inst| {
         // SAFETY: FMI contract for the array arguments.
         let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
         inst.set(vrs, Type::Integer, |k| f64::from(values[k]))
@@ -483,7 +489,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    call(c, "fmi2SetBoolean", Function::SetValues, |inst| {
+    call(c, "fmi2SetBoolean", Function::SetDiscreteValues, |inst| {
         // SAFETY: FMI contract for the array arguments.
         let vrs = unsafe { slice(vr, nvr, "vr")? };
         // SAFETY: as above.
@@ -501,7 +507,7 @@ pub unsafe extern "C" fn fmi2SetString(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    call(c, "fmi2SetString", Function::SetValues, |inst| {
+    call(c, "fmi2SetString", Function::SetDiscreteValues, |inst| {
         // SAFETY: FMI contract for the array arguments.
         let vrs = unsafe { slice(vr, nvr, "vr")? };
         // SAFETY: as above.
@@ -513,50 +519,46 @@ pub unsafe extern "C" fn fmi2SetString(
 // ---------------------------------------------------------------------------------------------
 // FMU state and directional derivatives
 
+// An fmi2FMUstate is only an identity here: the instance keeps the states it hands out and
+// looks a pointer up among them, so a stale or foreign pointer is refused, never dereferenced.
+
+fn state_id(state: fmi2FMUstate) -> Option<usize> {
+    (!state.is_null()).then_some(state as usize)
+}
+
 /// # Safety
-/// FMI 2.0 contract: `state` points to an fmi2FMUstate that is NULL or from this library.
+/// FMI 2.0 contract: `state` points to a writable fmi2FMUstate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2GetFMUstate", Function::FmuState, |inst| {
         // SAFETY: FMI contract for the out-pointer.
         let slot = unsafe { out(state, "FMUstate") }?;
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(inst.snapshot())) as fmi2FMUstate;
-        } else {
-            // SAFETY: a non-NULL *FMUstate is one this library handed out and has not freed.
-            let existing = unsafe { &mut *(*slot as *mut Snapshot) };
-            inst.snapshot_into(existing);
-        }
+        *slot = inst.get_fmu_state(state_id(*slot))? as fmi2FMUstate;
         Ok(())
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `state` is NULL or from fmi2GetFMUstate / fmi2DeSerializeFMUstate.
+/// FMI 2.0 contract: `c` from fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2SetFMUstate", Function::FmuState, |inst| {
-        // SAFETY: NULL is checked; otherwise a snapshot this library handed out (FMI contract).
-        let s = unsafe { (state as *const Snapshot).as_ref() }
-            .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
-        inst.restore(s)
+        inst.set_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?)
     })
 }
 
 /// # Safety
-/// FMI 2.0 contract: `state` points to NULL or to an fmi2FMUstate from this library.
+/// FMI 2.0 contract: `state` points to a writable fmi2FMUstate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    call(c, "fmi2FreeFMUstate", Function::FmuState, |_| {
-        // SAFETY: FMI contract for the pointer argument.
+    call(c, "fmi2FreeFMUstate", Function::FmuState, |inst| {
+        // SAFETY: FMI contract for the out-pointer.
         let slot = unsafe { out(state, "FMUstate") }?;
-        if !slot.is_null() {
-            // SAFETY: from Box::into_raw in fmi2GetFMUstate / fmi2DeSerializeFMUstate, freed once
-            // because the slot is cleared.
-            drop(unsafe { Box::from_raw(*slot as *mut Snapshot) });
+        if let Some(id) = state_id(*slot) {
+            inst.free_fmu_state(id)?;
             *slot = ptr::null_mut();
         }
         Ok(())
@@ -564,7 +566,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 }
 
 /// # Safety
-/// FMI 2.0 contract: `state` from this library; `size` writable.
+/// FMI 2.0 contract: `size` is writable.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     c: fmi2Component,
@@ -576,18 +578,18 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         "fmi2SerializedFMUstateSize",
         Function::FmuState,
         |inst| {
-            // SAFETY: NULL checked; otherwise a snapshot from this library.
-            let s = unsafe { (state as *const Snapshot).as_ref() }
-                .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
+            let bytes = inst.serialize_fmu_state(
+                state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?,
+            )?;
             // SAFETY: FMI contract for the out-pointer.
-            *unsafe { out(size, "size") }? = inst.serialize(s).len();
+            *unsafe { out(size, "size") }? = bytes.len();
             Ok(())
         },
     )
 }
 
 /// # Safety
-/// FMI 2.0 contract: `state` from this library; `bytes` holds `size` writable bytes.
+/// FMI 2.0 contract: `bytes` holds `size` writable bytes.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(
     c: fmi2Component,
@@ -596,10 +598,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     call(c, "fmi2SerializeFMUstate", Function::FmuState, |inst| {
-        // SAFETY: NULL checked; otherwise a snapshot from this library.
-        let s = unsafe { (state as *const Snapshot).as_ref() }
-            .ok_or_else(|| Fail::error("FMUstate is NULL"))?;
-        let data = inst.serialize(s);
+        let data = inst
+            .serialize_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?)?;
         if data.len() != size {
             return Err(Fail::error(format!(
                 "buffer of {size} bytes given; the state takes {} (ask fmi2SerializedFMUstateSize)",
@@ -630,13 +630,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 out(state, "FMUstate")?,
             )
         };
-        let snapshot = inst.deserialize(data)?;
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snapshot)) as fmi2FMUstate;
-        } else {
-            // SAFETY: a non-NULL *FMUstate is one this library handed out and has not freed.
-            unsafe { *(*slot as *mut Snapshot) = snapshot };
-        }
+        *slot = inst.deserialize_fmu_state(data, state_id(*slot))? as fmi2FMUstate;
         Ok(())
     })
 }

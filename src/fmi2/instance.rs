@@ -54,6 +54,9 @@ pub enum Function {
     Reset,
     GetValues,
     SetValues,
+    /// fmi2SetInteger, fmi2SetBoolean, fmi2SetString: model exchange allows no discrete
+    /// change in continuous-time mode.
+    SetDiscreteValues,
     FmuState,
     DirectionalDerivative,
     // Co-simulation only.
@@ -92,13 +95,13 @@ fn cs_allowed(f: Function) -> u32 {
         ExitInitializationMode => INIT,
         Terminate => COMPLETE | FAILED,
         GetValues | DirectionalDerivative => INIT | COMPLETE | FAILED | TERMINATED | ERROR,
-        SetValues => INSTANTIATED | INIT | COMPLETE,
+        SetValues | SetDiscreteValues => INSTANTIATED | INIT | COMPLETE,
         DoStep => COMPLETE,
         // Only while a step is in progress, which never happens here.
         CancelStep => 0,
         GetStatus => COMPLETE | FAILED | TERMINATED,
-        InputDerivatives => INIT | COMPLETE,
-        OutputDerivatives => COMPLETE | FAILED,
+        InputDerivatives => INSTANTIATED | INIT | COMPLETE,
+        OutputDerivatives => COMPLETE | FAILED | TERMINATED | ERROR,
         // Model-exchange functions are refused in the call, with a message that says why.
         _ => ANY,
     }
@@ -117,6 +120,7 @@ fn me_allowed(f: Function) -> u32 {
         }
         GetNominals => INSTANTIATED | INIT | EVENT | CONTINUOUS | TERMINATED | ERROR,
         SetValues => INSTANTIATED | INIT | EVENT | CONTINUOUS,
+        SetDiscreteValues => INSTANTIATED | INIT | EVENT,
         EnterEventMode => EVENT | CONTINUOUS,
         NewDiscreteStates | EnterContinuousTimeMode => EVENT,
         CompletedIntegratorStep | SetContinuousStates => CONTINUOUS,
@@ -234,6 +238,11 @@ pub struct Instance {
     model_exchange: bool,
     pub(crate) logger: Logger,
     core: Core,
+    /// The FMU states this instance handed out; fmi2FreeInstance frees what the importer did
+    /// not, and a pointer not found here is refused instead of dereferenced.
+    // Boxed so that a state keeps its address (its identity) when the Vec grows.
+    #[allow(clippy::vec_box)]
+    saved: Vec<Box<Snapshot>>,
     /// A warning was logged during the current call.
     warned: bool,
 }
@@ -246,6 +255,7 @@ impl Instance {
             model_exchange,
             logger,
             core: Core::new(kind)?,
+            saved: Vec::new(),
             warned: false,
         })
     }
@@ -461,7 +471,14 @@ impl Instance {
         for (k, &vr) in vrs.iter().enumerate() {
             let var = self.lookup(vr)?;
             Self::check_type(var, want, function)?;
-            write(k, variables::get(&self.core.sim, &mut ev, var.slot));
+            let v = variables::get(&self.core.sim, &mut ev, var.slot);
+            if !v.is_finite() {
+                return Err(Fail::discard(format!(
+                    "{} (vr {vr}) is not finite ({v}) at t = {}",
+                    var.name, self.core.sim.t
+                )));
+            }
+            write(k, v);
         }
         Ok(())
     }
@@ -590,13 +607,7 @@ impl Instance {
     }
 
     fn check_outputs_finite(&self) -> CallResult {
-        let o = self.core.sim.outputs();
-        let finite = [o.speed, o.theta, o.torque, o.x, o.v, o.a, o.w_tip, o.f_base]
-            .iter()
-            .chain(o.i.iter())
-            .chain(o.w_mode.iter())
-            .all(|v| v.is_finite());
-        if finite {
+        if outputs_finite(&self.core.sim.outputs()) {
             Ok(())
         } else {
             Err(Fail::discard(format!(
@@ -624,43 +635,89 @@ impl Instance {
 
     // -- FMU state -------------------------------------------------------------------------
 
-    /// fmi2GetFMUstate: a copy of everything that evolves.
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
+    /// The saved state at address `id`, if this instance handed it out and it is not freed.
+    fn saved_state(&self, id: usize) -> CallResult<&Snapshot> {
+        self.saved
+            .iter()
+            .find(|b| address(b) == id)
+            .map(|b| &**b)
+            .ok_or_else(|| {
+                Fail::error(format!(
+                    "FMUstate {id:#x} is not an FMU state of this instance (or was freed)"
+                ))
+            })
+    }
+
+    /// fmi2GetFMUstate: a copy of everything that evolves, into the existing state `id` or a new
+    /// one; returns its address.
+    pub fn get_fmu_state(&mut self, id: Option<usize>) -> CallResult<usize> {
+        let snapshot = Snapshot {
             kind: self.kind,
             model_exchange: self.model_exchange,
             core: self.core.clone(),
+        };
+        match id {
+            Some(id) => {
+                self.saved_state(id)?;
+                let slot = self
+                    .saved
+                    .iter_mut()
+                    .find(|b| address(b) == id)
+                    .ok_or_else(|| Fail::error("internal: state vanished"))?;
+                **slot = snapshot;
+                Ok(id)
+            }
+            None => Ok(self.adopt(snapshot)),
         }
     }
 
-    /// fmi2GetFMUstate into an existing snapshot, reusing its memory.
-    pub fn snapshot_into(&self, s: &mut Snapshot) {
-        s.kind = self.kind;
-        s.model_exchange = self.model_exchange;
-        s.core.clone_from(&self.core);
+    fn adopt(&mut self, s: Snapshot) -> usize {
+        let b = Box::new(s);
+        let id = address(&b);
+        self.saved.push(b);
+        id
     }
 
     /// fmi2SetFMUstate.
-    pub fn restore(&mut self, s: &Snapshot) -> CallResult {
-        if s.kind != self.kind || s.model_exchange != self.model_exchange {
+    pub fn set_fmu_state(&mut self, id: usize) -> CallResult {
+        let s = self.saved_state(id)?;
+        self.core = s.core.clone();
+        Ok(())
+    }
+
+    /// fmi2FreeFMUstate.
+    pub fn free_fmu_state(&mut self, id: usize) -> CallResult {
+        let before = self.saved.len();
+        self.saved.retain(|b| address(b) != id);
+        if self.saved.len() == before {
             return Err(Fail::error(format!(
-                "the FMU state belongs to a {} {} instance, not to this {} {} instance",
-                s.kind.identifier(),
-                if s.model_exchange {
-                    "model-exchange"
-                } else {
-                    "co-simulation"
-                },
-                self.kind.identifier(),
-                if self.model_exchange {
-                    "model-exchange"
-                } else {
-                    "co-simulation"
-                },
+                "FMUstate {id:#x} is not an FMU state of this instance (or was freed)"
             )));
         }
-        self.core.clone_from(&s.core);
         Ok(())
+    }
+
+    /// fmi2SerializedFMUstateSize and fmi2SerializeFMUstate: the bytes of state `id`.
+    pub fn serialize_fmu_state(&self, id: usize) -> CallResult<Vec<u8>> {
+        Ok(self.serialize(self.saved_state(id)?))
+    }
+
+    /// fmi2DeSerializeFMUstate into the existing state `id` or a new one; returns its address.
+    pub fn deserialize_fmu_state(&mut self, bytes: &[u8], id: Option<usize>) -> CallResult<usize> {
+        let s = self.deserialize(bytes)?;
+        match id {
+            Some(id) => {
+                self.saved_state(id)?;
+                let slot = self
+                    .saved
+                    .iter_mut()
+                    .find(|b| address(b) == id)
+                    .ok_or_else(|| Fail::error("internal: state vanished"))?;
+                **slot = s;
+                Ok(id)
+            }
+            None => Ok(self.adopt(s)),
+        }
     }
 
     /// fmi2SerializeFMUstate's bytes for `s`.
@@ -961,6 +1018,19 @@ impl Instance {
         c.states_changed = false;
         Ok(info)
     }
+}
+
+fn outputs_finite(o: &crate::model::Outputs) -> bool {
+    [o.speed, o.theta, o.torque, o.x, o.v, o.a, o.w_tip, o.f_base]
+        .iter()
+        .chain(o.i.iter())
+        .chain(o.w_mode.iter())
+        .all(|v| v.is_finite())
+}
+
+/// The address of a saved state: its identity as an fmi2FMUstate.
+fn address(b: &Snapshot) -> usize {
+    b as *const Snapshot as usize
 }
 
 /// Status kinds the FMU cannot answer return fmi2Discard (FMI 2.0 §4.2.3); values outside the

@@ -255,7 +255,45 @@ impl Params {
         check(a.v0.is_finite(), "base.v0", || {
             format!("must be finite, got {}", a.v0)
         })?;
-        Ok(())
+        self.validate_derived()
+    }
+
+    /// The quantities the equations divide by or integrate with must be finite and positive
+    /// too: a denormal lead or length passes "> 0" and still makes a stiffness or a natural
+    /// frequency infinite.
+    fn validate_derived(&self) -> Result<(), ParamError> {
+        let usable = |v: f64| v.is_finite() && v > 0.0;
+        let ratio = self.screw_ratio();
+        let drive_train = ratio * ratio * self.screw.k / self.slider.m;
+        check(usable(ratio) && usable(drive_train), "screw.lead", || {
+            format!(
+                "{} m makes the screw ratio 2 pi / lead = {ratio} rad/m unusable",
+                self.screw.lead
+            )
+        })?;
+        check(usable(1.0 / self.l_s()), "motor.L", || {
+            format!("L - M = {} H is too small", self.l_s())
+        })?;
+        check(usable(1.0 / self.j_total()), "motor.J", || {
+            format!("J_m + J_b = {} kg m^2 is too small", self.j_total())
+        })?;
+        let a = &self.arm;
+        let ei = a.e * a.width * a.thickness.powi(3) / 12.0;
+        let rho_a = a.rho * a.width * a.thickness;
+        check(usable(ei), "arm.thickness", || {
+            format!("bending stiffness E I = {ei} N m^2 is unusable")
+        })?;
+        check(
+            usable(rho_a) && usable(rho_a * a.length),
+            "arm.width",
+            || format!("mass per length rho A = {rho_a} kg/m is unusable"),
+        )?;
+        // Highest retained natural frequency, (beta_n / L)^2 sqrt(EI / rho A).
+        let beta_l = (a.n_modes as f64 - 0.5) * std::f64::consts::PI;
+        let omega = (beta_l / a.length).powi(2) * (ei / rho_a).sqrt();
+        check(usable(omega), "arm.length", || {
+            format!("{} m gives a natural frequency of {omega} rad/s", a.length)
+        })
     }
 
     /// Synchronous (cyclic) inductance L_s = L - M of the star winding [H].

@@ -9,7 +9,7 @@ use crate::common::{Fmu, Message};
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::{Instance, State};
 use rp_fmu::fmi2::types::*;
-use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type, Variability, Variable};
+use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
 use std::ptr;
 
 /// The exported functions that take an instance (fmi2Instantiate, fmi2FreeInstance,
@@ -162,8 +162,7 @@ pub const ME_STATES: [State; 6] = [
 ];
 
 /// Whether `api` may be called in `s`: the FMI 2.0 state tables (§4.2.4 co-simulation, §3.2.3
-/// model exchange) as this FMU implements them. Where the implementation departs from the
-/// standard the line says so (findings F2 to F4 in the report at the top of reliability.rs).
+/// model exchange) as this FMU implements them (findings F2 to F4 of the first run are fixed).
 pub fn allowed(api: Api, me: bool, s: State) -> bool {
     use Api::*;
     use State::*;
@@ -193,19 +192,19 @@ pub fn allowed(api: Api, me: bool, s: State) -> bool {
             s,
             InitializationMode | StepComplete | StepFailed | Terminated | Error
         ),
-        // F4: the standard allows no fmi2SetInteger/Boolean/String in continuous-time mode;
-        // with nvr = 0 the implementation answers fmi2OK there.
-        SetReal | SetInteger | SetBoolean | SetString if me => matches!(
+        SetReal if me => matches!(
             s,
             Instantiated | InitializationMode | EventMode | ContinuousTimeMode
         ),
+        // No discrete change in continuous-time mode (§3.2.3).
+        SetInteger | SetBoolean | SetString if me => {
+            matches!(s, Instantiated | InitializationMode | EventMode)
+        }
         SetReal | SetInteger | SetBoolean | SetString => {
             matches!(s, Instantiated | InitializationMode | StepComplete)
         }
-        // F2: the standard (and the Reference FMUs) also allow instantiated.
-        SetRealInputDerivatives => matches!(s, InitializationMode | StepComplete),
-        // F3: the standard also allows terminated and error.
-        GetRealOutputDerivatives => matches!(s, StepComplete | StepFailed),
+        SetRealInputDerivatives => matches!(s, Instantiated | InitializationMode | StepComplete),
+        GetRealOutputDerivatives => matches!(s, StepComplete | StepFailed | Terminated | Error),
         DoStep => s == StepComplete,
         // Only in stepInProgress, which DoStep never leaves the instance in.
         CancelStep => false,
@@ -570,9 +569,4 @@ impl Rng {
         self.0 ^= self.0 >> 27;
         self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
     }
-}
-
-/// The slot kind, for the finiteness rule of the findings.
-pub fn is_derivative(kind: ModelKind, vr: u32) -> bool {
-    variables::by_vr(kind, vr).is_some_and(|v| matches!(v.slot, Slot::Derivative(_)))
 }

@@ -157,11 +157,15 @@ fn vr_of(k: ModelKind, name: &str) -> u32 {
 
 /// FMU states and serialized bytes for the FMU-state cases of one model and interface.
 pub struct Aux {
-    /// Frees the states that cases create, so that the instance under test sees no extra call.
+    /// An instance of the same model and interface, whose states are not the case instance's.
     pub janitor: Fmu,
-    pub snap_instantiated: fmi2FMUstate,
-    pub snap_init: fmi2FMUstate,
-    pub snap_running: fmi2FMUstate,
+    /// A state of `janitor`: foreign to every case instance.
+    pub snap_foreign: fmi2FMUstate,
+    /// Serialized states saved in instantiated, initializationMode and while running; a case
+    /// that needs one of its own deserializes them into the instance under test, because an
+    /// instance accepts only the FMU states it handed out.
+    pub bytes_instantiated: Vec<u8>,
+    pub bytes_init: Vec<u8>,
     pub bytes: Vec<u8>,
     other_kind: Fmu,
     pub snap_other_kind: fmi2FMUstate,
@@ -179,12 +183,16 @@ impl Aux {
             State::StepComplete
         };
         let janitor = reach(kind, me, State::Instantiated);
-        let snap_instantiated = get_state(&janitor);
+        let snap_foreign = get_state(&janitor);
+        let bytes_instantiated = serialize(&janitor, snap_foreign);
         let a = reach(kind, me, State::InitializationMode);
-        let snap_init = get_state(&a);
+        let s = get_state(&a);
+        let bytes_init = serialize(&a, s);
+        free_state(&a, s);
         let b = reach(kind, me, running);
-        let snap_running = get_state(&b);
-        let bytes = serialize(&b, snap_running);
+        let s = get_state(&b);
+        let bytes = serialize(&b, s);
+        free_state(&b, s);
         let other =
             ModelKind::ALL[(ModelKind::ALL.iter().position(|k| *k == kind).unwrap() + 1) % 3];
         let other_kind = reach(other, me, State::Instantiated);
@@ -195,9 +203,9 @@ impl Aux {
         let bytes_other_iface = serialize(&other_iface, snap_other_iface);
         Aux {
             janitor,
-            snap_instantiated,
-            snap_init,
-            snap_running,
+            snap_foreign,
+            bytes_instantiated,
+            bytes_init,
             bytes,
             other_kind,
             snap_other_kind,
@@ -207,20 +215,25 @@ impl Aux {
             bytes_other_iface,
         }
     }
+}
 
-    /// Frees a state a case created.
-    pub fn free(&self, s: fmi2FMUstate) {
-        if !s.is_null() {
-            free_state(&self.janitor, s);
-        }
+/// A state of the case instance itself, from serialized bytes.
+fn own(c: &Ctx, bytes: &[u8]) -> fmi2FMUstate {
+    let (st, s) = deserialize(c.fmu, bytes);
+    assert_eq!(st, fmi2OK, "deserializing a saved state");
+    s
+}
+
+/// Frees a state of the case instance (a NULL one is no state).
+fn free_own(c: &Ctx, s: fmi2FMUstate) {
+    if !s.is_null() {
+        free_state(c.fmu, s);
     }
 }
 
 impl Drop for Aux {
     fn drop(&mut self) {
-        free_state(&self.janitor, self.snap_instantiated);
-        free_state(&self.janitor, self.snap_init);
-        free_state(&self.janitor, self.snap_running);
+        free_state(&self.janitor, self.snap_foreign);
         free_state(&self.other_kind, self.snap_other_kind);
         free_state(&self.other_iface, self.snap_other_iface);
     }
@@ -255,7 +268,7 @@ fn deser(c: &Ctx, bytes: &[u8]) -> fmi2Status {
     if s != fmi2OK {
         assert!(state.is_null(), "a refused state was still handed out");
     }
-    c.aux.free(state);
+    free_own(c, state);
     s
 }
 
@@ -380,7 +393,18 @@ pub fn cases() -> Vec<Case> {
     case!(GetReal, "every output (all finite)", ok, |c| {
         get_reals_finite(c, &outputs(c.kind))
     });
-    case!(GetReal, "every Real variable", ok, |c| {
+    // stepFailed is reached with supply.u_a = 1e308, which makes der(motor.i_a) infinite: a
+    // value that is not finite is refused with fmi2Discard, never handed out with fmi2OK.
+    let finite_or_discard = |e: &Env| {
+        Some(
+            if e.state == State::StepFailed && e.kind != ModelKind::FlexibleArm {
+                fmi2Discard
+            } else {
+                fmi2OK
+            },
+        )
+    };
+    case!(GetReal, "every Real variable", finite_or_discard, |c| {
         let vrs = reals(c.kind);
         let mut out = vec![0.0; vrs.len()];
         fmi2GetReal(c.fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
@@ -699,46 +723,55 @@ pub fn cases() -> Vec<Case> {
         let mut s: fmi2FMUstate = null_mut();
         let st = fmi2GetFMUstate(c.fmu.c, &mut s);
         assert_eq!(st == fmi2OK, !s.is_null());
-        c.aux.free(s);
+        free_own(c, s);
         st
     });
     case!(GetFMUstate, "into an existing state", ok, |c| {
-        let mut s = get_state(&c.aux.janitor);
+        let mut s = own(c, &c.aux.bytes);
         let before = s;
         let st = fmi2GetFMUstate(c.fmu.c, &mut s);
         assert_eq!(s, before, "an existing state is overwritten in place");
-        c.aux.free(s);
+        free_own(c, s);
         st
     });
     case!(
         GetFMUstate,
-        "into an existing state of another model",
-        ok,
+        "into an existing state of another instance",
+        err,
         |c| {
-            let mut s = get_state(&c.aux.other_kind);
+            let mut s = c.aux.snap_foreign;
             let st = fmi2GetFMUstate(c.fmu.c, &mut s);
-            c.aux.free(s);
+            assert_eq!(s, c.aux.snap_foreign, "a foreign state is left alone");
             st
+        }
+    );
+    case!(
+        GetFMUstate,
+        "into an existing state of another model",
+        err,
+        |c| {
+            let mut s = c.aux.snap_other_kind;
+            fmi2GetFMUstate(c.fmu.c, &mut s)
         }
     );
     case!(GetFMUstate, "out-pointer NULL", err, |c| {
         fmi2GetFMUstate(c.fmu.c, null_mut())
     });
-    type Restore = (&'static str, fn(&Aux) -> fmi2FMUstate, fn(bool) -> State);
+    type Restore = (&'static str, fn(&Aux) -> &[u8], fn(bool) -> State);
     let restores: [Restore; 3] = [
         (
             "saved in instantiated",
-            |a| a.snap_instantiated,
+            |a| &a.bytes_instantiated,
             |_| State::Instantiated,
         ),
         (
             "saved in initializationMode",
-            |a| a.snap_init,
+            |a| &a.bytes_init,
             |_| State::InitializationMode,
         ),
         (
             "saved while running",
-            |a| a.snap_running,
+            |a| &a.bytes,
             |me| {
                 if me {
                     State::EventMode
@@ -750,13 +783,19 @@ pub fn cases() -> Vec<Case> {
     ];
     for (arg, pick, next) in restores {
         let mut case = Case::new(Api::SetFMUstate, arg, ok, move |c| unsafe {
-            fmi2SetFMUstate(c.fmu.c, pick(c.aux))
+            let s = own(c, pick(c.aux));
+            let st = fmi2SetFMUstate(c.fmu.c, s);
+            free_own(c, s);
+            st
         });
         case.next_on_ok = Some(next);
         v.push(case);
     }
     case!(SetFMUstate, "NULL", err, |c| {
         fmi2SetFMUstate(c.fmu.c, null_mut())
+    });
+    case!(SetFMUstate, "a state of another instance", err, |c| {
+        fmi2SetFMUstate(c.fmu.c, c.aux.snap_foreign)
     });
     case!(SetFMUstate, "a state of another model", err, |c| {
         fmi2SetFMUstate(c.fmu.c, c.aux.snap_other_kind)
@@ -765,13 +804,17 @@ pub fn cases() -> Vec<Case> {
         fmi2SetFMUstate(c.fmu.c, c.aux.snap_other_iface)
     });
     case!(FreeFMUstate, "a state", ok, |c| {
-        let mut s = get_state(&c.aux.janitor);
+        let mut s = own(c, &c.aux.bytes);
         let st = fmi2FreeFMUstate(c.fmu.c, &mut s);
         if st == fmi2OK {
             assert!(s.is_null(), "a freed state's pointer is cleared");
         }
-        c.aux.free(s);
+        free_own(c, s);
         st
+    });
+    case!(FreeFMUstate, "a state of another instance", err, |c| {
+        let mut s = c.aux.snap_foreign;
+        fmi2FreeFMUstate(c.fmu.c, &mut s)
     });
     case!(FreeFMUstate, "pointer to NULL", ok, |c| {
         let mut s: fmi2FMUstate = null_mut();
@@ -784,7 +827,9 @@ pub fn cases() -> Vec<Case> {
     // Serialization
     case!(SerializedFMUstateSize, "a state", ok, |c| {
         let mut n = 0;
-        let st = fmi2SerializedFMUstateSize(c.fmu.c, c.aux.snap_running, &mut n);
+        let s = own(c, &c.aux.bytes);
+        let st = fmi2SerializedFMUstateSize(c.fmu.c, s, &mut n);
+        free_own(c, s);
         if st == fmi2OK {
             assert_eq!(n, c.aux.bytes.len());
         }
@@ -793,7 +838,7 @@ pub fn cases() -> Vec<Case> {
     case!(
         SerializedFMUstateSize,
         "a state of another model",
-        ok,
+        err,
         |c| {
             let mut n = 0;
             fmi2SerializedFMUstateSize(c.fmu.c, c.aux.snap_other_kind, &mut n)
@@ -804,7 +849,10 @@ pub fn cases() -> Vec<Case> {
         fmi2SerializedFMUstateSize(c.fmu.c, null_mut(), &mut n)
     });
     case!(SerializedFMUstateSize, "NULL size", err, |c| {
-        fmi2SerializedFMUstateSize(c.fmu.c, c.aux.snap_running, null_mut())
+        let s = own(c, &c.aux.bytes);
+        let st = fmi2SerializedFMUstateSize(c.fmu.c, s, null_mut());
+        free_own(c, s);
+        st
     });
     for (arg, delta, status) in [
         ("exact size", 0isize, fmi2OK),
@@ -814,12 +862,9 @@ pub fn cases() -> Vec<Case> {
         case!(SerializeFMUstate, arg, move |_| Some(status), |c| {
             let n = (c.aux.bytes.len() as isize + delta) as usize;
             let mut buf = vec![0u8; n];
-            let st = fmi2SerializeFMUstate(
-                c.fmu.c,
-                c.aux.snap_running,
-                buf.as_mut_ptr() as *mut fmi2Byte,
-                n,
-            );
+            let s = own(c, &c.aux.bytes);
+            let st = fmi2SerializeFMUstate(c.fmu.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n);
+            free_own(c, s);
             if st == fmi2OK {
                 assert_eq!(buf, c.aux.bytes, "serialization is deterministic");
             }
@@ -827,10 +872,16 @@ pub fn cases() -> Vec<Case> {
         });
     }
     case!(SerializeFMUstate, "size 0, NULL buffer", err, |c| {
-        fmi2SerializeFMUstate(c.fmu.c, c.aux.snap_running, null_mut(), 0)
+        let s = own(c, &c.aux.bytes);
+        let st = fmi2SerializeFMUstate(c.fmu.c, s, null_mut(), 0);
+        free_own(c, s);
+        st
     });
     case!(SerializeFMUstate, "NULL buffer, right size", err, |c| {
-        fmi2SerializeFMUstate(c.fmu.c, c.aux.snap_running, null_mut(), c.aux.bytes.len())
+        let s = own(c, &c.aux.bytes);
+        let st = fmi2SerializeFMUstate(c.fmu.c, s, null_mut(), c.aux.bytes.len());
+        free_own(c, s);
+        st
     });
     case!(SerializeFMUstate, "NULL state", err, |c| {
         let mut buf = vec![0u8; 16];
@@ -840,10 +891,10 @@ pub fn cases() -> Vec<Case> {
         deser(c, &c.aux.bytes)
     });
     case!(DeSerializeFMUstate, "into an existing state", ok, |c| {
-        let mut s = get_state(&c.aux.janitor);
+        let mut s = own(c, &c.aux.bytes_init);
         let b = &c.aux.bytes;
         let st = fmi2DeSerializeFMUstate(c.fmu.c, b.as_ptr() as *const fmi2Byte, b.len(), &mut s);
-        c.aux.free(s);
+        free_own(c, s);
         st
     });
     for (arg, cut) in [

@@ -208,10 +208,6 @@ pub struct Counts {
     pub calls: u64,
     pub ok: u64,
     pub not_ok: u64,
-    /// Finding F1a: fmi2OK GetReal of a state derivative that is not finite.
-    pub f1a: u64,
-    /// Finding F1b: fmi2OK GetReal not finite after an extreme parameter value was accepted.
-    pub f1b: u64,
     /// Successful steps.
     pub steps: u64,
     /// Calls made in each state (instantiated, initializationMode, stepComplete, stepFailed,
@@ -443,24 +439,22 @@ impl Run<'_> {
                     .all(|vr| self.var(*vr).is_some_and(|v| v.ty == Type::Real));
                 let mut out = vec![f64::NAN; vrs.len()];
                 let got = unsafe { fmi2GetReal(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-                let exp = self.expect(Api::GetReal, &[if good { fmi2OK } else { fmi2Error }]);
+                // A value that is not finite (after extreme inputs) is refused with fmi2Discard.
+                let allowed: &[fmi2Status] = if good {
+                    &[fmi2OK, fmi2Discard]
+                } else {
+                    &[fmi2Error]
+                };
+                let exp = self.expect(Api::GetReal, allowed);
                 self.check(Api::GetReal, &exp, got, None)?;
                 if got == fmi2OK {
                     for (vr, v) in vrs.iter().zip(&out) {
-                        if v.is_finite() {
-                            continue;
-                        }
-                        if is_derivative(kind, *vr) {
-                            bump(self.counts, |c| c.f1a += 1);
-                            continue;
-                        }
                         prop_assert!(
-                            self.extreme,
+                            v.is_finite(),
                             "fmi2GetReal gave fmi2OK with {} = {v} in {}",
                             self.var(*vr).unwrap().name,
                             self.state
                         );
-                        bump(self.counts, |c| c.f1b += 1);
                     }
                 }
                 Ok(())
@@ -942,8 +936,10 @@ impl Run<'_> {
                     log,
                     kind: new_kind,
                 };
-                // Dropping the old Fmu frees its instance.
+                // Dropping the old Fmu frees its instance, and with it the FMU states it
+                // handed out (an instance accepts only its own states).
                 self.fmu = fmu;
+                self.slots = [None; 3];
                 self.me = *ty == fmi2ModelExchange;
                 self.pool = pool(new_kind);
                 self.reset_model();
