@@ -348,6 +348,7 @@ impl Model {
         self.rhs_in::<f64, Packed>(t, x, inputs, dx)
     }
 
+    /// The right-hand side in layout `L`.
     #[inline(always)]
     fn rhs_in<T: Scalar, L: Layout>(
         &self,
@@ -367,17 +368,28 @@ impl Model {
     }
 
     /// Slider acceleration from the screw, friction, the external force and (System) the
-    /// modes' force; not for the ideal start.
+    /// modes' force `modal` (see [`Model::modal_force`]); not for the ideal start.
     #[inline(always)]
-    fn slider_acceleration<T: Scalar, L: Layout>(&self, x: &[T; NX], inputs: &Inputs<T>) -> T {
+    fn slider_acceleration<T: Scalar>(
+        &self,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        modal: Option<T>,
+    ) -> T {
         let p = &self.params;
         let mut force = screw::nut_force(self.ratio, p.screw.k, x[ix::TWIST])
             - x[ix::V] * p.slider.r_f
             + inputs.force;
-        if self.has_arm() {
-            force += self.modal_force::<T, L>(x);
+        if let Some(f) = modal {
+            force += f;
         }
         force * self.inv_m_eff
+    }
+
+    /// The modes' force on the base where there are modes (System), else None.
+    #[inline(always)]
+    fn arm_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> Option<T> {
+        self.has_arm().then(|| self.modal_force::<T, L>(x))
     }
 
     /// Drive states' derivatives; returns the slider acceleration.
@@ -415,7 +427,7 @@ impl Model {
         dx[ix::OMEGA] =
             screw::rotor_acceleration(self.j_total, t_e, p.motor.r_b, omega, p.screw.k, twist);
         dx[ix::TWIST] = screw::twist_rate(omega, self.ratio, v);
-        let a = self.slider_acceleration::<T, L>(x, inputs);
+        let a = self.slider_acceleration(x, inputs, self.arm_force::<T, L>(x));
         dx[ix::V] = a;
         a
     }
@@ -449,13 +461,14 @@ impl Model {
         // current derivatives (it depends on neither, nor on the time), and one sin_cos serves
         // the torque.
         let mut o = Outputs::<T>::default();
+        let f_base = self.arm_force::<T, Public>(x);
         if self.has_drive() {
             o.speed = x[ix::OMEGA];
             o.theta = self.rotor_angle(x);
             o.x = x[ix::X];
             o.v = x[ix::V];
             if !self.ideal() {
-                o.a = self.slider_acceleration::<T, Public>(x, inputs);
+                o.a = self.slider_acceleration(x, inputs, f_base);
                 o.i = Self::currents(x);
                 let pp = f64::from(self.params.motor.p);
                 let (sin_k, _) = pmsm::phase_sin_cos(o.theta * pp);
@@ -470,7 +483,9 @@ impl Model {
                 o.w_mode[i] = x[ix::Q + i] * m.phi_tip[i];
                 o.w_tip += o.w_mode[i];
             }
-            o.f_base = self.modal_force::<T, Public>(x);
+        }
+        if let Some(f) = f_base {
+            o.f_base = f;
         }
         o
     }
