@@ -1,0 +1,767 @@
+//! `cargo bench --bench native [-- --json PATH]`: the native side of the side-by-side benchmark
+//! (`bash benches/run.sh` runs it, then `benches/compare.py`, which prints the table).
+//!
+//! Workload: RPSystem, direct start at 50 Hz, 1 s, tolerance 1e-6, communication step 1e-3 s and
+//! 1e-4 s. Everything here goes through the packaged FMU's binary: `target/fmus/RPSystem.fmu`
+//! (or `$RP_FMU_DIR/RPSystem.fmu`) is unzipped and `binaries/linux64/RPSystem.so` opened with
+//! libloading, and a lean loop calls the C ABI: instantiate, setup, `supply.f` = 50, init, then
+//! per communication step one fmi2DoStep and one fmi2GetReal of motor.speed and arm.w_tip into a
+//! preallocated buffer, terminate, free. That is row 1; the time is all of it, instantiate to
+//! free.
+//!
+//! Besides row 1 it measures
+//! - the reference run (same loop, tolerance 1e-12, step 1e-4) that every row is compared with;
+//! - the same workload on `rp_fmu::model::Simulation` in this process (no C ABI): the integrator's
+//!   counters (the FMU computes the same numbers — checked bit for bit) and the bare solver time;
+//! - one right-hand-side evaluation, timed over states taken along the run;
+//! - `Simulation::outputs` (what DoStep's finiteness check and each GetReal batch compute);
+//! - a loop of fmi2DoStep alone, and two threads running independent instances at once.
+//!
+//! The results go to stdout and, with `--json PATH`, to a file that compare.py reads (series
+//! included, for the accuracy columns).
+
+use libloading::Library;
+use rp_fmu::fmi2::types::*;
+use rp_fmu::model::{Inputs, Params, Simulation, State, Variant};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::ffi::{c_char, c_void, CStr, CString};
+use std::fmt::Write as _;
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Arc, Barrier};
+use std::time::{Duration, Instant};
+
+/// Counts heap allocations of this process (the in-process FMU below runs on it; the loaded
+/// RPSystem.so has its own allocator and is not counted).
+struct Counting;
+
+static ALLOCATIONS: AtomicU64 = AtomicU64::new(0);
+
+// SAFETY: forwards to the system allocator unchanged.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        // SAFETY: the caller's contract, passed on.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+const STOP: f64 = 1.0;
+const TOL: f64 = 1e-6;
+const REF_TOL: f64 = 1e-12;
+const F_SUPPLY: f64 = 50.0;
+const STEPS: [f64; 2] = [1e-3, 1e-4];
+/// Row 1 is also run at these tolerances, for comparisons at equal accuracy.
+const TIGHTER: [f64; 2] = [1e-7, 1e-8];
+
+// ---------------------------------------------------------------------------------------------
+// The FMU's binary
+
+/// The FMI functions the loop calls (plain function pointers: Copy and Send).
+#[derive(Clone, Copy)]
+struct Api {
+    instantiate: fmi2InstantiateTYPE,
+    free_instance: fmi2FreeInstanceTYPE,
+    setup_experiment: fmi2SetupExperimentTYPE,
+    enter_initialization_mode: fmi2ComponentTYPE,
+    exit_initialization_mode: fmi2ComponentTYPE,
+    terminate: fmi2ComponentTYPE,
+    get_real: fmi2GetRealTYPE,
+    set_real: fmi2SetRealTYPE,
+    do_step: fmi2DoStepTYPE,
+}
+
+/// The unzipped FMU and its opened binary. Field order is drop order.
+struct Loaded {
+    api: Api,
+    _lib: Library,
+    guid: CString,
+    resources: CString,
+    vr_speed: u32,
+    vr_tip: u32,
+    vr_f: u32,
+    so: PathBuf,
+    _dir: tempfile::TempDir,
+}
+
+/// The value of attribute `name` in the XML element text `element`.
+fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+    let key = format!(" {name}=\"");
+    let start = element.find(&key)? + key.len();
+    let len = element[start..].find('"')?;
+    Some(&element[start..start + len])
+}
+
+/// Value reference of the ScalarVariable called `name` in `xml`.
+fn value_reference(xml: &str, name: &str) -> u32 {
+    let key = format!("<ScalarVariable name=\"{name}\"");
+    let at = xml
+        .find(&key)
+        .unwrap_or_else(|| panic!("modelDescription.xml has no variable {name}"));
+    let end = at + xml[at..].find('>').expect("a closed element");
+    attribute(&xml[at..end], "valueReference")
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("{name} has no valueReference"))
+}
+
+fn load(fmu: &Path) -> Loaded {
+    let file = std::fs::File::open(fmu).unwrap_or_else(|e| {
+        panic!(
+            "{}: {e} (build the FMUs first: cargo run --release -p fmu-build -- build --out target/fmus)",
+            fmu.display()
+        )
+    });
+    let mut zip = zip::ZipArchive::new(file).expect("the FMU is a zip archive");
+    let dir = tempfile::Builder::new()
+        .prefix("rp-bench-")
+        .tempdir()
+        .expect("a temporary folder");
+    zip.extract(dir.path()).expect("unzipping the FMU");
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
+        .expect("modelDescription.xml");
+    let head_end = xml
+        .find("<fmiModelDescription")
+        .expect("an FMI model description");
+    let head = &xml[head_end..head_end + xml[head_end..].find('>').expect("closed")];
+    let guid = attribute(head, "guid").expect("a GUID").to_string();
+    let so = dir.path().join("binaries/linux64/RPSystem.so");
+    // SAFETY: an FMU binary; loading runs its initialisers, which an importer trusts.
+    let lib = unsafe { Library::new(&so) }.expect("opening RPSystem.so");
+    macro_rules! sym {
+        ($name:literal) => {
+            // SAFETY: the FMI 2.0 headers give the symbol this type; `lib` outlives every use.
+            *unsafe { lib.get($name) }.expect(concat!("the binary exports ", $name))
+        };
+    }
+    let api = Api {
+        instantiate: sym!("fmi2Instantiate"),
+        free_instance: sym!("fmi2FreeInstance"),
+        setup_experiment: sym!("fmi2SetupExperiment"),
+        enter_initialization_mode: sym!("fmi2EnterInitializationMode"),
+        exit_initialization_mode: sym!("fmi2ExitInitializationMode"),
+        terminate: sym!("fmi2Terminate"),
+        get_real: sym!("fmi2GetReal"),
+        set_real: sym!("fmi2SetReal"),
+        do_step: sym!("fmi2DoStep"),
+    };
+    let resources = format!("file://{}/resources", dir.path().display());
+    Loaded {
+        api,
+        _lib: lib,
+        guid: CString::new(guid).expect("no NUL"),
+        resources: CString::new(resources).expect("no NUL"),
+        vr_speed: value_reference(&xml, "motor.speed"),
+        vr_tip: value_reference(&xml, "arm.w_tip"),
+        vr_f: value_reference(&xml, "supply.f"),
+        so,
+        _dir: dir,
+    }
+}
+
+// The FMU calls logger(env, name, status, category, "%s", text). On x86_64 System V (the linux64
+// platform of these FMUs) the first six integer arguments travel in the same registers whether
+// the call is variadic or not, so this fixed-arity function reads them correctly.
+unsafe extern "C" fn print_log(
+    _env: *mut c_void,
+    _name: *const c_char,
+    status: fmi2Status,
+    category: *const c_char,
+    _fmt: *const c_char,
+    text: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            // SAFETY: NUL-terminated strings valid during the call (FMI 2.0 §2.1.5).
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    eprintln!("FMU [{status}] {}: {}", s(category), s(text));
+}
+
+fn callbacks() -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(
+        *mut c_void,
+        *const c_char,
+        fmi2Status,
+        *const c_char,
+        *const c_char,
+        *const c_char,
+    );
+    // SAFETY: see `print_log`: identical register use for the calls the FMU makes.
+    let logger = unsafe {
+        std::mem::transmute::<
+            Fixed,
+            unsafe extern "C" fn(
+                fmi2ComponentEnvironment,
+                fmi2String,
+                fmi2Status,
+                fmi2String,
+                fmi2String,
+                ...
+            ),
+        >(print_log as Fixed)
+    };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+/// An initialized co-simulation instance.
+struct Instance {
+    api: Api,
+    c: fmi2Component,
+    _cb: Box<fmi2CallbackFunctions>,
+}
+
+fn ok(status: fmi2Status, what: &str) {
+    assert_eq!(status, fmi2OK, "{what} returned {status}");
+}
+
+impl Instance {
+    fn new(l: &Loaded, tol: f64) -> Instance {
+        let api = l.api;
+        let cb = Box::new(callbacks());
+        // SAFETY: valid strings and callbacks that outlive the instance.
+        let c = unsafe {
+            (api.instantiate)(
+                c"bench".as_ptr(),
+                fmi2CoSimulation,
+                l.guid.as_ptr(),
+                l.resources.as_ptr(),
+                &*cb,
+                fmi2False,
+                fmi2False,
+            )
+        };
+        assert!(!c.is_null(), "fmi2Instantiate failed");
+        // SAFETY: c is a live instance; the pointers are valid for the calls.
+        unsafe {
+            ok(
+                (api.setup_experiment)(c, fmi2True, tol, 0.0, fmi2True, STOP),
+                "fmi2SetupExperiment",
+            );
+            ok((api.set_real)(c, &l.vr_f, 1, &F_SUPPLY), "fmi2SetReal");
+            ok(
+                (api.enter_initialization_mode)(c),
+                "fmi2EnterInitializationMode",
+            );
+            ok(
+                (api.exit_initialization_mode)(c),
+                "fmi2ExitInitializationMode",
+            );
+        }
+        Instance { api, c, _cb: cb }
+    }
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: c is live and freed once.
+        unsafe {
+            (self.api.terminate)(self.c);
+            (self.api.free_instance)(self.c);
+        }
+    }
+}
+
+fn n_steps(h: f64) -> usize {
+    (STOP / h).round() as usize
+}
+
+/// The whole user loop: instantiate, initialize, then DoStep + GetReal(speed, tip) per step
+/// into `rec` (cleared first; it should have its capacity already), free. Returns the time.
+fn run_fmu(l: &Loaded, tol: f64, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    rec.clear();
+    let vrs = [l.vr_speed, l.vr_tip];
+    let t0 = Instant::now();
+    {
+        let inst = Instance::new(l, tol);
+        let (api, c) = (inst.api, inst.c);
+        let mut v = [0.0; 2];
+        // SAFETY: c is live; vrs and v hold two elements.
+        unsafe {
+            ok(
+                (api.get_real)(c, vrs.as_ptr(), 2, v.as_mut_ptr()),
+                "fmi2GetReal",
+            );
+            rec.push(v);
+            for k in 0..n_steps(h) {
+                ok((api.do_step)(c, k as f64 * h, h, fmi2True), "fmi2DoStep");
+                ok(
+                    (api.get_real)(c, vrs.as_ptr(), 2, v.as_mut_ptr()),
+                    "fmi2GetReal",
+                );
+                rec.push(v);
+            }
+        }
+    }
+    t0.elapsed()
+}
+
+/// fmi2DoStep alone (after instantiate and init, which are not timed), h = `h`.
+fn run_do_steps(l: &Loaded, h: f64) -> Duration {
+    let inst = Instance::new(l, TOL);
+    let t0 = Instant::now();
+    for k in 0..n_steps(h) {
+        // SAFETY: c is live.
+        ok(
+            unsafe { (inst.api.do_step)(inst.c, k as f64 * h, h, fmi2True) },
+            "fmi2DoStep",
+        );
+    }
+    t0.elapsed()
+}
+
+// ---------------------------------------------------------------------------------------------
+// The same workload in this process
+
+fn params() -> Params {
+    let mut p = Params::default();
+    p.supply.f = F_SUPPLY;
+    p
+}
+
+/// What fmi2DoStep does, without the C ABI: t set to the communication point, then advance.
+/// Returns the time, the final simulation and (if `states`) every 10th state with its time.
+fn run_sim(h: f64, states: Option<&mut Vec<(f64, State)>>) -> (Duration, Simulation) {
+    let mut sim = Simulation::new(Variant::System, params(), 0.0, TOL).expect("defaults");
+    let n = n_steps(h);
+    match states {
+        None => {
+            let t0 = Instant::now();
+            for k in 0..n {
+                let t = k as f64 * h;
+                sim.t = t;
+                sim.advance_to(t + h).expect("the run succeeds");
+            }
+            (t0.elapsed(), sim)
+        }
+        Some(states) => {
+            for k in 0..n {
+                let t = k as f64 * h;
+                sim.t = t;
+                sim.advance_to(t + h).expect("the run succeeds");
+                if k % 10 == 0 {
+                    states.push((sim.t, sim.x));
+                }
+            }
+            (Duration::ZERO, sim)
+        }
+    }
+}
+
+/// What one more right-hand-side evaluation costs inside the integrator, where each stage
+/// waits for the one before: the 1e-4 workload on a `Dopri5` with the model's right-hand side
+/// (a) as it is and (b) evaluated twice per stage, the second time at x + 0 * dx (the same
+/// point, but it must wait for the first result). The integrator takes the same steps in
+/// both; the difference per evaluation is the marginal cost.
+fn marginal_rhs_cost() -> f64 {
+    use rp_fmu::model::solver::{Dopri5, Tolerance};
+    use rp_fmu::model::system::NOMINALS;
+    let model = rp_fmu::model::Model::new(Variant::System, params()).expect("defaults");
+    let inputs = Inputs::default();
+    let tol = Tolerance::from_nominals(TOL, &NOMINALS);
+    let h = 1e-4;
+    let run = |twice: bool| {
+        let mut solver = Dopri5::new();
+        let mut x = model.initial_state();
+        let mut t = 0.0;
+        let t0 = Instant::now();
+        for k in 0..n_steps(h) {
+            t = k as f64 * h;
+            let f = |t: f64, x: &State, dx: &mut State| {
+                model.rhs(t, x, &inputs, dx);
+                if twice {
+                    let mut y = *x;
+                    for (y, d) in y.iter_mut().zip(dx.iter()) {
+                        *y += 0.0 * d;
+                    }
+                    model.rhs(t, &y, &inputs, dx);
+                }
+            };
+            solver
+                .advance(f, &mut t, &mut x, k as f64 * h + h, &tol)
+                .expect("the run succeeds");
+        }
+        black_box((t, x));
+        (t0.elapsed(), solver.stats.rhs_evals)
+    };
+    let once = repeat(21, || run(false).0);
+    let twice = repeat(21, || run(true).0);
+    let evals = run(false).1;
+    (secs(twice) - secs(once)) / evals as f64
+}
+
+/// Throughput of two threads of plain floating-point work against one: what this machine
+/// gives at best (a loaded or SMT-shared machine gives less than 2).
+fn machine_scaling() -> f64 {
+    fn work() -> f64 {
+        let mut x = 0.1f64;
+        let mut s = 0.0;
+        for i in 0..3_000_000u32 {
+            x = (x * 1.000_000_1 + 1e-9).sin();
+            s += x * f64::from(i);
+        }
+        s
+    }
+    let one = repeat(5, || {
+        let t0 = Instant::now();
+        black_box(work());
+        t0.elapsed()
+    });
+    let two = repeat(5, || {
+        let t0 = Instant::now();
+        let h: Vec<_> = (0..2)
+            .map(|_| std::thread::spawn(|| black_box(work())))
+            .collect();
+        for w in h {
+            w.join().expect("worker");
+        }
+        t0.elapsed()
+    });
+    2.0 * secs(one) / secs(two)
+}
+
+/// The FMU's exported functions called in this process (not through RPSystem.so, whose
+/// allocator is its own), so that the counting allocator sees the FMU's allocations: after
+/// instantiate and init, 10 000 fmi2DoStep + fmi2GetReal calls at step 1e-4.
+fn count_allocations() -> (u64, u64) {
+    use rp_fmu::fmi2::exports::*;
+    use rp_fmu::variables::{variables, ModelKind};
+    let kind = ModelKind::RpSystem;
+    let vr = |name: &str| {
+        variables(kind)
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("no {name}"))
+            .vr
+    };
+    let vrs = [vr("motor.speed"), vr("arm.w_tip")];
+    let vr_f = vr("supply.f");
+    let guid = CString::new(rp_fmu::fmi2::description::guid(kind)).expect("no NUL");
+    let cb = callbacks();
+    let h = 1e-4;
+    // SAFETY: the FMI calling sequence with valid arguments; the instance is freed at the end.
+    unsafe {
+        let c = fmi2Instantiate(
+            c"alloc".as_ptr(),
+            fmi2CoSimulation,
+            guid.as_ptr(),
+            c"file:///tmp".as_ptr(),
+            &cb,
+            fmi2False,
+            fmi2False,
+        );
+        assert!(!c.is_null(), "fmi2Instantiate in process");
+        ok(
+            fmi2SetupExperiment(c, fmi2True, TOL, 0.0, fmi2True, STOP),
+            "setup",
+        );
+        ok(fmi2SetReal(c, &vr_f, 1, &F_SUPPLY), "fmi2SetReal");
+        ok(fmi2EnterInitializationMode(c), "enter");
+        ok(fmi2ExitInitializationMode(c), "exit");
+        let mut v = [0.0; 2];
+        let before = ALLOCATIONS.load(Ordering::Relaxed);
+        for k in 0..n_steps(h) {
+            ok(fmi2DoStep(c, k as f64 * h, h, fmi2True), "fmi2DoStep");
+            ok(
+                fmi2GetReal(c, vrs.as_ptr(), 2, v.as_mut_ptr()),
+                "fmi2GetReal",
+            );
+        }
+        let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
+        ok(fmi2Terminate(c), "terminate");
+        fmi2FreeInstance(c);
+        (2 * n_steps(h) as u64, allocations)
+    }
+}
+
+/// The fastest of `n` runs: on a machine shared with other work, the run least disturbed.
+fn repeat(n: usize, mut f: impl FnMut() -> Duration) -> Duration {
+    (0..n).map(|_| f()).min().expect("n > 0")
+}
+
+fn secs(d: Duration) -> f64 {
+    d.as_secs_f64()
+}
+
+fn series_json(s: &str, rec: &[[f64; 2]], h: f64, out: &mut String) {
+    let col = |i: usize| {
+        rec.iter()
+            .map(|r| format!("{:?}", r[i]))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let _ = write!(
+        out,
+        "\"{s}\": {{\"h\": {h:?}, \"speed\": [{}], \"w_tip\": [{}]}}",
+        col(0),
+        col(1)
+    );
+}
+
+/// `RP_BENCH_PROFILE=1`: only the in-process workload at step 1e-4, 200 times, for a profiler
+/// (`perf record target/release/deps/native-*`).
+fn profile() {
+    let mut acc = 0.0;
+    for _ in 0..200 {
+        let (_, sim) = run_sim(1e-4, None);
+        acc += sim.outputs().w_tip;
+    }
+    println!("{acc}");
+}
+
+fn main() {
+    if std::env::var_os("RP_BENCH_PROFILE").is_some() {
+        return profile();
+    }
+    let mut json_path = None;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        if a == "--json" {
+            json_path = Some(PathBuf::from(args.next().expect("--json PATH")));
+        }
+        // `cargo bench` passes --bench; anything else is ignored too.
+    }
+    let fmu_dir = std::env::var_os("RP_FMU_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmus"));
+    let fmu = fmu_dir.join("RPSystem.fmu");
+    let l = load(&fmu);
+    println!("row 1 drives {} (from {})", l.so.display(), fmu.display());
+
+    // Reference run.
+    let mut reference = Vec::with_capacity(n_steps(1e-4) + 1);
+    let t_ref = run_fmu(&l, REF_TOL, 1e-4, &mut reference);
+    println!(
+        "reference: tolerance {REF_TOL:e}, step 1e-4: {:.1} ms",
+        secs(t_ref) * 1e3
+    );
+
+    // Row 1 and the in-process counterpart, per communication step.
+    let mut json = String::from("{");
+    let _ = write!(
+        json,
+        "\"fmu\": {:?}, \"so\": {:?}, \"stop\": {STOP:?}, \"tol\": {TOL:?}, \"f\": {F_SUPPLY:?}, \"cores\": {}, ",
+        fmu.display().to_string(),
+        l.so.display().to_string(),
+        std::thread::available_parallelism().map_or(0, |n| n.get())
+    );
+    series_json("reference", &reference, 1e-4, &mut json);
+    let _ = write!(json, ", \"reference_time\": {:?}, \"rows\": [", secs(t_ref));
+
+    // One rhs evaluation, over states along the 1e-4 run.
+    let mut states = Vec::new();
+    let (_, _) = run_sim(1e-4, Some(&mut states));
+    let model = rp_fmu::model::Model::new(Variant::System, params()).expect("defaults");
+    let inputs = Inputs::default();
+    let mut dx = [0.0; rp_fmu::model::NX];
+    // Each evaluation's state depends on the previous result (x + 0 * dx, which the compiler
+    // may not fold), as stage after stage in the integrator: this times the latency of one
+    // evaluation, not the throughput of independent ones overlapping in the processor.
+    let rhs = repeat(31, || {
+        let t0 = Instant::now();
+        for _ in 0..100 {
+            for (t, x) in &states {
+                let mut y = *x;
+                for (y, d) in y.iter_mut().zip(&dx) {
+                    *y += 0.0 * d;
+                }
+                model.rhs(*t, &y, &inputs, &mut dx);
+            }
+        }
+        black_box(&dx);
+        t0.elapsed() / (100 * states.len() as u32)
+    });
+    let rhs_independent = repeat(31, || {
+        let t0 = Instant::now();
+        for _ in 0..100 {
+            for (t, x) in &states {
+                model.rhs(black_box(*t), black_box(x), &inputs, &mut dx);
+                black_box(&dx);
+            }
+        }
+        t0.elapsed() / (100 * states.len() as u32)
+    });
+    let marginal = marginal_rhs_cost();
+    let mut probe = Simulation::new(Variant::System, params(), 0.0, TOL).expect("defaults");
+    let outputs = repeat(31, || {
+        let t0 = Instant::now();
+        for _ in 0..100 {
+            for (t, x) in &states {
+                probe.t = *t;
+                probe.x = *x;
+                black_box(black_box(&probe).outputs());
+            }
+        }
+        t0.elapsed() / (100 * states.len() as u32)
+    });
+    println!(
+        "rhs evaluation: {:.1} ns marginal in the integrator, {:.1} ns one after another, \
+         {:.1} ns independent ones; Simulation::outputs: {:.1} ns ({} states along the run)",
+        marginal * 1e9,
+        secs(rhs) * 1e9,
+        secs(rhs_independent) * 1e9,
+        secs(outputs) * 1e9,
+        states.len()
+    );
+
+    let (mut single_1e4, mut bare_1e4, mut do_step_1e4) =
+        (Duration::ZERO, Duration::ZERO, Duration::ZERO);
+    for (i, &h) in STEPS.iter().enumerate() {
+        let n = n_steps(h);
+        let mut rec = Vec::with_capacity(n + 1);
+        let t_row = repeat(21, || run_fmu(&l, TOL, h, &mut rec));
+        let t_sim = repeat(21, || run_sim(h, None).0);
+        let t_do = repeat(21, || run_do_steps(&l, h));
+        let (_, sim) = run_sim(h, None);
+        let s = sim.stats();
+        let o = sim.outputs();
+        let last = rec[rec.len() - 1];
+        assert!(
+            last[0] == o.speed && last[1] == o.w_tip,
+            "the FMU and the in-process simulation differ: {last:?} vs {} {}",
+            o.speed,
+            o.w_tip
+        );
+        if h == 1e-4 {
+            single_1e4 = t_row;
+            bare_1e4 = t_sim;
+            do_step_1e4 = t_do;
+            assert_eq!(s.accepted, n as u64, "one internal step per DoStep at 1e-4");
+        }
+        let rhs_time = s.rhs_evals as f64 * secs(rhs);
+        println!(
+            "step {h:e}: row 1 {:.3} ms ({n} DoStep + GetReal); DoStep alone {:.3} ms; in-process advance {:.3} ms; \
+             {} accepted, {} rejected, {} rhs evaluations = {:.3} ms, {:.1} % of row 1 outside the rhs",
+            secs(t_row) * 1e3,
+            secs(t_do) * 1e3,
+            secs(t_sim) * 1e3,
+            s.accepted,
+            s.rejected,
+            s.rhs_evals,
+            rhs_time * 1e3,
+            100.0 * (1.0 - rhs_time / secs(t_row))
+        );
+        if i > 0 {
+            json.push_str(", ");
+        }
+        let _ = write!(
+            json,
+            "{{\"h\": {h:?}, \"time\": {:?}, \"do_step_only\": {:?}, \"in_process\": {:?}, \
+             \"accepted\": {}, \"rejected\": {}, \"rhs_evals\": {}, ",
+            secs(t_row),
+            secs(t_do),
+            secs(t_sim),
+            s.accepted,
+            s.rejected,
+            s.rhs_evals
+        );
+        series_json("series", &rec, h, &mut json);
+        json.push('}');
+    }
+    json.push(']');
+
+    // Row 1 at tighter tolerances: the same loop, for comparisons at equal accuracy.
+    json.push_str(", \"tighter\": [");
+    let mut first = true;
+    for &tol in &TIGHTER {
+        for &h in &STEPS {
+            let mut rec = Vec::with_capacity(n_steps(h) + 1);
+            let t_row = repeat(11, || run_fmu(&l, tol, h, &mut rec));
+            println!(
+                "row 1 at tolerance {tol:e}, step {h:e}: {:.3} ms",
+                secs(t_row) * 1e3
+            );
+            if !first {
+                json.push_str(", ");
+            }
+            first = false;
+            let _ = write!(
+                json,
+                "{{\"h\": {h:?}, \"tol\": {tol:?}, \"time\": {:?}, ",
+                secs(t_row)
+            );
+            series_json("series", &rec, h, &mut json);
+            json.push('}');
+        }
+    }
+    json.push(']');
+
+    // Two threads, each with its own instance, against one.
+    let l = Arc::new(l);
+    // Each worker notes when it started and ended (the spawning thread may not get a core
+    // while both work): the pair's time runs from the first start to the last end.
+    let pair = repeat(7, || {
+        let barrier = Arc::new(Barrier::new(2));
+        let workers: Vec<_> = (0..2)
+            .map(|_| {
+                let (l, barrier) = (Arc::clone(&l), Arc::clone(&barrier));
+                std::thread::spawn(move || {
+                    let mut rec = Vec::with_capacity(n_steps(1e-4) + 1);
+                    barrier.wait();
+                    let start = Instant::now();
+                    run_fmu(&l, TOL, 1e-4, &mut rec);
+                    (start, Instant::now())
+                })
+            })
+            .collect();
+        let spans: Vec<(Instant, Instant)> = workers
+            .into_iter()
+            .map(|w| w.join().expect("worker"))
+            .collect();
+        let first = spans.iter().map(|s| s.0).min().expect("two");
+        let last = spans.iter().map(|s| s.1).max().expect("two");
+        last - first
+    });
+    let scaling = 2.0 * secs(single_1e4) / secs(pair);
+    println!(
+        "two threads, two instances, step 1e-4: {:.3} ms for both runs: throughput {scaling:.2} x one thread",
+        secs(pair) * 1e3
+    );
+    let machine = machine_scaling();
+    println!("this machine, two threads of plain arithmetic: {machine:.2} x one");
+    let (calls, allocations) = count_allocations();
+    println!(
+        "heap allocations in {calls} fmi2DoStep + fmi2GetReal calls after init: {allocations}"
+    );
+    let bare = secs(bare_1e4) / n_steps(1e-4) as f64;
+    let do_step = secs(do_step_1e4) / n_steps(1e-4) as f64;
+    let _ = write!(
+        json,
+        ", \"rhs_time\": {:?}, \"rhs_time_marginal\": {marginal:?}, \"rhs_time_independent\": {:?}, \"outputs_time\": {:?}, \"two_threads_time\": {:?}, \"thread_scaling\": {scaling:?}, \
+         \"machine_scaling\": {machine:?}, \"alloc_calls\": {calls}, \"allocations\": {allocations}, \
+         \"do_step_overhead\": {{\"do_step\": {do_step:?}, \"bare_step\": {bare:?}, \"over_bare_step\": {:?}, \"over_7_rhs\": {:?}}}}}",
+        secs(rhs),
+        secs(rhs_independent),
+        secs(outputs),
+        secs(pair),
+        do_step - bare,
+        do_step - 7.0 * secs(rhs),
+    );
+    if let Some(p) = json_path {
+        if let Some(d) = p.parent() {
+            std::fs::create_dir_all(d).expect("creating the JSON folder");
+        }
+        std::fs::write(&p, json).expect("writing the JSON");
+        println!("wrote {}", p.display());
+    }
+}

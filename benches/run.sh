@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The side-by-side benchmark (issue 8): one command, one table.
+#
+#   bash benches/run.sh
+#
+# 1. builds the FMUs into target/bench/fmus (fmu-build build, as CI does);
+# 2. runs the native side, `cargo bench --bench native` (benches/native.rs): the FMU's binary
+#    driven through its C ABI by a lean loop, the reference run, the rhs and DoStep timings, two
+#    threads, the allocation count; it writes target/bench/native.json (its own report goes to
+#    target/bench/native.log);
+# 3. runs benches/compare.py in the virtual environment .venv-bench (FMPy co-simulation, FMPy
+#    model exchange with CVODE, SciPy solve_ivp on a Python port of the equations), which prints
+#    the table.
+#
+# .venv-bench is made from benches/requirements.txt and reused while the stamp file in it holds
+# that file's sha256. Set PYTHON to choose the interpreter that creates it (default: python3).
+# A benchmark, not a test: it asserts nothing about times. Run it on a quiet machine: every
+# other process on the two cores shows in the numbers (the two-thread row most of all).
+set -euo pipefail
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+ROOT=$PWD
+PYTHON=${PYTHON:-python3}
+VENV=$ROOT/.venv-bench
+REQUIREMENTS=$ROOT/benches/requirements.txt
+STAMP=$VENV/.requirements.sha256
+OUT=$ROOT/target/bench
+FMU_DIR=$OUT/fmus
+
+mkdir -p "$OUT"
+hash_of() { sha256sum "$REQUIREMENTS" | cut -d' ' -f1; }
+if [[ -x $VENV/bin/python && -f $STAMP && "$(cat "$STAMP")" == "$(hash_of)" ]]; then
+    :
+else
+    echo "building $VENV from $REQUIREMENTS" >&2
+    rm -rf "$VENV"
+    if ! "$PYTHON" -m venv "$VENV"; then
+        # Debian's python3 without python3-venv has no ensurepip.
+        rm -rf "$VENV"
+        "$PYTHON" -m venv --without-pip "$VENV"
+        "$PYTHON" -m pip --python "$VENV/bin/python" install --no-input --disable-pip-version-check \
+            -q -r "$REQUIREMENTS" >&2
+    else
+        "$VENV/bin/python" -m pip install --no-input --disable-pip-version-check -q \
+            -r "$REQUIREMENTS" >&2
+    fi
+    hash_of >"$STAMP"
+fi
+
+echo "building the FMUs into $FMU_DIR" >&2
+cargo run --release -q -p fmu-build -- build --out "$FMU_DIR" >"$OUT/build.log" 2>&1 ||
+    { cat "$OUT/build.log" >&2; exit 1; }
+
+echo "native side (cargo bench --bench native), report in $OUT/native.log" >&2
+RP_FMU_DIR=$FMU_DIR cargo bench -q --bench native -- --json "$OUT/native.json" >"$OUT/native.log" 2>&1 ||
+    { cat "$OUT/native.log" >&2; exit 1; }
+
+echo "Python side (FMPy, SciPy)" >&2
+"$VENV/bin/python" "$ROOT/benches/compare.py" --native "$OUT/native.json" --fmu "$FMU_DIR/RPSystem.fmu" "$@"
