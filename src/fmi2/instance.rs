@@ -641,11 +641,7 @@ impl Instance {
             .iter()
             .find(|b| address(b) == id)
             .map(|b| &**b)
-            .ok_or_else(|| {
-                Fail::error(format!(
-                    "FMUstate {id:#x} is not an FMU state of this instance (or was freed)"
-                ))
-            })
+            .ok_or_else(|| not_ours(id))
     }
 
     /// fmi2GetFMUstate: a copy of everything that evolves, into the existing state `id` or a new
@@ -656,26 +652,25 @@ impl Instance {
             model_exchange: self.model_exchange,
             core: self.core.clone(),
         };
-        match id {
-            Some(id) => {
-                self.saved_state(id)?;
-                let slot = self
-                    .saved
-                    .iter_mut()
-                    .find(|b| address(b) == id)
-                    .ok_or_else(|| Fail::error("internal: state vanished"))?;
-                **slot = snapshot;
-                Ok(id)
-            }
-            None => Ok(self.adopt(snapshot)),
-        }
+        self.store(snapshot, id)
     }
 
-    fn adopt(&mut self, s: Snapshot) -> usize {
-        let b = Box::new(s);
-        let id = address(&b);
-        self.saved.push(b);
-        id
+    /// Keeps `s` in the existing state `id` (which must be this instance's) or as a new state;
+    /// returns its address.
+    fn store(&mut self, s: Snapshot, id: Option<usize>) -> CallResult<usize> {
+        let Some(id) = id else {
+            let b = Box::new(s);
+            let id = address(&b);
+            self.saved.push(b);
+            return Ok(id);
+        };
+        let slot = self
+            .saved
+            .iter_mut()
+            .find(|b| address(b) == id)
+            .ok_or_else(|| not_ours(id))?;
+        **slot = s;
+        Ok(id)
     }
 
     /// fmi2SetFMUstate.
@@ -690,9 +685,7 @@ impl Instance {
         let before = self.saved.len();
         self.saved.retain(|b| address(b) != id);
         if self.saved.len() == before {
-            return Err(Fail::error(format!(
-                "FMUstate {id:#x} is not an FMU state of this instance (or was freed)"
-            )));
+            return Err(not_ours(id));
         }
         Ok(())
     }
@@ -705,19 +698,7 @@ impl Instance {
     /// fmi2DeSerializeFMUstate into the existing state `id` or a new one; returns its address.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], id: Option<usize>) -> CallResult<usize> {
         let s = self.deserialize(bytes)?;
-        match id {
-            Some(id) => {
-                self.saved_state(id)?;
-                let slot = self
-                    .saved
-                    .iter_mut()
-                    .find(|b| address(b) == id)
-                    .ok_or_else(|| Fail::error("internal: state vanished"))?;
-                **slot = s;
-                Ok(id)
-            }
-            None => Ok(self.adopt(s)),
-        }
+        self.store(s, id)
     }
 
     /// fmi2SerializeFMUstate's bytes for `s`.
@@ -1026,6 +1007,12 @@ fn outputs_finite(o: &crate::model::Outputs) -> bool {
         .chain(o.i.iter())
         .chain(o.w_mode.iter())
         .all(|v| v.is_finite())
+}
+
+fn not_ours(id: usize) -> Fail {
+    Fail::error(format!(
+        "FMUstate {id:#x} is not an FMU state of this instance (or was freed)"
+    ))
 }
 
 /// The address of a saved state: its identity as an fmi2FMUstate.
