@@ -139,6 +139,9 @@ def main():
             e = errors(ref, h, speed, w_tip)
             rows.append(("4", f"Python port, SciPy solve_ivp {method}", h, t, e, f"{sol.nfev} rhs"))
 
+    # How good the reference is: against the same run at a 10 x looser tolerance.
+    ref_check = errors(ref, ref["h"], nat["reference_looser"]["speed"], nat["reference_looser"]["w_tip"])
+
     # The port reproduces the FMU: the same equations at tolerance 1e-12 against the reference.
     _, port_speed, port_tip = scipy_run(model, "DOP853", 1e-4, rtol=1e-12)
     port = errors(ref, 1e-4, port_speed, port_tip)
@@ -196,6 +199,10 @@ def main():
         f"(with that figure {indep[0]:.0f} / {indep[1]:.0f} % of row 1 would be outside)"
     )
     print("-" * len(head))
+    print(
+        f"reference: the native FMU at tolerance 1e-12, step 1e-4; the same at 1e-11 differs from it by "
+        f"speed RMS {ref_check['rms']:.1e}, peak tip {ref_check['peak']:.1e}"
+    )
     print(
         f"Python port check (DOP853, rtol 1e-12, step 1e-4, against the reference): speed RMS "
         f"{port['rms']:.1e}, final {port['final']:.1e}, peak tip {port['peak']:.1e} "

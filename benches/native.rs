@@ -423,12 +423,11 @@ fn machine_scaling() -> f64 {
         }
         s
     }
-    let one = repeat(5, || {
+    let (mut one, mut two) = (Duration::MAX, Duration::MAX);
+    for _ in 0..5 {
         let t0 = Instant::now();
         black_box(work());
-        t0.elapsed()
-    });
-    let two = repeat(5, || {
+        one = one.min(t0.elapsed());
         let t0 = Instant::now();
         let h: Vec<_> = (0..2)
             .map(|_| std::thread::spawn(|| black_box(work())))
@@ -436,8 +435,8 @@ fn machine_scaling() -> f64 {
         for w in h {
             w.join().expect("worker");
         }
-        t0.elapsed()
-    });
+        two = two.min(t0.elapsed());
+    }
     2.0 * secs(one) / secs(two)
 }
 
@@ -555,6 +554,9 @@ fn main() {
         "reference: tolerance {REF_TOL:e}, step 1e-4: {:.1} ms",
         secs(t_ref) * 1e3
     );
+    // How good the reference is: the same at a 10 x looser tolerance.
+    let mut looser = Vec::with_capacity(n_steps(1e-4) + 1);
+    run_fmu(&l, 10.0 * REF_TOL, 1e-4, &mut looser);
 
     // Row 1 and the in-process counterpart, per communication step.
     let mut json = String::from("{");
@@ -566,6 +568,8 @@ fn main() {
         std::thread::available_parallelism().map_or(0, |n| n.get())
     );
     series_json("reference", &reference, 1e-4, &mut json);
+    json.push_str(", ");
+    series_json("reference_looser", &looser, 1e-4, &mut json);
     let _ = write!(json, ", \"reference_time\": {:?}, \"rows\": [", secs(t_ref));
 
     // One rhs evaluation, over states along the 1e-4 run.
@@ -624,8 +628,7 @@ fn main() {
         states.len()
     );
 
-    let (mut single_1e4, mut bare_1e4, mut do_step_1e4) =
-        (Duration::ZERO, Duration::ZERO, Duration::ZERO);
+    let (mut bare_1e4, mut do_step_1e4) = (Duration::ZERO, Duration::ZERO);
     for (i, &h) in STEPS.iter().enumerate() {
         let n = n_steps(h);
         let mut rec = Vec::with_capacity(n + 1);
@@ -643,7 +646,6 @@ fn main() {
             o.w_tip
         );
         if h == 1e-4 {
-            single_1e4 = t_row;
             bare_1e4 = t_sim;
             do_step_1e4 = t_do;
             assert_eq!(s.accepted, n as u64, "one internal step per DoStep at 1e-4");
@@ -708,9 +710,13 @@ fn main() {
 
     // Two threads, each with its own instance, against one.
     let l = Arc::new(l);
-    // Each worker notes when it started and ended (the spawning thread may not get a core
-    // while both work): the pair's time runs from the first start to the last end.
-    let pair = repeat(7, || {
+    // One run alone and two at once, alternately (so that both see the same machine), the
+    // fastest of each. Each worker notes when it started and ended (the spawning thread may not
+    // get a core while both work): the pair's time runs from the first start to the last end.
+    let mut rec = Vec::with_capacity(n_steps(1e-4) + 1);
+    let (mut alone, mut pair) = (Duration::MAX, Duration::MAX);
+    for _ in 0..9 {
+        alone = alone.min(run_fmu(&l, TOL, 1e-4, &mut rec));
         let barrier = Arc::new(Barrier::new(2));
         let workers: Vec<_> = (0..2)
             .map(|_| {
@@ -730,9 +736,9 @@ fn main() {
             .collect();
         let first = spans.iter().map(|s| s.0).min().expect("two");
         let last = spans.iter().map(|s| s.1).max().expect("two");
-        last - first
-    });
-    let scaling = 2.0 * secs(single_1e4) / secs(pair);
+        pair = pair.min(last - first);
+    }
+    let scaling = 2.0 * secs(alone) / secs(pair);
     println!(
         "two threads, two instances, step 1e-4: {:.3} ms for both runs: throughput {scaling:.2} x one thread",
         secs(pair) * 1e3
