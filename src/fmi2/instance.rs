@@ -586,14 +586,10 @@ impl Instance {
         });
         let c = &mut self.core;
         match result {
-            Ok(()) => {
-                let finite = self.check_outputs_finite();
-                if finite.is_err() {
-                    self.core.state = State::StepFailed;
-                    self.core.terminate_requested = true;
-                }
-                finite
-            }
+            // The integrator accepted only finite states; an output that still overflows (from
+            // an absurd input) is refused where it is read, by fmi2GetReal with fmi2Discard, so
+            // the step does not pay for evaluating every output.
+            Ok(()) => Ok(()),
             Err(e) => {
                 c.state = State::StepFailed;
                 c.terminate_requested =
