@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::Fmu;
+use common::{deserialize, get_state, serialize, Fmu};
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, Causality, ModelKind};
@@ -31,45 +31,6 @@ fn steps(fmu: &Fmu, from: usize, to: usize) -> Vec<Vec<f64>> {
             outputs(fmu)
         })
         .collect()
-}
-
-fn get_state(fmu: &Fmu) -> fmi2FMUstate {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2GetFMUstate(fmu.c, &mut s) },
-        fmi2OK,
-        "{:?}",
-        fmu.log.take()
-    );
-    assert!(!s.is_null());
-    s
-}
-
-fn serialize(fmu: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
-    let mut size = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
-        fmi2OK
-    );
-    bytes
-}
-
-fn deserialize(fmu: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    let st = unsafe {
-        fmi2DeSerializeFMUstate(
-            fmu.c,
-            bytes.as_ptr() as *const fmi2Byte,
-            bytes.len(),
-            &mut s,
-        )
-    };
-    (st, s)
 }
 
 #[test]

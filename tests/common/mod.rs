@@ -198,3 +198,52 @@ impl Drop for Fmu {
         unsafe { fmi2FreeInstance(self.c) };
     }
 }
+
+// -- FMU states, through the C ABI ---------------------------------------------------------------
+
+/// fmi2GetFMUstate into a new state, asserting fmi2OK.
+pub fn get_state(fmu: &Fmu) -> fmi2FMUstate {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(
+        unsafe { fmi2GetFMUstate(fmu.c, &mut s) },
+        fmi2OK,
+        "{:?}",
+        fmu.log.take()
+    );
+    assert!(!s.is_null());
+    s
+}
+
+/// fmi2FreeFMUstate, asserting fmi2OK.
+pub fn free_state(fmu: &Fmu, mut s: fmi2FMUstate) {
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut s) }, fmi2OK);
+}
+
+/// The serialized bytes of state `s`.
+pub fn serialize(fmu: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
+    let mut size = 0usize;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(fmu.c, s, &mut size) },
+        fmi2OK
+    );
+    let mut bytes = vec![0u8; size];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(fmu.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
+        fmi2OK
+    );
+    bytes
+}
+
+/// fmi2DeSerializeFMUstate into a new state: its status and the state (NULL if refused).
+pub fn deserialize(fmu: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    let st = unsafe {
+        fmi2DeSerializeFMUstate(
+            fmu.c,
+            bytes.as_ptr() as *const fmi2Byte,
+            bytes.len(),
+            &mut s,
+        )
+    };
+    (st, s)
+}

@@ -5,12 +5,12 @@
 // The C constants keep their FMI spelling, also in patterns.
 #![allow(non_upper_case_globals)]
 
+pub use crate::common::{deserialize, free_state, get_state, serialize};
 use crate::common::{Fmu, Message};
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::{Instance, State};
 use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
-use std::ptr;
 
 /// The exported functions that take an instance (fmi2Instantiate, fmi2FreeInstance,
 /// fmi2GetTypesPlatform and fmi2GetVersion are the other four of the 44).
@@ -499,44 +499,6 @@ pub fn assert_usable(fmu: &Fmu, me: bool, context: &dyn Fn() -> String) {
 }
 
 // -- FMU states ---------------------------------------------------------------------------------
-
-pub fn get_state(fmu: &Fmu) -> fmi2FMUstate {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, fmi2OK);
-    assert!(!s.is_null());
-    s
-}
-
-pub fn free_state(fmu: &Fmu, mut s: fmi2FMUstate) {
-    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut s) }, fmi2OK);
-}
-
-pub fn serialize(fmu: &Fmu, s: fmi2FMUstate) -> Vec<u8> {
-    let mut size = 0usize;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(fmu.c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0u8; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(fmu.c, s, bytes.as_mut_ptr() as *mut fmi2Byte, size) },
-        fmi2OK
-    );
-    bytes
-}
-
-pub fn deserialize(fmu: &Fmu, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-    let mut s: fmi2FMUstate = ptr::null_mut();
-    let st = unsafe {
-        fmi2DeSerializeFMUstate(
-            fmu.c,
-            bytes.as_ptr() as *const fmi2Byte,
-            bytes.len(),
-            &mut s,
-        )
-    };
-    (st, s)
-}
 
 /// FNV-1a 64, the serialized state's checksum: lets a test forge a frame that passes it.
 pub fn fnv1a_64(bytes: &[u8]) -> u64 {
