@@ -437,6 +437,17 @@ extern "C" {
 type GetStatusTYPE =
     unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
 
+/// fmi2GetDirectionalDerivative (FMI 2.0 §2.1.9).
+type GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2Real,
+    *mut fmi2Real,
+) -> fmi2Status;
+
 macro_rules! api {
     ($($field:ident : $ty:ty = $sym:literal),* $(,)?) => {
         /// The FMI functions the importer calls.
@@ -483,6 +494,7 @@ api! {
     get_status: GetStatusTYPE = "fmi2GetStatus",
     get_real_status: fmi2GetRealStatusTYPE = "fmi2GetRealStatus",
     get_boolean_status: fmi2GetBooleanStatusTYPE = "fmi2GetBooleanStatus",
+    get_directional_derivative: GetDirectionalDerivativeTYPE = "fmi2GetDirectionalDerivative",
 }
 
 /// What the instances of one FMU share. Field order is drop order: the library is unloaded
@@ -829,6 +841,39 @@ impl Instance {
         self.call(
             || format!("fmi2GetReal({vrs:?})"),
             || unsafe { f(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+        )?;
+        Ok(out)
+    }
+
+    /// fmi2GetDirectionalDerivative: the derivatives of `unknowns` along the direction `seed`
+    /// of `knowns`.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+    ) -> Result<Vec<f64>> {
+        ensure!(
+            knowns.len() == seed.len(),
+            "directional_derivative: lengths differ"
+        );
+        let mut out = vec![0.0; unknowns.len()];
+        let f = self.api().get_directional_derivative;
+        // SAFETY: comp is live; unknowns and out hold unknowns.len() elements, knowns and seed
+        // knowns.len().
+        self.call(
+            || format!("fmi2GetDirectionalDerivative({unknowns:?}, {knowns:?})"),
+            || unsafe {
+                f(
+                    self.comp,
+                    unknowns.as_ptr(),
+                    unknowns.len(),
+                    knowns.as_ptr(),
+                    knowns.len(),
+                    seed.as_ptr(),
+                    out.as_mut_ptr(),
+                )
+            },
         )?;
         Ok(out)
     }

@@ -11,6 +11,7 @@ pub mod cosim;
 pub mod crosscheck;
 pub mod experiments;
 pub mod importer;
+pub mod modes;
 pub mod package;
 pub mod pipeline;
 pub mod plot;

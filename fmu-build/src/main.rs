@@ -6,6 +6,7 @@ use fmu_build::cosim::{self, CosimOptions};
 use fmu_build::crosscheck;
 use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
+use fmu_build::modes;
 use fmu_build::pipeline::{self, BuildOptions};
 use fmu_build::ssp;
 use fmu_build::symbols;
@@ -137,6 +138,42 @@ enum Cmd {
         plot: Vec<String>,
         /// Folder for the CSV and the figure
         #[arg(long, value_name = "DIR", default_value = "results")]
+        out: PathBuf,
+    },
+    /// Print the modes of an FMU's model at its operating point (the synchronous steady state
+    /// for a drive on a direct supply, else the equilibrium), or sweep them over a parameter
+    Modes {
+        /// The .fmu file (names the model)
+        fmu: PathBuf,
+        /// Parameter value, e.g. --set supply.f=40 (repeatable)
+        #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        /// Sweep this parameter and write modes_<NAME>.csv and .svg instead of printing
+        #[arg(long, value_name = "NAME", requires_all = ["from", "to"])]
+        sweep: Option<String>,
+        /// First value of the sweep
+        #[arg(long)]
+        from: Option<f64>,
+        /// Last value of the sweep
+        #[arg(long)]
+        to: Option<f64>,
+        /// Number of values, evenly spaced
+        #[arg(long, default_value_t = 11)]
+        count: usize,
+        /// Folder for the sweep's CSV and figure
+        #[arg(long, value_name = "DIR", default_value = "results")]
+        out: PathBuf,
+    },
+    /// Write the linear model A, B, C, D of an FMU's model at its operating point, with the
+    /// names of states, inputs and outputs (.npz for numpy / python-control, else JSON)
+    Linearize {
+        /// The .fmu file (names the model)
+        fmu: PathBuf,
+        /// Parameter value, e.g. --set supply.f=40 (repeatable)
+        #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set: Vec<(String, f64)>,
+        /// The file to write (.npz or .json)
+        #[arg(long, value_name = "FILE")]
         out: PathBuf,
     },
     /// Check that a shared object exports exactly the 44 FMI 2.0 functions
@@ -367,6 +404,56 @@ fn run(cli: Cli) -> Result<()> {
             })?;
             bar.finish_and_clear();
             println!("wrote {}\nwrote {}", csv.display(), svg.display());
+        }
+        Cmd::Modes {
+            fmu,
+            set,
+            sweep,
+            from,
+            to,
+            count,
+            out,
+        } => {
+            let kind = modes::model_of(&fmu)?;
+            match (sweep, from, to) {
+                (Some(name), Some(from), Some(to)) => {
+                    let s = modes::ModeSweep {
+                        kind,
+                        set,
+                        name,
+                        from,
+                        to,
+                        count,
+                    };
+                    let (csv, svg) = modes::sweep(&s, &out)?;
+                    println!("wrote {}\nwrote {}", csv.display(), svg.display());
+                }
+                _ => {
+                    let named = modes::linearize(kind, &modes::params_with(kind, &set)?)?;
+                    print!("{}", modes::table(&named));
+                }
+            }
+        }
+        Cmd::Linearize { fmu, set, out } => {
+            let kind = modes::model_of(&fmu)?;
+            let named = modes::linearize(kind, &modes::params_with(kind, &set)?)?;
+            modes::write(&named, &out)?;
+            println!(
+                "{}: {} states, {} inputs, {} outputs{}",
+                modes::describe(&named),
+                named.states.len(),
+                named.inputs.len(),
+                named.outputs.len(),
+                if named.omitted.is_empty() {
+                    String::new()
+                } else {
+                    format!(
+                        " (left out, periodic in this frame: {})",
+                        named.omitted.join(", ")
+                    )
+                }
+            );
+            println!("wrote {}", out.display());
         }
         Cmd::Check { so } => {
             let report = symbols::check(&so)?;

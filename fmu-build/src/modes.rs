@@ -1,0 +1,465 @@
+//! Linear analysis of an FMU's model: the modes at its operating point, their sweep over a
+//! parameter (CSV and figure), and the state-space model A, B, C, D with the names of states,
+//! inputs and outputs (JSON, and `.npz` for numpy and python-control).
+//!
+//! The FMU names the model (its modelDescription's modelIdentifier); parameters are set by
+//! their public names through the variable table, and the linearization is the crate's own
+//! ([`rp_fmu::model::linear`]), whose Jacobian is the one fmi2GetDirectionalDerivative serves
+//! (fmu-build/tests/linearize.rs compares them through the C ABI).
+
+use crate::importer::{number, ModelDescription};
+use crate::plot::{Figure, Panel, Series};
+use anyhow::{bail, Context, Result};
+use rp_fmu::model::linear::{self, Coord, Frame, Linear, Mode, PARTS};
+use rp_fmu::model::{Model, Params};
+use rp_fmu::variables::{self, input_index, output_value, state_index, Causality, ModelKind, Slot};
+use std::fmt::Write as _;
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+use zip::{CompressionMethod, ZipWriter};
+
+/// The model an FMU holds, from the modelIdentifier of its modelDescription.xml.
+pub fn model_of(fmu: &Path) -> Result<ModelKind> {
+    let file = std::fs::File::open(fmu).with_context(|| format!("opening {}", fmu.display()))?;
+    let mut zip = zip::ZipArchive::new(file)
+        .with_context(|| format!("{} is not a zip archive", fmu.display()))?;
+    let mut xml = String::new();
+    zip.by_name("modelDescription.xml")
+        .with_context(|| format!("{} has no modelDescription.xml", fmu.display()))?
+        .read_to_string(&mut xml)
+        .context("reading modelDescription.xml")?;
+    let md = ModelDescription::parse(&xml)?;
+    ModelKind::from_identifier(&md.model_identifier).with_context(|| {
+        format!(
+            "{}: model {} is not one of this project's",
+            fmu.display(),
+            md.model_identifier
+        )
+    })
+}
+
+/// The default parameters of `kind` with `set` applied, by public variable name.
+pub fn params_with(kind: ModelKind, set: &[(String, f64)]) -> Result<Params> {
+    let mut p = Params::default();
+    for (name, value) in set {
+        let v = variables::variables(kind)
+            .find(|v| &v.name == name)
+            .with_context(|| format!("{} has no variable {name}", kind.identifier()))?;
+        if v.causality != Causality::Parameter {
+            bail!("{name} is not a parameter of {}", kind.identifier());
+        }
+        variables::set_parameter(&mut p, v.slot, *value)
+            .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    }
+    Ok(p)
+}
+
+/// A linear model with the public names (and units) of its states, inputs and outputs.
+pub struct Named {
+    /// The model.
+    pub kind: ModelKind,
+    /// Its parameters.
+    pub params: Params,
+    /// The linearization (only the outputs named in `outputs` are in C and D).
+    pub linear: Linear,
+    /// State names and units, in the order of A's rows.
+    pub states: Vec<(String, String)>,
+    /// Input names and units.
+    pub inputs: Vec<(String, String)>,
+    /// Output names and units.
+    pub outputs: Vec<(String, String)>,
+    /// Outputs left out: periodic in the synchronous frame (the phase currents).
+    pub omitted: Vec<String>,
+}
+
+fn unit(u: Option<&str>) -> String {
+    u.unwrap_or("1").to_string()
+}
+
+fn state_name(kind: ModelKind, c: Coord) -> (String, String) {
+    let fixed = |n: &str, u: &str| (n.to_string(), u.to_string());
+    match c {
+        Coord::CurrentD => fixed("motor.i_d", "A"),
+        Coord::CurrentQ => fixed("motor.i_q", "A"),
+        Coord::LoadAngle => fixed("motor.delta", "rad"),
+        Coord::State(i) => variables::variables(kind)
+            .find(|v| state_index(v.slot) == Some(i))
+            .map(|v| (v.name.clone(), unit(v.unit)))
+            .unwrap_or_else(|| (format!("x[{i}]"), "1".into())),
+    }
+}
+
+/// Linearizes `kind` with `params` at its operating point (see [`linear::linearize`]), for
+/// every input and every output that is time-invariant in the linearization's frame.
+pub fn linearize(kind: ModelKind, params: &Params) -> Result<Named> {
+    let model = Model::new(kind.variant(), params.clone()).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let inputs: Vec<_> = variables::variables(kind)
+        .filter(|v| v.causality == Causality::Input)
+        .filter_map(|v| input_index(v.slot).map(|i| (v, i)))
+        .collect();
+    let outputs: Vec<_> = variables::variables(kind)
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
+    let slots: Vec<Slot> = outputs.iter().map(|v| v.slot).collect();
+    let select = |o: &rp_fmu::model::Outputs<rp_fmu::model::scalar::Dual>| {
+        slots
+            .iter()
+            .map(|s| output_value(o, *s).map(|v| v.d).unwrap_or(0.0))
+            .collect()
+    };
+    let input_ix: Vec<usize> = inputs.iter().map(|(_, i)| *i).collect();
+    let mut lin = linear::linearize(&model, &input_ix, &select)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", kind.identifier()))?;
+    let keep: Vec<usize> = (0..outputs.len()).filter(|k| !lin.periodic[*k]).collect();
+    let omitted = (0..outputs.len())
+        .filter(|k| lin.periodic[*k])
+        .map(|k| outputs[k].name.clone())
+        .collect();
+    lin.c = lin.c.select_rows(&keep);
+    lin.d = lin.d.select_rows(&keep);
+    lin.periodic = vec![false; keep.len()];
+    Ok(Named {
+        kind,
+        params: params.clone(),
+        states: lin.coords.iter().map(|c| state_name(kind, *c)).collect(),
+        inputs: inputs
+            .iter()
+            .map(|(v, _)| (v.name.clone(), unit(v.unit)))
+            .collect(),
+        outputs: keep
+            .iter()
+            .map(|k| (outputs[*k].name.clone(), unit(outputs[*k].unit)))
+            .collect(),
+        omitted,
+        linear: lin,
+    })
+}
+
+/// A label for a mode: the part it mostly lives in, with its share.
+fn label(m: &Mode) -> String {
+    format!(
+        "{} {:.0} %",
+        m.dominant().name(),
+        100.0 * m.share(m.dominant())
+    )
+}
+
+/// Where the linearization stands, in words.
+pub fn describe(n: &Named) -> String {
+    let lin = &n.linear;
+    match (lin.frame, lin.load_angle) {
+        (Frame::Synchronous, Some(delta)) => format!(
+            "{} at the synchronous steady state, supply.f = {} Hz, load angle p theta - 2 pi f t = {:.2} deg (supply-synchronous frame)",
+            n.kind.identifier(),
+            number(n.params.supply.f),
+            delta.to_degrees()
+        ),
+        _ => format!("{} at its equilibrium (inputs zero)", n.kind.identifier()),
+    }
+}
+
+/// The table of modes as text.
+pub fn table(n: &Named) -> String {
+    let modes = linear::modes(&n.linear.a, &n.linear.coords);
+    let mut s = format!("{}\n", describe(n));
+    let _ = write!(
+        s,
+        "{:>4}  {:>14}  {:>11}  {:>12}",
+        "mode", "frequency [Hz]", "damping [-]", "natural [Hz]"
+    );
+    for p in PARTS {
+        let _ = write!(s, "  {:>8}", p.name());
+    }
+    s.push_str("  mostly\n");
+    for (k, m) in modes.iter().enumerate() {
+        let _ = write!(
+            s,
+            "{:>4}  {:>14.3}  {:>11.4}  {:>12.3}",
+            k + 1,
+            m.frequency,
+            m.damping,
+            m.natural
+        );
+        for share in m.participation {
+            let _ = write!(s, "  {:>7.1}%", 100.0 * share);
+        }
+        let _ = writeln!(s, "  {}", label(m));
+    }
+    s.push_str(
+        "frequency: damped, Im(lambda) / 2 pi; participation: participation factors |v_k w_k| summed per part\n",
+    );
+    s
+}
+
+/// A sweep of the modes over parameter `name`.
+pub struct ModeSweep {
+    /// The model.
+    pub kind: ModelKind,
+    /// Other parameter values.
+    pub set: Vec<(String, f64)>,
+    /// The parameter to vary.
+    pub name: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values, evenly spaced.
+    pub count: usize,
+}
+
+/// The modes at each value of the sweep: (value, modes).
+pub fn sweep_modes(s: &ModeSweep) -> Result<Vec<(f64, Vec<Mode>)>> {
+    anyhow::ensure!(
+        s.count >= 2,
+        "a sweep needs at least 2 values, got {}",
+        s.count
+    );
+    (0..s.count)
+        .map(|k| {
+            let value = s.from + (s.to - s.from) * k as f64 / (s.count - 1) as f64;
+            let mut set = s.set.clone();
+            set.retain(|(n, _)| n != &s.name);
+            set.push((s.name.clone(), value));
+            let n = linearize(s.kind, &params_with(s.kind, &set)?)
+                .with_context(|| format!("{} = {value}", s.name))?;
+            Ok((value, linear::modes(&n.linear.a, &n.linear.coords)))
+        })
+        .collect()
+}
+
+/// Runs the sweep and writes `modes_<name>.csv` and `modes_<name>.svg` into `out`.
+pub fn sweep(s: &ModeSweep, out: &Path) -> Result<(PathBuf, PathBuf)> {
+    let rows = sweep_modes(s)?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let stem = s.name.replace(['[', ']', '.'], "_");
+    let mut csv = format!(
+        "\"{}\",\"mode\",\"frequency [Hz]\",\"damping [-]\",\"natural [Hz]\"",
+        s.name
+    );
+    for p in PARTS {
+        let _ = write!(csv, ",\"{}\"", p.name());
+    }
+    csv.push_str(",\"mostly\"\n");
+    for (value, modes) in &rows {
+        for (k, m) in modes.iter().enumerate() {
+            let _ = write!(
+                csv,
+                "{},{},{},{},{}",
+                number(*value),
+                k + 1,
+                number(m.frequency),
+                number(m.damping),
+                number(m.natural)
+            );
+            for share in m.participation {
+                let _ = write!(csv, ",{}", number(share));
+            }
+            let _ = writeln!(csv, ",\"{}\"", m.dominant().name());
+        }
+    }
+    let csv_path = out.join(format!("modes_{stem}.csv"));
+    std::fs::write(&csv_path, csv).with_context(|| format!("writing {}", csv_path.display()))?;
+    let svg_path = out.join(format!("modes_{stem}.svg"));
+    let fig = figure(s, &rows);
+    std::fs::write(&svg_path, fig.to_svg())
+        .with_context(|| format!("writing {}", svg_path.display()))?;
+    Ok((csv_path, svg_path))
+}
+
+/// Frequency, damping and relative frequency shift of each mode against the parameter. Modes
+/// are followed by their rank in natural frequency and named after the part they live in at
+/// the first value.
+fn figure(s: &ModeSweep, rows: &[(f64, Vec<Mode>)]) -> Figure {
+    let count = rows.iter().map(|(_, m)| m.len()).max().unwrap_or(0);
+    let mut freq = Vec::new();
+    let mut damp = Vec::new();
+    let mut shift = Vec::new();
+    for k in 0..count {
+        let pts: Vec<(f64, &Mode)> = rows
+            .iter()
+            .filter_map(|(v, m)| m.get(k).map(|m| (*v, m)))
+            .collect();
+        let Some((_, first)) = pts.first() else {
+            continue;
+        };
+        let name = format!("{} ({:.0} Hz)", first.dominant().name(), first.frequency);
+        let x: Vec<f64> = pts.iter().map(|(v, _)| *v).collect();
+        let f0 = first.frequency;
+        freq.push(Series::new(
+            name.clone(),
+            x.clone(),
+            pts.iter().map(|(_, m)| m.frequency).collect(),
+        ));
+        damp.push(Series::new(
+            name.clone(),
+            x.clone(),
+            pts.iter().map(|(_, m)| m.damping).collect(),
+        ));
+        if f0 > 0.0 {
+            shift.push(Series::new(
+                name,
+                x,
+                pts.iter()
+                    .map(|(_, m)| 100.0 * (m.frequency / f0 - 1.0))
+                    .collect(),
+            ));
+        }
+    }
+    Figure {
+        title: format!(
+            "Modes of {} against {} (damped frequency, damping ratio)",
+            s.kind.identifier(),
+            s.name
+        ),
+        x_label: s.name.clone(),
+        panels: vec![
+            Panel {
+                y_label: "frequency [Hz]".into(),
+                series: freq,
+            },
+            Panel {
+                y_label: "damping ratio [-]".into(),
+                series: damp,
+            },
+            Panel {
+                y_label: format!("frequency change from {} = {} [%]", s.name, number(s.from)),
+                series: shift,
+            },
+        ],
+    }
+}
+
+fn json_matrix(m: &nalgebra::DMatrix<f64>) -> serde_json::Value {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect::<Vec<f64>>())
+        .collect()
+}
+
+fn names(v: &[(String, String)]) -> Vec<&str> {
+    v.iter().map(|(n, _)| n.as_str()).collect()
+}
+
+fn units(v: &[(String, String)]) -> Vec<&str> {
+    v.iter().map(|(_, u)| u.as_str()).collect()
+}
+
+/// The JSON document of `n`: matrices as row lists, names, units and the operating point.
+pub fn to_json(n: &Named) -> serde_json::Value {
+    let lin = &n.linear;
+    let x0: Vec<f64> = lin
+        .coords
+        .iter()
+        .map(|c| match c {
+            Coord::State(i) => lin.x[*i],
+            // The synchronous coordinates' operating values are not kept: the deviations are
+            // what the model describes.
+            _ => f64::NAN,
+        })
+        .collect();
+    serde_json::json!({
+        "model": n.kind.identifier(),
+        "description": describe(n),
+        "frame": match lin.frame { Frame::Synchronous => "synchronous", Frame::Equilibrium => "equilibrium" },
+        "time": lin.t,
+        "load_angle": lin.load_angle,
+        "states": names(&n.states),
+        "state_units": units(&n.states),
+        "state_operating_point": x0.iter().map(|v| if v.is_finite() { Some(*v) } else { None }).collect::<Vec<_>>(),
+        "inputs": names(&n.inputs),
+        "input_units": units(&n.inputs),
+        "outputs": names(&n.outputs),
+        "output_units": units(&n.outputs),
+        "omitted_outputs": n.omitted,
+        "A": json_matrix(&lin.a),
+        "B": json_matrix(&lin.b),
+        "C": json_matrix(&lin.c),
+        "D": json_matrix(&lin.d),
+    })
+}
+
+/// The `.npy` (format 1.0) bytes of an array with numpy type `descr`, `shape` and raw
+/// little-endian `data` in C order.
+fn npy(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
+    let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
+    let shape = match dims.len() {
+        1 => format!("({},)", dims[0]),
+        _ => format!("({})", dims.join(", ")),
+    };
+    let mut header = format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape}, }}");
+    // Magic (6) + version (2) + length (2) + header + '\n' is padded to a multiple of 64.
+    while (10 + header.len() + 1) % 64 != 0 {
+        header.push(' ');
+    }
+    header.push('\n');
+    let mut out = b"\x93NUMPY\x01\x00".to_vec();
+    out.extend_from_slice(&(header.len() as u16).to_le_bytes());
+    out.extend_from_slice(header.as_bytes());
+    out.extend_from_slice(data);
+    out
+}
+
+fn npy_matrix(m: &nalgebra::DMatrix<f64>) -> Vec<u8> {
+    let mut data = Vec::with_capacity(8 * m.len());
+    for i in 0..m.nrows() {
+        for j in 0..m.ncols() {
+            data.extend_from_slice(&m[(i, j)].to_le_bytes());
+        }
+    }
+    npy("<f8", &[m.nrows(), m.ncols()], &data)
+}
+
+/// Strings as a numpy unicode array ('<U n', UTF-32 little-endian): np.load reads it
+/// without allow_pickle.
+fn npy_strings(v: &[&str]) -> Vec<u8> {
+    let width = v
+        .iter()
+        .map(|s| s.chars().count())
+        .max()
+        .unwrap_or(0)
+        .max(1);
+    let mut data = Vec::new();
+    for s in v {
+        let mut k = 0;
+        for c in s.chars() {
+            data.extend_from_slice(&(c as u32).to_le_bytes());
+            k += 1;
+        }
+        data.extend(std::iter::repeat_n(0u8, 4 * (width - k)));
+    }
+    npy(&format!("<U{width}"), &[v.len()], &data)
+}
+
+/// Writes `n` as an `.npz` (a zip of `.npy` arrays): A, B, C, D, states, inputs, outputs.
+pub fn write_npz(n: &Named, path: &Path) -> Result<()> {
+    let file =
+        std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
+    let mut zip = ZipWriter::new(file);
+    let options = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
+    let lin = &n.linear;
+    let arrays: [(&str, Vec<u8>); 7] = [
+        ("A", npy_matrix(&lin.a)),
+        ("B", npy_matrix(&lin.b)),
+        ("C", npy_matrix(&lin.c)),
+        ("D", npy_matrix(&lin.d)),
+        ("states", npy_strings(&names(&n.states))),
+        ("inputs", npy_strings(&names(&n.inputs))),
+        ("outputs", npy_strings(&names(&n.outputs))),
+    ];
+    for (name, bytes) in arrays {
+        zip.start_file(format!("{name}.npy"), options)?;
+        zip.write_all(&bytes)?;
+    }
+    zip.finish()?;
+    Ok(())
+}
+
+/// Writes `n` to `path`: `.npz` by that extension, else JSON.
+pub fn write(n: &Named, path: &Path) -> Result<()> {
+    if path.extension().is_some_and(|e| e == "npz") {
+        write_npz(n, path)
+    } else {
+        let text = serde_json::to_string_pretty(&to_json(n))?;
+        std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+    }
+}
