@@ -405,6 +405,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         }],
     };
     save_svg(out, "soft_start_peaks_50Hz.svg", &fig_peaks, &mut files)?;
+    // The coupled modes (linear analysis: milliseconds, no simulation).
+    files.extend(crate::modes::study(out)?);
 
     let report = Report {
         rows,

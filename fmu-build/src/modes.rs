@@ -10,7 +10,7 @@
 use crate::importer::{number, ModelDescription};
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{bail, Context, Result};
-use rp_fmu::model::linear::{self, Coord, Frame, Linear, Mode, PARTS};
+use rp_fmu::model::linear::{self, Coord, Frame, Linear, Mode, Part, PARTS};
 use rp_fmu::model::{Model, Params};
 use rp_fmu::variables::{self, input_index, output_value, state_index, Causality, ModelKind, Slot};
 use std::fmt::Write as _;
@@ -136,15 +136,6 @@ pub fn linearize(kind: ModelKind, params: &Params) -> Result<Named> {
     })
 }
 
-/// A label for a mode: the part it mostly lives in, with its share.
-fn label(m: &Mode) -> String {
-    format!(
-        "{} {:.0} %",
-        m.dominant().name(),
-        100.0 * m.share(m.dominant())
-    )
-}
-
 /// Where the linearization stands, in words.
 pub fn describe(n: &Named) -> String {
     let lin = &n.linear;
@@ -184,7 +175,7 @@ pub fn table(n: &Named) -> String {
         for share in m.participation {
             let _ = write!(s, "  {:>7.1}%", 100.0 * share);
         }
-        let _ = writeln!(s, "  {}", label(m));
+        let _ = writeln!(s, "  {}", where_it_lives(m));
     }
     s.push_str(
         "frequency: damped, Im(lambda) / 2 pi; participation: participation factors |v_k w_k| summed per part\n",
@@ -267,67 +258,148 @@ pub fn sweep(s: &ModeSweep, out: &Path) -> Result<(PathBuf, PathBuf)> {
     Ok((csv_path, svg_path))
 }
 
-/// Frequency, damping and relative frequency shift of each mode against the parameter. Modes
-/// are followed by their rank in natural frequency and named after the part they live in at
-/// the first value.
+/// The modes of a sweep followed from value to value: each track takes, at the next value,
+/// the nearest free eigenvalue (relative distance below 0.5), so a mode keeps its line when the
+/// ranking by frequency changes; a track ends when its mode disappears (two real eigenvalues
+/// of an overdamped mode merging into a complex pair) and a new one starts for a mode that
+/// appears.
+fn tracks(rows: &[(f64, Vec<Mode>)]) -> Vec<Vec<(f64, Mode)>> {
+    let mut done: Vec<Vec<(f64, Mode)>> = Vec::new();
+    let mut open: Vec<Vec<(f64, Mode)>> = Vec::new();
+    for (value, modes) in rows {
+        let mut free: Vec<Option<&Mode>> = modes.iter().map(Some).collect();
+        let mut still = Vec::new();
+        for mut track in open.drain(..) {
+            let last = track.last().map(|(_, m)| m.eigenvalue).unwrap_or_default();
+            let best = free
+                .iter()
+                .enumerate()
+                .filter_map(|(k, m)| m.map(|m| (k, m)))
+                .map(|(k, m)| {
+                    let d = (m.eigenvalue - last).norm() / m.eigenvalue.norm().max(last.norm());
+                    (k, d)
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            match best {
+                Some((k, d)) if d < 0.5 => {
+                    if let Some(m) = free[k].take() {
+                        track.push((*value, m.clone()));
+                    }
+                    still.push(track);
+                }
+                _ => done.push(track),
+            }
+        }
+        still.extend(
+            free.into_iter()
+                .flatten()
+                .map(|m| vec![(*value, m.clone())]),
+        );
+        open = still;
+    }
+    done.extend(open);
+    done.sort_by(|a, b| a[0].1.natural.total_cmp(&b[0].1.natural));
+    done
+}
+
+/// The part a mode lives in, or the two largest when neither holds 70 % ("currents+rotor").
+fn where_it_lives(m: &Mode) -> String {
+    let mut parts: Vec<(f64, Part)> = PARTS.iter().map(|p| (m.share(*p), *p)).collect();
+    parts.sort_by(|a, b| b.0.total_cmp(&a.0));
+    if parts[0].0 >= 0.7 {
+        parts[0].1.name().to_string()
+    } else {
+        format!("{}+{}", parts[0].1.name(), parts[1].1.name())
+    }
+}
+
+/// Frequency and damping of each mode against the parameter, and the frequency change of the
+/// modes that live mostly in the arm (too small to see on the first panel).
 fn figure(s: &ModeSweep, rows: &[(f64, Vec<Mode>)]) -> Figure {
-    let count = rows.iter().map(|(_, m)| m.len()).max().unwrap_or(0);
     let mut freq = Vec::new();
     let mut damp = Vec::new();
     let mut shift = Vec::new();
-    for k in 0..count {
-        let pts: Vec<(f64, &Mode)> = rows
-            .iter()
-            .filter_map(|(v, m)| m.get(k).map(|m| (*v, m)))
-            .collect();
-        let Some((_, first)) = pts.first() else {
-            continue;
-        };
-        let name = format!("{} ({:.0} Hz)", first.dominant().name(), first.frequency);
-        let x: Vec<f64> = pts.iter().map(|(v, _)| *v).collect();
-        let f0 = first.frequency;
-        freq.push(Series::new(
+    for (k, track) in tracks(rows).into_iter().enumerate() {
+        // The figure has six colours: the lines after them are dashed.
+        let style = |line: Series| if k < 6 { line } else { line.dashed() };
+        // Named after where the mode lives at the middle of its track.
+        let mid = &track[track.len() / 2].1;
+        let name = format!("{} ({:.0} Hz)", where_it_lives(mid), mid.frequency);
+        let x: Vec<f64> = track.iter().map(|(v, _)| *v).collect();
+        freq.push(style(Series::new(
             name.clone(),
             x.clone(),
-            pts.iter().map(|(_, m)| m.frequency).collect(),
-        ));
-        damp.push(Series::new(
+            track.iter().map(|(_, m)| m.frequency).collect(),
+        )));
+        damp.push(style(Series::new(
             name.clone(),
             x.clone(),
-            pts.iter().map(|(_, m)| m.damping).collect(),
-        ));
-        if f0 > 0.0 {
+            track.iter().map(|(_, m)| m.damping).collect(),
+        )));
+        let f0 = track[0].1.frequency;
+        if mid.dominant() == Part::Arm && f0 > 0.0 {
             shift.push(Series::new(
                 name,
                 x,
-                pts.iter()
+                track
+                    .iter()
                     .map(|(_, m)| 100.0 * (m.frequency / f0 - 1.0))
                     .collect(),
             ));
         }
     }
-    Figure {
-        title: format!(
-            "Modes of {} against {} (damped frequency, damping ratio)",
-            s.kind.identifier(),
-            s.name
-        ),
-        x_label: s.name.clone(),
-        panels: vec![
-            Panel {
-                y_label: "frequency [Hz]".into(),
-                series: freq,
-            },
-            Panel {
-                y_label: "damping ratio [-]".into(),
-                series: damp,
-            },
-            Panel {
-                y_label: format!("frequency change from {} = {} [%]", s.name, number(s.from)),
-                series: shift,
-            },
-        ],
+    let mut panels = vec![
+        Panel {
+            y_label: "damped frequency [Hz]".into(),
+            series: freq,
+        },
+        Panel {
+            y_label: "damping ratio [-]".into(),
+            series: damp,
+        },
+    ];
+    if !shift.is_empty() {
+        panels.push(Panel {
+            y_label: format!("arm modes: change from {} = {} [%]", s.name, number(s.from)),
+            series: shift,
+        });
     }
+    Figure {
+        title: format!("Modes of {} against {}", s.kind.identifier(), s.name),
+        x_label: match variables::variables(s.kind)
+            .find(|v| v.name == s.name)
+            .and_then(|v| v.unit)
+        {
+            Some(u) => format!("{} [{u}]", s.name),
+            None => s.name.clone(),
+        },
+        panels,
+    }
+}
+
+/// The linear analysis of the study: the RPSystem's mode tables at 30, 40 and 50 Hz
+/// (`modes.md`) and its modes against the supply frequency from 10 to 60 Hz
+/// (`modes_supply_f.csv`, `.svg`), into `out`; returns the files written.
+pub fn study(out: &Path) -> Result<Vec<PathBuf>> {
+    let kind = ModelKind::RpSystem;
+    let mut md = String::from("# Coupled modes of RPSystem at the synchronous steady state\n\n");
+    for f in [30.0, 40.0, 50.0] {
+        let n = linearize(kind, &params_with(kind, &[("supply.f".into(), f)])?)?;
+        let _ = writeln!(md, "```\n{}```\n", table(&n));
+    }
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    let p = out.join("modes.md");
+    std::fs::write(&p, md).with_context(|| format!("writing {}", p.display()))?;
+    let s = ModeSweep {
+        kind,
+        set: Vec::new(),
+        name: "supply.f".into(),
+        from: 10.0,
+        to: 60.0,
+        count: 51,
+    };
+    let (csv, svg) = sweep(&s, out)?;
+    Ok(vec![p, csv, svg])
 }
 
 fn json_matrix(m: &nalgebra::DMatrix<f64>) -> serde_json::Value {

@@ -287,7 +287,7 @@ fn linearize_and_modes_commands() {
     let table = run(&["modes", system, "--set", "supply.f=40"]);
     assert!(table.contains("supply.f = 40 Hz"), "{table}");
     assert_eq!(
-        table.lines().filter(|l| l.ends_with("arm 100 %")).count(),
+        table.lines().filter(|l| l.ends_with("  arm")).count(),
         3,
         "{table}"
     );
