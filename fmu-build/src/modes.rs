@@ -419,16 +419,7 @@ fn units(v: &[(String, String)]) -> Vec<&str> {
 /// The JSON document of `n`: matrices as row lists, names, units and the operating point.
 pub fn to_json(n: &Named) -> serde_json::Value {
     let lin = &n.linear;
-    let x0: Vec<f64> = lin
-        .coords
-        .iter()
-        .map(|c| match c {
-            Coord::State(i) => lin.x[*i],
-            // The synchronous coordinates' operating values are not kept: the deviations are
-            // what the model describes.
-            _ => f64::NAN,
-        })
-        .collect();
+    let x0: Vec<f64> = lin.operating.iter().copied().collect();
     serde_json::json!({
         "model": n.kind.identifier(),
         "description": describe(n),
@@ -437,7 +428,7 @@ pub fn to_json(n: &Named) -> serde_json::Value {
         "load_angle": lin.load_angle,
         "states": names(&n.states),
         "state_units": units(&n.states),
-        "state_operating_point": x0.iter().map(|v| if v.is_finite() { Some(*v) } else { None }).collect::<Vec<_>>(),
+        "state_operating_point": x0,
         "inputs": names(&n.inputs),
         "input_units": units(&n.inputs),
         "outputs": names(&n.outputs),
@@ -502,14 +493,16 @@ fn npy_strings(v: &[&str]) -> Vec<u8> {
     npy(&format!("<U{width}"), &[v.len()], &data)
 }
 
-/// Writes `n` as an `.npz` (a zip of `.npy` arrays): A, B, C, D, states, inputs, outputs.
+/// Writes `n` as an `.npz` (a zip of `.npy` arrays): A, B, C, D, states, inputs, outputs and
+/// x0, the operating point in the states' coordinates.
 pub fn write_npz(n: &Named, path: &Path) -> Result<()> {
     let file =
         std::fs::File::create(path).with_context(|| format!("creating {}", path.display()))?;
     let mut zip = ZipWriter::new(file);
     let options = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
     let lin = &n.linear;
-    let arrays: [(&str, Vec<u8>); 7] = [
+    let x0: Vec<u8> = lin.operating.iter().flat_map(|v| v.to_le_bytes()).collect();
+    let arrays: [(&str, Vec<u8>); 8] = [
         ("A", npy_matrix(&lin.a)),
         ("B", npy_matrix(&lin.b)),
         ("C", npy_matrix(&lin.c)),
@@ -517,6 +510,7 @@ pub fn write_npz(n: &Named, path: &Path) -> Result<()> {
         ("states", npy_strings(&names(&n.states))),
         ("inputs", npy_strings(&names(&n.inputs))),
         ("outputs", npy_strings(&names(&n.outputs))),
+        ("x0", npy("<f8", &[lin.operating.len()], &x0)),
     ];
     for (name, bytes) in arrays {
         zip.start_file(format!("{name}.npy"), options)?;

@@ -29,6 +29,8 @@ fn every_subcommand_has_help() {
         ("check", "<SO>"),
         ("experiments", "--fmus"),
         ("sweep", "--param"),
+        ("modes", "--sweep"),
+        ("linearize", "--out"),
     ] {
         let o = fmu_build(&[cmd, "--help"]);
         assert!(o.status.success(), "{cmd} --help: {}", stderr(&o));

@@ -132,6 +132,8 @@ pub struct Linear {
     pub t: f64,
     /// State of the operating point in the model's own coordinates.
     pub x: State,
+    /// The operating point in the coordinates of `coords`.
+    pub operating: DVector<f64>,
     /// Load angle at the synchronous steady state [rad] (None at an equilibrium).
     pub load_angle: Option<f64>,
 }
@@ -286,6 +288,7 @@ pub fn at_equilibrium(
     let states = active_states(model);
     let [a, b, c, d] = jacobians(model, t, x, inputs, &states, inputs_ix, outputs);
     let ny = c.nrows();
+    let operating = DVector::from_iterator(states.len(), states.iter().map(|s| x[*s]));
     Linear {
         frame: Frame::Equilibrium,
         coords: states.into_iter().map(Coord::State).collect(),
@@ -297,8 +300,16 @@ pub fn at_equilibrium(
         periodic: vec![false; ny],
         t,
         x: *x,
+        operating,
         load_angle: None,
     }
+}
+
+/// T^-1: T is a rotation of the currents and a shear putting the load angle in place of the
+/// slider position (coefficient p 2 pi / lead > 0), so it is always invertible.
+fn inverse(tm: DMatrix<f64>) -> DMatrix<f64> {
+    tm.try_inverse()
+        .unwrap_or_else(|| unreachable!("the synchronous-frame transform is invertible"))
 }
 
 /// The supply-synchronous coordinates of a Drive or System model on a direct or ramp supply.
@@ -387,10 +398,7 @@ impl SyncFrame<'_> {
     ) -> (DVector<f64>, [DMatrix<f64>; 4]) {
         let x = self.phase_state(t, z);
         let (tm, td, _, cd) = self.transform(t);
-        let tinv = tm
-            .clone()
-            .try_inverse()
-            .unwrap_or_else(|| unreachable!("rotations and a shear are invertible"));
+        let tinv = inverse(tm.clone());
         let [a, b, c, d] = jacobians(self.model, t, &x, inputs, &self.states, inputs_ix, outputs);
         let mut dx = [0.0; NX];
         self.model.rhs(t, &x, inputs, &mut dx);
@@ -496,6 +504,7 @@ pub fn at_synchronous(
         t,
         x: frame.phase_state(t, &z),
         load_angle: Some(z[delta_row]),
+        operating: z,
     })
 }
 

@@ -34,6 +34,10 @@ def test_npz_loads_in_python_control(linear_model):
     assert sys.nstates == len(m["states"]) == 12
     assert list(m["inputs"]) == ["supply.u_a", "supply.u_b", "supply.u_c", "slider.F_ext"]
     assert "motor.i_a" not in list(m["outputs"])  # periodic in the synchronous frame
+    # The operating point: synchronous speed 2 pi 30 / 4 rad/s, load angle -79.27 deg.
+    states = list(m["states"])
+    assert abs(m["x0"][states.index("motor.speed")] - 2 * np.pi * 30 / 4) < 1e-9
+    assert abs(np.degrees(m["x0"][states.index("motor.delta")]) + 79.27) < 0.01
     poles = sys.poles()
     assert np.all(poles.real < 0)
     # The hunting mode of physics.md's table: 28.55 Hz, zeta 0.553.
