@@ -189,3 +189,23 @@ fn synchronous_30hz_matches_the_reference_table() {
         lin.x[ix::TWIST]
     );
 }
+
+#[test]
+fn synchronous_frame_is_time_invariant() {
+    // The frame absorbs the supply phase: with the supply a quarter period and a bit further
+    // on, the steady state and its linearization are the same.
+    let mut model = Model::new(Variant::System, Params::default()).unwrap();
+    let none = |_: &_| Vec::new();
+    let a0 = linear::linearize(&model, &[], &none).unwrap();
+    model.set_phase_offset(0.5 * std::f64::consts::PI + 0.3);
+    let a1 = linear::linearize(&model, &[], &none).unwrap();
+    assert!((a0.load_angle.unwrap() - a1.load_angle.unwrap()).abs() < 1e-9);
+    let scale = a0.a.amax();
+    assert!(
+        (&a0.a - &a1.a).amax() < 1e-9 * scale,
+        "{}",
+        (&a0.a - &a1.a).amax()
+    );
+    // In phase variables the currents did move with the supply.
+    assert!((a0.x[ix::I_A] - a1.x[ix::I_A]).abs() > 0.1);
+}
