@@ -209,3 +209,23 @@ fn synchronous_frame_is_time_invariant() {
     // In phase variables the currents did move with the supply.
     assert!((a0.x[ix::I_A] - a1.x[ix::I_A]).abs() > 0.1);
 }
+
+#[test]
+fn no_equilibrium_is_an_error() {
+    // A constant force on the free-running drive (external supply, no voltage) keeps it
+    // accelerating: there is no operating point, and saying so beats a least-squares answer.
+    let mut p = Params::default();
+    p.supply.mode = SupplyMode::External;
+    let model = Model::new(Variant::System, p).unwrap();
+    let inputs = rp_fmu::model::Inputs {
+        force: 1.0,
+        ..Default::default()
+    };
+    let err = linear::equilibrium(&model, 0.0, &model.initial_state(), &inputs).unwrap_err();
+    assert!(err.contains("no equilibrium"), "{err}");
+    // Ideal supply: refused with a reason.
+    let mut p = Params::default();
+    p.supply.mode = SupplyMode::Ideal;
+    let model = Model::new(Variant::System, p).unwrap();
+    assert!(linear::linearize(&model, &[], &|_| Vec::new()).is_err());
+}

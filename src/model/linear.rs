@@ -240,7 +240,19 @@ fn newton(
                 .zip(z.iter())
                 .all(|(d, v)| d.abs() <= 1e-12 * (1.0 + v.abs()))
         {
-            return Ok(z);
+            // A least-squares step also stops moving at a minimum of |r| that is no root: each
+            // residual must vanish against the size of the terms that make it, sum |J_ij z_j|.
+            let (res, jac) = r(&z);
+            let size = jac.abs() * z.abs();
+            return if res
+                .iter()
+                .zip(size.iter())
+                .all(|(r, s)| r.abs() <= 1e-8 * s + 1e-12)
+            {
+                Ok(z)
+            } else {
+                Err("there is no equilibrium here (the residual does not vanish)".into())
+            };
         }
     }
     Err("Newton's method did not converge in 60 iterations".into())
