@@ -15,6 +15,7 @@ pub mod package;
 pub mod pipeline;
 pub mod plot;
 pub mod ssp;
+pub mod sweep;
 pub mod symbols;
 pub mod xml;
 

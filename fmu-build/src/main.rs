@@ -8,6 +8,7 @@ use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
 use fmu_build::pipeline::{self, BuildOptions};
 use fmu_build::ssp;
+use fmu_build::sweep;
 use fmu_build::symbols;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
@@ -107,22 +108,36 @@ enum Cmd {
         #[arg(long, value_name = "DIR")]
         fmus: Option<PathBuf>,
     },
-    /// Simulate an FMU once per value of a parameter; write one CSV and one figure
+    /// Simulate an FMU over a grid of parameter values and/or Monte Carlo draws, on several
+    /// threads; write one CSV (a row per run) and one figure
     Sweep {
         /// The .fmu file
         fmu: PathBuf,
-        /// The parameter to vary, e.g. supply.f
-        #[arg(long, value_name = "NAME")]
-        param: String,
-        /// First value
+        /// A grid axis (repeatable; the runs are the Cartesian product): NAME (with --from, --to,
+        /// --count), NAME=FROM:TO:COUNT or NAME=V1,V2,...
+        #[arg(long = "param", value_name = "NAME[=VALUES]")]
+        param: Vec<String>,
+        /// First value of a bare --param NAME
         #[arg(long)]
-        from: f64,
-        /// Last value
+        from: Option<f64>,
+        /// Last value of a bare --param NAME
         #[arg(long)]
-        to: f64,
-        /// Number of values, evenly spaced
+        to: Option<f64>,
+        /// Number of values of a bare --param NAME, evenly spaced
         #[arg(long, default_value_t = 11)]
         count: usize,
+        /// A Monte Carlo parameter (repeatable): NAME=uniform:LO:HI or NAME=normal:MEAN:SD
+        #[arg(long = "vary", value_name = "NAME=DIST", value_parser = parse_vary)]
+        vary: Vec<sweep::Vary>,
+        /// Number of Monte Carlo draws (each run at every grid point)
+        #[arg(long, default_value_t = 100)]
+        samples: usize,
+        /// Seed of the draws (the same seed gives the same samples)
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Worker threads, each with its own instance (default: the number of cores)
+        #[arg(long)]
+        jobs: Option<usize>,
         /// Stop time of each run [s]
         #[arg(long, default_value_t = 1.0)]
         stop: f64,
@@ -203,6 +218,11 @@ fn parse_assignment(s: &str) -> Result<(String, f64), String> {
         return Err(format!("{name}: the value must be finite"));
     }
     Ok((name.to_string(), value))
+}
+
+/// Parses a `--vary` spec for clap.
+fn parse_vary(s: &str) -> Result<sweep::Vary, String> {
+    sweep::parse_vary(s).map_err(|e| format!("{e:#}"))
 }
 
 fn summary(table: &Table) {
@@ -342,25 +362,41 @@ fn run(cli: Cli) -> Result<()> {
             from,
             to,
             count,
+            vary,
+            samples,
+            seed,
+            jobs,
             stop,
             step,
             set,
             plot,
             out,
         } => {
-            let sweep = experiments::Sweep {
+            let range = match (from, to) {
+                (Some(f), Some(t)) => Some((f, t, count)),
+                _ => None,
+            };
+            let grid = param
+                .iter()
+                .map(|p| sweep::parse_axis(p, range))
+                .collect::<Result<Vec<_>>>()?;
+            let jobs = jobs.unwrap_or_else(|| {
+                std::thread::available_parallelism().map_or(1, std::num::NonZeroUsize::get)
+            });
+            let s = sweep::Sweep {
                 fmu,
-                param,
-                from,
-                to,
-                count,
+                grid,
+                vary,
+                samples,
+                seed,
                 start_values: set,
                 stop,
                 step,
                 plot,
+                jobs,
             };
             let bar = progress_bar();
-            let (csv, svg) = experiments::sweep(&sweep, &out, &|done, total, what| {
+            let (csv, svg) = sweep::sweep(&s, &out, &|done, total, what| {
                 bar.set_length(total as u64);
                 bar.set_position(done as u64);
                 bar.set_message(what.to_string());

@@ -14,6 +14,8 @@ pub struct Series {
     pub y: Vec<f64>,
     /// Dashed line.
     pub dashed: bool,
+    /// Dots at the points instead of a line (for samples in no particular order).
+    pub markers: bool,
 }
 
 impl Series {
@@ -24,12 +26,19 @@ impl Series {
             x,
             y,
             dashed: false,
+            markers: false,
         }
     }
 
     /// The same line, dashed.
     pub fn dashed(mut self) -> Series {
         self.dashed = true;
+        self
+    }
+
+    /// The same points as dots, unconnected.
+    pub fn markers(mut self) -> Series {
+        self.markers = true;
         self
     }
 }
@@ -217,11 +226,21 @@ impl Figure {
                 } else {
                     ""
                 };
-                let _ = writeln!(
-                    s,
-                    r#"<polyline points="{}" fill="none" stroke="{color}" stroke-width="1.4"{dash}/>"#,
-                    points.trim_end()
-                );
+                if series.markers {
+                    for xy in points.split_whitespace() {
+                        let (x, y) = xy.split_once(',').unwrap_or((xy, xy));
+                        let _ = writeln!(
+                            s,
+                            r#"<circle cx="{x}" cy="{y}" r="2" fill="{color}" fill-opacity="0.6"/>"#
+                        );
+                    }
+                } else {
+                    let _ = writeln!(
+                        s,
+                        r#"<polyline points="{}" fill="none" stroke="{color}" stroke-width="1.4"{dash}/>"#,
+                        points.trim_end()
+                    );
+                }
                 // Legend, top right, one row per series.
                 let ly = top + 16.0 + 16.0 * i as f64;
                 let _ = writeln!(

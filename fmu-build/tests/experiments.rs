@@ -130,3 +130,131 @@ fn sweep_writes_a_csv_and_a_figure() {
     assert_eq!(bad.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no variable \"nope\""));
 }
+
+/// The columns of a CSV written by fmu-build: (header names, rows of numbers).
+fn read_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.trim_matches('"').to_string())
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    (header, rows)
+}
+
+#[test]
+fn a_grid_with_monte_carlo_draws_gives_the_same_bits_on_one_or_two_threads() {
+    let fmu = common::fmu("RPSystem");
+    let dirs = [tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap()];
+    let mut texts = Vec::new();
+    for (jobs, dir) in ["1", "2"].iter().zip(&dirs) {
+        let o = fmu_build(&[
+            "sweep",
+            fmu.to_str().unwrap(),
+            "--param",
+            "supply.f=30,50",
+            "--vary",
+            "motor.theta0=uniform:0:1.5707963",
+            "--vary",
+            "screw.K=normal:80:5",
+            "--samples",
+            "3",
+            "--seed",
+            "11",
+            "--stop",
+            "0.2",
+            "--step",
+            "1e-3",
+            "--plot",
+            "arm.w_tip",
+            "--jobs",
+            jobs,
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let stem = "sweep_supply_f__motor_theta0__screw_K";
+        assert!(
+            std::fs::read_to_string(dir.path().join(format!("{stem}.svg")))
+                .unwrap()
+                .contains("<circle")
+        );
+        texts.push(std::fs::read_to_string(dir.path().join(format!("{stem}.csv"))).unwrap());
+    }
+    assert_eq!(texts[0], texts[1], "--jobs 1 and --jobs 2 differ");
+    let (header, rows) = read_csv(&texts[0]);
+    assert_eq!(header[..3], ["supply.f", "motor.theta0", "screw.K"]);
+    assert_eq!(rows.len(), 6);
+    // Grid-major, the same three draws at both frequencies, each a different angle.
+    assert!(rows[..3].iter().all(|r| r[0] == 30.0) && rows[3..].iter().all(|r| r[0] == 50.0));
+    for k in 0..3 {
+        assert_eq!(rows[k][1..3], rows[k + 3][1..3]);
+    }
+    assert!(rows[0][1] != rows[1][1] && rows[1][1] != rows[2][1]);
+    // The last run of a reused, reset instance equals a run of its own on a fresh one.
+    let last = &rows[5];
+    let one = tempfile::tempdir().unwrap();
+    let csv = one.path().join("one.csv");
+    let o = fmu_build(&[
+        "run",
+        fmu.to_str().unwrap(),
+        "--stop",
+        "0.2",
+        "--step",
+        "1e-3",
+        "--tolerance",
+        "1e-6",
+        "--set",
+        "supply.f=50",
+        "--set",
+        &format!("motor.theta0={}", last[1]),
+        "--set",
+        &format!("screw.K={}", last[2]),
+        "--output",
+        "arm.w_tip",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (_, run) = read_csv(&std::fs::read_to_string(&csv).unwrap());
+    let peak = run.iter().fold(0.0f64, |m, r| m.max(r[1].abs()));
+    let col = header.iter().position(|h| h == "arm.w_tip.peak").unwrap();
+    assert_eq!(last[col], peak);
+    assert_eq!(last[col - 1], run.last().unwrap()[1]);
+}
+
+#[test]
+fn sweep_refuses_bad_specs_before_running() {
+    let fmu = common::fmu("RPDrive");
+    let out = tempfile::tempdir().unwrap();
+    for (args, says) in [
+        (vec!["--vary", "screw.K=gauss:1:2"], "unknown distribution"),
+        (vec!["--vary", "screw.K=uniform:2:1"], "LO < HI"),
+        (
+            vec!["--vary", "nope=uniform:0:1", "--samples", "2"],
+            "no variable \"nope\"",
+        ),
+        (
+            vec!["--param", "motor.speed=1,2"],
+            "cannot sweep motor.speed",
+        ),
+        (vec![], "nothing to sweep"),
+    ] {
+        let mut all = vec![
+            "sweep",
+            fmu.to_str().unwrap(),
+            "--out",
+            out.path().to_str().unwrap(),
+        ];
+        all.extend(args.iter());
+        let o = fmu_build(&all);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+    assert_eq!(std::fs::read_dir(out.path()).unwrap().count(), 0);
+}
