@@ -1,0 +1,7 @@
+"""``python -m rpstudy``: see rpstudy.cli."""
+
+import sys
+
+from rpstudy.cli import main
+
+sys.exit(main())

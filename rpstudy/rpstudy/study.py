@@ -1,0 +1,166 @@
+"""Running a study on a Dask client and writing its table.
+
+The table has one row per sample: `sample` (its index in the design), the parameters by
+variable name, `peak:VAR` (max |value| over the run, the start included) and `final:VAR` per
+output, `status` and `message`. Rows are appended to `FILE.csv.partial` as batches complete,
+each batch written whole and flushed, so an interrupted study leaves only complete rows; at the
+end the rows are sorted by sample and `FILE.csv` is written through a temporary file and a
+rename, and the partial file removed. `--resume` reads the partial file (or a finished
+`FILE.csv`), checks that its rows belong to this design, and runs only the missing samples.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+
+from distributed import Client, as_completed
+
+from rpstudy.cluster import FMUPlugin, run_batch
+from rpstudy.design import StudyError
+from rpstudy.runner import Config, Result
+
+
+@dataclass
+class Outcome:
+    """What a study did: rows written (sorted by sample), runs done now, skipped (resumed),
+    seconds spent after the FMU reached the workers."""
+
+    rows: list[dict[str, str]]
+    ran: int
+    skipped: int
+    seconds: float
+
+
+def header(names: list[str], outputs: tuple[str, ...]) -> list[str]:
+    cols = ["sample", *names]
+    for o in outputs:
+        cols += [f"peak:{o}", f"final:{o}"]
+    return [*cols, "status", "message"]
+
+
+def fmt(x: float) -> str:
+    """Shortest text that reads back as the same float."""
+    return repr(float(x))
+
+
+def row_of(index: int, names: list[str], values: dict[str, float], outputs: tuple[str, ...], r: Result) -> dict[str, str]:
+    row = {"sample": str(index)}
+    row.update({n: fmt(values[n]) for n in names})
+    for k, o in enumerate(outputs):
+        ok = r.status == "OK"
+        row[f"peak:{o}"] = fmt(r.peaks[k]) if ok else ""
+        row[f"final:{o}"] = fmt(r.finals[k]) if ok else ""
+    row["status"] = r.status
+    row["message"] = r.message
+    return row
+
+
+def partial_path(out: str) -> str:
+    return out + ".partial"
+
+
+def _read_done(path: str, cols: list[str], names: list[str], samples: list[dict[str, float]]) -> dict[int, dict[str, str]]:
+    """Rows already written by this design, by sample index; anything else is refused."""
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        if reader.fieldnames != cols:
+            raise StudyError(f"cannot resume: {path} has the columns {reader.fieldnames}, this study writes {cols}")
+        done = {}
+        for row in reader:
+            try:
+                i = int(row["sample"])
+            except (TypeError, ValueError):
+                raise StudyError(f"cannot resume: {path} has a row without a sample index") from None
+            if not 0 <= i < len(samples) or any(row[n] != fmt(samples[i][n]) for n in names):
+                raise StudyError(f"cannot resume: sample {i} of {path} is not sample {i} of this study (other grid, seed or samples?)")
+            done[i] = row
+    return done
+
+
+def _write_final(out: str, cols: list[str], rows: list[dict[str, str]]) -> None:
+    tmp = out + ".tmp"
+    with open(tmp, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(tmp, out)
+
+
+def auto_batch(n: int, workers: int) -> int:
+    """Samples per task: about 8 tasks per worker for balance and quick rescheduling, at most 16
+    samples per task, at least 1."""
+    return max(1, min(16, n // max(1, 8 * workers)))
+
+
+def run_study(
+    client: Client,
+    fmu_path: str,
+    names: list[str],
+    samples: list[dict[str, float]],
+    config: Config,
+    out: str,
+    resume: bool = False,
+    batch: int | None = None,
+    progress: bool = True,
+) -> Outcome:
+    """Runs every sample not yet written to `out` on `client`'s workers and writes `out`."""
+    cols = header(names, config.outputs)
+    partial = partial_path(out)
+    done: dict[int, dict[str, str]] = {}
+    if resume:
+        for path in (out, partial):
+            if os.path.exists(path):
+                done.update(_read_done(path, cols, names, samples))
+    todo = [i for i in range(len(samples)) if i not in done]
+    # Without --resume a new study starts from nothing; with it the partial file gets the union.
+    with open(partial, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols)
+        w.writeheader()
+        w.writerows(done[i] for i in sorted(done))
+    start = time.perf_counter()
+    if todo:
+        with open(fmu_path, "rb") as f:
+            data = f.read()
+        plugin = FMUPlugin(data)
+        client.register_plugin(plugin)
+        workers = max(1, len(client.scheduler_info(n_workers=-1).get("workers", {})))
+        size = batch or auto_batch(len(todo), workers)
+        batches = [[(i, samples[i]) for i in todo[k:k + size]] for k in range(0, len(todo), size)]
+        futures = client.map(run_batch, [plugin.digest] * len(batches), [config] * len(batches), batches, pure=False)
+        bar = _progress_bar(len(todo), progress)
+        try:
+            with open(partial, "a", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=cols)
+                for future in as_completed(futures):
+                    rows = [row_of(i, names, samples[i], config.outputs, r) for i, r in future.result()]
+                    w.writerows(rows)
+                    f.flush()
+                    for row in rows:
+                        done[int(row["sample"])] = row
+                    bar.update(len(rows))
+        finally:
+            bar.close()
+            for fut in futures:
+                fut.release()
+    seconds = time.perf_counter() - start
+    rows = [done[i] for i in range(len(samples))]
+    _write_final(out, cols, rows)
+    os.remove(partial)
+    return Outcome(rows, len(todo), len(samples) - len(todo), seconds)
+
+
+def _progress_bar(total: int, on: bool):
+    from tqdm import tqdm
+
+    # disable=None: drawn only on a terminal, so logs and CI output stay clean.
+    return tqdm(total=total, unit="sample", file=sys.stderr, disable=None if on else True)
+
+
+def peaks_of(rows: list[dict[str, str]], column: str) -> list[float]:
+    """The numbers of one column over the rows that finished (NaN where a sample failed)."""
+    return [float(r[column]) if r[column] else math.nan for r in rows]
