@@ -101,7 +101,7 @@ stage_end
 
 stage_begin venv
 if [[ -x $VENV/bin/python && -f $STAMP && "$(cat "$STAMP")" == "$(requirements_hash)" ]] &&
-    "$VENV/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, numpy, pytest' 2>/dev/null; then
+    "$VENV/bin/python" -c 'import fmpy, fmu_manipulation_toolbox, numpy, pytest, distributed, rpstudy' 2>/dev/null; then
     echo "reusing $VENV (requirements unchanged)"
 else
     echo "building $VENV from $REQUIREMENTS"

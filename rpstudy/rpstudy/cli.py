@@ -15,7 +15,7 @@ import argparse
 import os
 import sys
 
-from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, samples
+from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, samples, workers_of
 
 
 def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
@@ -65,10 +65,6 @@ def parser() -> argparse.ArgumentParser:
 def _sweep(a: argparse.Namespace) -> int:
     from fmpy import read_model_description
 
-    from rpstudy.cluster import connect, workers_of
-    from rpstudy.runner import Config
-    from rpstudy.study import run_study
-
     if not os.path.isfile(a.fmu):
         raise StudyError(f"no FMU at {a.fmu}")
     try:
@@ -88,6 +84,11 @@ def _sweep(a: argparse.Namespace) -> int:
     if not (stop > 0 and step > 0):
         raise StudyError("--stop and --step must be > 0")
     workers_of(a.scheduler)  # a bad local:N is bad input, before anything starts
+    # Dask is imported only now: bad input is answered without its import time.
+    from rpstudy.cluster import connect
+    from rpstudy.runner import Config
+    from rpstudy.study import run_study
+
     out_dir = os.path.dirname(os.path.abspath(a.out))
     if not os.path.isdir(out_dir):
         raise StudyError(f"the folder of --out does not exist: {out_dir}")

@@ -18,7 +18,7 @@ import zipfile
 from distributed import Client, LocalCluster, get_worker
 from distributed.diagnostics.plugin import WorkerPlugin
 
-from rpstudy.design import StudyError
+from rpstudy.design import StudyError, workers_of
 from rpstudy.runner import Config, Result, Runner
 
 # Per worker process: FMU digest -> (lock, runner). Filled by FMUPlugin.setup.
@@ -68,19 +68,6 @@ def run_batch(digest: str, config: Config, batch: list[tuple[int, dict[str, floa
     lock, runner = entry
     with lock:
         return [(i, runner.run(config, values)) for i, values in batch]
-
-
-def workers_of(spec: str) -> int | None:
-    """N of `local:N`, or None for a scheduler address."""
-    if not spec.startswith("local:"):
-        return None
-    try:
-        n = int(spec[len("local:"):])
-    except ValueError:
-        raise StudyError(f'--scheduler local:N needs a whole number N, got "{spec}"') from None
-    if n < 1:
-        raise StudyError(f"--scheduler local:N needs N >= 1, got {n}")
-    return n
 
 
 def connect(spec: str, timeout: float) -> tuple[Client, LocalCluster | None]:

@@ -127,3 +127,16 @@ def check_names(model_description, settable: list[str], outputs: list[str]) -> N
             raise StudyError(f'no variable "{name}" in {model_description.modelName}')
         if v.type not in ("Real", "Integer", "Enumeration"):
             raise StudyError(f"cannot record {name}: a {v.type} variable")
+
+
+def workers_of(spec: str) -> int | None:
+    """N of `local:N`, or None for a scheduler address."""
+    if not spec.startswith("local:"):
+        return None
+    try:
+        n = int(spec[len("local:"):])
+    except ValueError:
+        raise StudyError(f'--scheduler local:N needs a whole number N, got "{spec}"') from None
+    if n < 1:
+        raise StudyError(f"--scheduler local:N needs N >= 1, got {n}")
+    return n

@@ -12,6 +12,7 @@ rename, and the partial file removed. `--resume` reads the partial file (or a fi
 from __future__ import annotations
 
 import csv
+import io
 import math
 import os
 import sys
@@ -56,7 +57,7 @@ def row_of(index: int, names: list[str], values: dict[str, float], outputs: tupl
         row[f"peak:{o}"] = fmt(r.peaks[k]) if ok else ""
         row[f"final:{o}"] = fmt(r.finals[k]) if ok else ""
     row["status"] = r.status
-    row["message"] = r.message
+    row["message"] = " ".join(r.message.split())  # one line per row, whatever the FMU said
     return row
 
 
@@ -67,18 +68,21 @@ def partial_path(out: str) -> str:
 def _read_done(path: str, cols: list[str], names: list[str], samples: list[dict[str, float]]) -> dict[int, dict[str, str]]:
     """Rows already written by this design, by sample index; anything else is refused."""
     with open(path, newline="") as f:
-        reader = csv.DictReader(f)
-        if reader.fieldnames != cols:
-            raise StudyError(f"cannot resume: {path} has the columns {reader.fieldnames}, this study writes {cols}")
-        done = {}
-        for row in reader:
-            try:
-                i = int(row["sample"])
-            except (TypeError, ValueError):
-                raise StudyError(f"cannot resume: {path} has a row without a sample index") from None
-            if not 0 <= i < len(samples) or any(row[n] != fmt(samples[i][n]) for n in names):
-                raise StudyError(f"cannot resume: sample {i} of {path} is not sample {i} of this study (other grid, seed or samples?)")
-            done[i] = row
+        text = f.read()
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]  # a row cut by a crash of another writer
+    reader = csv.DictReader(io.StringIO(text, newline=""))
+    if reader.fieldnames != cols:
+        raise StudyError(f"cannot resume: {path} has the columns {reader.fieldnames}, this study writes {cols}")
+    done = {}
+    for row in reader:
+        try:
+            i = int(row["sample"])
+        except (TypeError, ValueError):
+            raise StudyError(f"cannot resume: {path} has a row without a sample index") from None
+        if not 0 <= i < len(samples) or any(row[n] != fmt(samples[i][n]) for n in names):
+            raise StudyError(f"cannot resume: sample {i} of {path} is not sample {i} of this study (other grid, seed or samples?)")
+        done[i] = row
     return done
 
 
@@ -134,12 +138,13 @@ def run_study(
         futures = client.map(run_batch, [plugin.digest] * len(batches), [config] * len(batches), batches, pure=False)
         bar = _progress_bar(len(todo), progress)
         try:
-            with open(partial, "a", newline="") as f:
-                w = csv.DictWriter(f, fieldnames=cols)
+            # Unbuffered, one write per batch: a study killed at any moment leaves whole rows.
+            with open(partial, "ab", buffering=0) as f:
                 for future in as_completed(futures):
                     rows = [row_of(i, names, samples[i], config.outputs, r) for i, r in future.result()]
-                    w.writerows(rows)
-                    f.flush()
+                    text = io.StringIO()
+                    csv.DictWriter(text, fieldnames=cols).writerows(rows)
+                    f.write(text.getvalue().encode())
                     for row in rows:
                         done[int(row["sample"])] = row
                     bar.update(len(rows))
