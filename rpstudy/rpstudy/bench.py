@@ -24,29 +24,35 @@ def _design(n: int, period: float):
     return samples([("supply.f", [30.0])], [Vary("motor.theta0", "uniform", 0.0, period)], n, 3)
 
 
-def _serial(fmu: str, names, points, config) -> float:
+def _serial(fmu: str, names, points, config, repeat: int) -> float:
     import fmpy
 
     runner = Runner(fmpy.extract(fmu))
     runner.run(config, points[0])  # instantiate outside the timing, as the workers do
-    t = time.perf_counter()
-    for p in points:
-        r = runner.run(config, p)
-        if r.status != "OK":
-            raise StudyError(f"bench sample failed: {r.message}")
-    return time.perf_counter() - t
+    best = math.inf
+    for _ in range(repeat):
+        t = time.perf_counter()
+        for p in points:
+            r = runner.run(config, p)
+            if r.status != "OK":
+                raise StudyError(f"bench sample failed: {r.message}")
+        best = min(best, time.perf_counter() - t)
+    return best
 
 
-def _fmu_build(binary: str, fmu: str, n: int, jobs: int, step: float, period: float) -> float:
+def _fmu_build(binary: str, fmu: str, n: int, jobs: int, step: float, period: float, repeat: int) -> float:
+    best = math.inf
     with tempfile.TemporaryDirectory() as d:
         cmd = [binary, "sweep", fmu, "--vary", f"motor.theta0=uniform:0:{period}", "--samples", str(n), "--seed", "3",
                "--set", "supply.f=30", "--stop", "1", "--step", str(step), "--jobs", str(jobs), "--out", d]
-        t = time.perf_counter()
-        subprocess.run(cmd, check=True, capture_output=True)
-        return time.perf_counter() - t
+        for _ in range(repeat):
+            t = time.perf_counter()
+            subprocess.run(cmd, check=True, capture_output=True)
+            best = min(best, time.perf_counter() - t)
+    return best
 
 
-def _dask(fmu: str, workers: int, names, points, config, batch) -> float:
+def _dask(fmu: str, workers: int, names, points, config, batches, repeat: int) -> list[float]:
     from rpstudy.cluster import connect
     from rpstudy.study import run_study
 
@@ -56,9 +62,15 @@ def _dask(fmu: str, workers: int, names, points, config, batch) -> float:
             out = os.path.join(d, "b.csv")
             # Warm-up: the plugin reaches the workers, each makes its instance.
             run_study(client, fmu, names, points[: 2 * workers], config, out, batch=1, progress=False)
-            t = time.perf_counter()
-            run_study(client, fmu, names, points, config, out, batch=batch, progress=False)
-            return time.perf_counter() - t
+            best = []
+            for batch in batches:
+                times = []
+                for _ in range(repeat):
+                    t = time.perf_counter()
+                    run_study(client, fmu, names, points, config, out, batch=batch, progress=False)
+                    times.append(time.perf_counter() - t)
+                best.append(min(times))
+            return best
     finally:
         client.close()
         cluster.close()
@@ -73,19 +85,21 @@ def main(a) -> int:
     names, points = _design(n, period)
     config = Config(outputs=("arm.w_tip", "motor.speed"), stop=1.0, step=a.step)
     rows = []
-    t_serial = _serial(a.fmu, names, points, config)
+    r = a.repeat
+    t_serial = _serial(a.fmu, names, points, config, r)
     rows.append(("FMPy loop, serial (one instance, reset)", t_serial))
     for jobs in (1, 2):
-        rows.append((f"fmu-build sweep --jobs {jobs}", _fmu_build(a.fmu_build, a.fmu, n, jobs, a.step, period)))
-    t_dask = {}
-    for workers in (1, 2):
-        t_dask[workers] = _dask(a.fmu, workers, names, points, config, None)
-        rows.append((f"Dask LocalCluster, {workers} worker{'s' if workers > 1 else ''}", t_dask[workers]))
-    t_dask1_b1 = _dask(a.fmu, 1, names, points, config, 1)
+        rows.append((f"fmu-build sweep --jobs {jobs}", _fmu_build(a.fmu_build, a.fmu, n, jobs, a.step, period, r)))
+    t1, t1_b1 = _dask(a.fmu, 1, names, points, config, [None, 1], r)
+    (t2,) = _dask(a.fmu, 2, names, points, config, [None], r)
+    t_dask = {1: t1, 2: t2}
+    rows.append(("Dask LocalCluster, 1 worker", t1))
+    rows.append(("Dask LocalCluster, 2 workers", t2))
+    t_dask1_b1 = t1_b1
     rows.append(("Dask LocalCluster, 1 worker, 1 sample per task", t_dask1_b1))
     load = os.getloadavg()[0]
     lines = [
-        f"{n} samples of RPSystem, 30 Hz direct start, 1 s, step {a.step:g} s; load average {load:.1f} at the end",
+        f"{n} samples of RPSystem, 30 Hz direct start, 1 s, step {a.step:g} s; fastest of {r} runs each; load average {load:.1f} at the end",
         "",
         "| runner | time [s] | samples/s | ms per sample |",
         "|---|---|---|---|",

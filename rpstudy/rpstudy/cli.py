@@ -57,8 +57,9 @@ def parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="samples per second: serial FMPy, fmu-build sweep, Dask with 1 and 2 workers")
     b.add_argument("--fmu", required=True, help="RPSystem.fmu")
     b.add_argument("--fmu-build", default="target/release/fmu-build", help="the fmu-build binary")
-    b.add_argument("--samples", type=int, default=48)
+    b.add_argument("--samples", type=int, default=96)
     b.add_argument("--step", type=float, default=1e-3)
+    b.add_argument("--repeat", type=int, default=3, help="timed runs per row; the fastest counts")
     return top
 
 

@@ -140,8 +140,9 @@ def run_study(
         try:
             # Unbuffered, one write per batch: a study killed at any moment leaves whole rows.
             with open(partial, "ab", buffering=0) as f:
-                for future in as_completed(futures):
-                    rows = [row_of(i, names, samples[i], config.outputs, r) for i, r in future.result()]
+                # with_results: the results come with the completion notices, not one request each.
+                for _, results in as_completed(futures, with_results=True):
+                    rows = [row_of(i, names, samples[i], config.outputs, r) for i, r in results]
                     text = io.StringIO()
                     csv.DictWriter(text, fieldnames=cols).writerows(rows)
                     f.write(text.getvalue().encode())
