@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{3901eee3-1ce1-78bc-3a52-c9fb61dffe03}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{176474c2-0411-b35c-7e75-15753fad95be}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -33,6 +33,24 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="V/s">
+      <BaseUnit kg="1" m="2" s="-4" A="-1"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Ohm/s">
+      <BaseUnit kg="1" m="2" s="-4" A="-2"/>
+    </Unit>
+    <Unit name="A.s/rad">
+      <BaseUnit s="1" A="1" rad="-1"/>
+    </Unit>
+    <Unit name="A/rad">
+      <BaseUnit A="1" rad="-1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -79,6 +97,28 @@
         <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
         <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
         <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
+        <Item name="servo" value="5" description="servo drive: field-oriented current control under speed and position loops"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ServoControl">
+      <Enumeration>
+        <Item name="position" value="1" description="position loop over speed and current loops; command servo.profile"/>
+        <Item name="speed" value="2" description="speed loop over the current loops; command servo.speed_ref"/>
+        <Item name="current" value="3" description="current loops only; command servo.i_q_ref"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="MoveProfile">
+      <Enumeration>
+        <Item name="external" value="1" description="the input servo.x_ref"/>
+        <Item name="trapezoid" value="2" description="trapezoidal speed: limited speed and acceleration"/>
+        <Item name="scurve" value="3" description="jerk-limited S-curve: limited speed, acceleration and jerk"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Shaper">
+      <Enumeration>
+        <Item name="none" value="1" description="the move unshaped"/>
+        <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
+        <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -98,8 +138,8 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="4" start="1"/>
+    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
@@ -170,123 +210,294 @@
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
+    <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="300"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="1000"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="servo.f_speed" valueReference="73" description="Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed">
+      <Real min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" start="2"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed">
+      <Real unit="m/s3" min="0" start="40"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
+      <Real unit="Ohm"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
+      <Real unit="Ohm/s"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
+      <Real unit="A.s/rad"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
+      <Real unit="A/rad"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 41 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 42 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 43 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 44 -->
     <ScalarVariable name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 45 -->
+    <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 49 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 50 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 51 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 52 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 53 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 54 -->
+    <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 58 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 59 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 60 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 61 -->
+    <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 63 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 64 -->
+    <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 67 -->
     <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="26"/>
+      <Real unit="A/s" derivative="50"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 68 -->
     <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="27"/>
+      <Real unit="A/s" derivative="51"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 69 -->
     <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="33"/>
+      <Real unit="rad/s" derivative="63"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 70 -->
     <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="24"/>
+      <Real unit="rad/s2" derivative="48"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 71 -->
     <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="30"/>
+      <Real unit="m/s" derivative="58"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 72 -->
     <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="31"/>
+      <Real unit="m/s2" derivative="59"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="64"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="65"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="66"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="25" dependencies="30 33" dependenciesKind="dependent dependent"/>
-      <Unknown index="26" dependencies="26" dependenciesKind="dependent"/>
-      <Unknown index="27" dependencies="27" dependenciesKind="dependent"/>
-      <Unknown index="28" dependencies="26 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="29" dependencies="26 27 30 33" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="30" dependenciesKind="dependent"/>
-      <Unknown index="31" dependencies="31" dependenciesKind="dependent"/>
-      <Unknown index="32" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="48" dependencies="48" dependenciesKind="dependent"/>
+      <Unknown index="49" dependencies="58 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="50" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="52" dependencies="50 51" dependenciesKind="dependent dependent"/>
+      <Unknown index="53" dependencies="50 51 58 63" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="50 51 58 63" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="55" dependencies="50 51 58 63" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="41 42 43 45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="41 42 43 45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="59" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="60" dependencies="44 59 63" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="61" dependencies="45" dependenciesKind="fixed"/>
+      <Unknown index="62" dependencies="45 58" dependenciesKind="fixed dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="34" dependencies="20 21 22 24 26 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="20 21 22 24 27 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="24 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="37" dependencies="24 26 27 30 33" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="31" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="67" dependencies="41 42 43 45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="41 42 43 45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="48 59" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="48 50 51 58 63" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="44 59 63" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="73" dependencies="45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="45 46 47 48 50 51 58 63 64 65 66" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="45 46 48 58 63" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{8215e376-8b1b-10df-afea-d8de8335b799}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{a347264d-42ea-6d9f-97eb-8eae2b814f20}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -33,6 +33,24 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="V/s">
+      <BaseUnit kg="1" m="2" s="-4" A="-1"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Ohm/s">
+      <BaseUnit kg="1" m="2" s="-4" A="-2"/>
+    </Unit>
+    <Unit name="A.s/rad">
+      <BaseUnit s="1" A="1" rad="-1"/>
+    </Unit>
+    <Unit name="A/rad">
+      <BaseUnit A="1" rad="-1"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -86,6 +104,28 @@
         <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
         <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
         <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
+        <Item name="servo" value="5" description="servo drive: field-oriented current control under speed and position loops"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ServoControl">
+      <Enumeration>
+        <Item name="position" value="1" description="position loop over speed and current loops; command servo.profile"/>
+        <Item name="speed" value="2" description="speed loop over the current loops; command servo.speed_ref"/>
+        <Item name="current" value="3" description="current loops only; command servo.i_q_ref"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="MoveProfile">
+      <Enumeration>
+        <Item name="external" value="1" description="the input servo.x_ref"/>
+        <Item name="trapezoid" value="2" description="trapezoidal speed: limited speed and acceleration"/>
+        <Item name="scurve" value="3" description="jerk-limited S-curve: limited speed, acceleration and jerk"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Shaper">
+      <Enumeration>
+        <Item name="none" value="1" description="the move unshaped"/>
+        <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
+        <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -105,8 +145,8 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="4" start="1"/>
+    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
@@ -233,253 +273,406 @@
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 34 -->
+    <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
+      <Real unit="V" min="0" start="300"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
+      <Real unit="A" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="1000"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="servo.f_speed" valueReference="73" description="Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="100"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="10"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed">
+      <Real min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="0" start="0.2"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0" start="2"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed">
+      <Real unit="m/s3" min="0" start="40"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
+      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
+      <Real unit="Ohm"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
+      <Real unit="Ohm/s"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
+      <Real unit="A.s/rad"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
+      <Real unit="A/rad"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- index 55 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 56 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 57 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 58 -->
     <ScalarVariable name="slider.F_ext" valueReference="104" description="External force on the slider in the direction of travel" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 59 -->
+    <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 63 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 64 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 65 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 66 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 67 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 68 -->
+    <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 72 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 73 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 74 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 75 -->
+    <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
+      <Real unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 77 -->
     <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 78 -->
     <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 79 -->
     <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 80 -->
     <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 81 -->
     <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 82 -->
     <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 83 -->
     <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 84 -->
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 85 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 86 -->
+    <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
+      <Real unit="A"/>
+    </ScalarVariable>
+    <!-- index 89 -->
     <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 90 -->
     <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 91 -->
     <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 92 -->
     <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 93 -->
     <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 94 -->
     <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 95 -->
     <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 96 -->
     <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 97 -->
     <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 98 -->
     <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 99 -->
     <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 100 -->
     <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 101 -->
     <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="40"/>
+      <Real unit="A/s" derivative="64"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 102 -->
     <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="41"/>
+      <Real unit="A/s" derivative="65"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 103 -->
     <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="55"/>
+      <Real unit="rad/s" derivative="85"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 104 -->
     <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="38"/>
+      <Real unit="rad/s2" derivative="62"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 105 -->
     <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="44"/>
+      <Real unit="m/s" derivative="72"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 106 -->
     <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="45"/>
+      <Real unit="m/s2" derivative="73"/>
     </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
-      <Real derivative="56"/>
+    <!-- index 107 -->
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="86"/>
     </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
-      <Real derivative="57"/>
+    <!-- index 108 -->
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="87"/>
     </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
-      <Real derivative="58"/>
+    <!-- index 109 -->
+    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="88"/>
     </ScalarVariable>
-    <!-- index 77 -->
-    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
-      <Real derivative="59"/>
+    <!-- index 110 -->
+    <ScalarVariable name="der(arm.q[1])" valueReference="309" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
+      <Real derivative="89"/>
     </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
-      <Real derivative="60"/>
+    <!-- index 111 -->
+    <ScalarVariable name="der(arm.q[2])" valueReference="310" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+      <Real derivative="90"/>
     </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
-      <Real derivative="61"/>
+    <!-- index 112 -->
+    <ScalarVariable name="der(arm.q[3])" valueReference="311" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+      <Real derivative="91"/>
     </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
-      <Real derivative="62"/>
+    <!-- index 113 -->
+    <ScalarVariable name="der(arm.q[4])" valueReference="312" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+      <Real derivative="92"/>
     </ScalarVariable>
-    <!-- index 81 -->
-    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
-      <Real derivative="63"/>
+    <!-- index 114 -->
+    <ScalarVariable name="der(arm.q[5])" valueReference="313" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+      <Real derivative="93"/>
     </ScalarVariable>
-    <!-- index 82 -->
-    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
-      <Real derivative="64"/>
+    <!-- index 115 -->
+    <ScalarVariable name="der(arm.q[6])" valueReference="314" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+      <Real derivative="94"/>
     </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
-      <Real derivative="65"/>
+    <!-- index 116 -->
+    <ScalarVariable name="der(arm.qd[1])" valueReference="315" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+      <Real derivative="95"/>
     </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
-      <Real derivative="66"/>
+    <!-- index 117 -->
+    <ScalarVariable name="der(arm.qd[2])" valueReference="316" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+      <Real derivative="96"/>
     </ScalarVariable>
-    <!-- index 85 -->
-    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
-      <Real derivative="67"/>
+    <!-- index 118 -->
+    <ScalarVariable name="der(arm.qd[3])" valueReference="317" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+      <Real derivative="97"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="der(arm.qd[4])" valueReference="318" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+      <Real derivative="98"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="der(arm.qd[5])" valueReference="319" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+      <Real derivative="99"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="100"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies="38" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="44 55" dependenciesKind="dependent dependent"/>
-      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
-      <Unknown index="41" dependencies="41" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="40 41" dependenciesKind="dependent dependent"/>
-      <Unknown index="43" dependencies="40 41 44 55" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="46" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="49" dependencies="57" dependenciesKind="dependent"/>
-      <Unknown index="50" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="51" dependencies="59" dependenciesKind="dependent"/>
-      <Unknown index="52" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="53" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="54" dependencies="56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="63" dependencies="72 85" dependenciesKind="dependent dependent"/>
+      <Unknown index="64" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="65" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="64 65" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="64 65 72 85" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="64 65 72 85" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="64 65 72 85" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="55 56 57 59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="55 56 57 59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="72" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="73" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="59" dependenciesKind="fixed"/>
+      <Unknown index="76" dependencies="59 72" dependenciesKind="fixed dependent"/>
+      <Unknown index="77" dependencies="89 90 91 92 93 94" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="89" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="90" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="91" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="92" dependenciesKind="dependent"/>
+      <Unknown index="82" dependencies="93" dependenciesKind="dependent"/>
+      <Unknown index="83" dependencies="94" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="68" dependencies="34 35 36 38 40 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="34 35 36 38 41 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="38 45" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="38 40 41 44 55" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="65" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="66" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="55 56 57 59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies="55 56 57 59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="103" dependencies="62 73" dependenciesKind="dependent dependent"/>
+      <Unknown index="104" dependencies="62 64 65 72 85" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="73" dependenciesKind="dependent"/>
+      <Unknown index="106" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies="59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="59 60 61 62 64 65 72 85 86 87 88" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="109" dependencies="59 60 62 72 85" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="95" dependenciesKind="dependent"/>
+      <Unknown index="111" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="112" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="113" dependencies="98" dependenciesKind="dependent"/>
+      <Unknown index="114" dependencies="99" dependenciesKind="dependent"/>
+      <Unknown index="115" dependencies="100" dependenciesKind="dependent"/>
+      <Unknown index="116" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="58 73 85 89 90 91 92 93 94 95 96 97 98 99 100" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -490,30 +683,12 @@
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
@@ -538,6 +713,42 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

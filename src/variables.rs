@@ -7,7 +7,9 @@
 
 use crate::model::arm::MAX_MODES;
 use crate::model::system::{ix, NX};
-use crate::model::{Inputs, Outputs, Params, Simulation, SupplyMode, Variant};
+use crate::model::{
+    Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, Simulation, SupplyMode, Variant,
+};
 use std::sync::OnceLock;
 
 /// The three FMUs.
@@ -120,31 +122,86 @@ pub struct Enumeration {
 }
 
 /// The enumeration types the variables use.
-pub const ENUMERATIONS: &[Enumeration] = &[Enumeration {
-    name: "SupplyMode",
-    items: &[
-        (
-            "direct",
-            1,
-            "three-phase sine at supply.f switched on at t = 0",
-        ),
-        (
-            "ramp",
-            2,
-            "V/f soft start: frequency and amplitude ramp up over supply.t_ramp",
-        ),
-        (
-            "ideal",
-            3,
-            "motor bypassed: the base moves at f lead / p from t = 0",
-        ),
-        (
-            "external",
-            4,
-            "phase voltages from the inputs supply.u_a, u_b, u_c",
-        ),
-    ],
-}];
+pub const ENUMERATIONS: &[Enumeration] = &[
+    Enumeration {
+        name: "SupplyMode",
+        items: &[
+            (
+                "direct",
+                1,
+                "three-phase sine at supply.f switched on at t = 0",
+            ),
+            (
+                "ramp",
+                2,
+                "V/f soft start: frequency and amplitude ramp up over supply.t_ramp",
+            ),
+            (
+                "ideal",
+                3,
+                "motor bypassed: the base moves at f lead / p from t = 0",
+            ),
+            (
+                "external",
+                4,
+                "phase voltages from the inputs supply.u_a, u_b, u_c",
+            ),
+            (
+                "servo",
+                5,
+                "servo drive: field-oriented current control under speed and position loops",
+            ),
+        ],
+    },
+    Enumeration {
+        name: "ServoControl",
+        items: &[
+            (
+                "position",
+                1,
+                "position loop over speed and current loops; command servo.profile",
+            ),
+            (
+                "speed",
+                2,
+                "speed loop over the current loops; command servo.speed_ref",
+            ),
+            ("current", 3, "current loops only; command servo.i_q_ref"),
+        ],
+    },
+    Enumeration {
+        name: "MoveProfile",
+        items: &[
+            ("external", 1, "the input servo.x_ref"),
+            (
+                "trapezoid",
+                2,
+                "trapezoidal speed: limited speed and acceleration",
+            ),
+            (
+                "scurve",
+                3,
+                "jerk-limited S-curve: limited speed, acceleration and jerk",
+            ),
+        ],
+    },
+    Enumeration {
+        name: "Shaper",
+        items: &[
+            ("none", 1, "the move unshaped"),
+            (
+                "ZV",
+                2,
+                "zero vibration: two impulses half a damped period apart",
+            ),
+            (
+                "ZVD",
+                3,
+                "zero vibration and derivative: three impulses over one damped period",
+            ),
+        ],
+    },
+];
 
 /// A unit: name, SI base-unit exponents (kg, m, s, A, rad) and display units
 /// (name, factor, offset: display = factor * value + offset).
@@ -199,6 +256,36 @@ pub const UNITS: &[Unit] = &[
     Unit {
         name: "m/s2",
         exponents: [0, 1, -2, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "V/s",
+        exponents: [1, 2, -4, -1, 0],
+        display: &[],
+    },
+    Unit {
+        name: "m/s3",
+        exponents: [0, 1, -3, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "1/s",
+        exponents: [0, 0, -1, 0, 0],
+        display: &[],
+    },
+    Unit {
+        name: "Ohm/s",
+        exponents: [1, 2, -4, -2, 0],
+        display: &[],
+    },
+    Unit {
+        name: "A.s/rad",
+        exponents: [0, 0, 1, 1, -1],
+        display: &[],
+    },
+    Unit {
+        name: "A/rad",
+        exponents: [0, 0, 0, 1, -1],
         display: &[],
     },
     Unit {
@@ -303,6 +390,24 @@ pub enum Slot {
     ArmZeta,
     ArmNModes,
     BaseV0,
+    InverterUdc,
+    ServoIMax,
+    ServoFCurrent,
+    ServoFSpeed,
+    ServoFPosition,
+    ServoKff,
+    ServoControl,
+    ServoProfile,
+    ServoDistance,
+    ServoVMax,
+    ServoAMax,
+    ServoJMax,
+    ServoTStart,
+    ServoShaper,
+    ServoShaperF,
+    /// A gain the servo computed: 0 K_p and 1 K_i of the current loops, 2 K_p and 3 K_i of the
+    /// speed loop, 4 K_p of the position loop, 5 the shaper frequency.
+    ServoGain(usize),
     ArmMass,
     ArmResidualMass,
     ArmFrequency(usize),
@@ -312,6 +417,9 @@ pub enum Slot {
     /// The external force on the slider (RPDrive: from the arm).
     Force,
     BaseAccel,
+    XRef,
+    SpeedRef,
+    IqRef,
     Speed,
     Theta,
     CurrentA,
@@ -324,6 +432,12 @@ pub enum Slot {
     TipDeflection,
     ModeDeflection(usize),
     BaseForce,
+    CurrentD,
+    CurrentQ,
+    VoltageD,
+    VoltageQ,
+    ServoCommand,
+    ServoError,
     /// State vector component (an index of [`crate::model::State`]) that has no other variable.
     State(usize),
     /// Time derivative of state vector component i.
@@ -368,11 +482,36 @@ impl Variable {
     }
 
     /// Inputs an output depends on directly (as slots); empty for outputs that depend on the
-    /// state only. The slider acceleration is the one direct feedthrough: F / m_eff.
+    /// state only. The slider acceleration is F / m_eff; the servo's position command is the
+    /// input servo.x_ref with the external profile; the rotor-frame voltages are the Park
+    /// transform of the external voltages, or the servo's output, which every command reaches.
     pub fn output_dependencies(&self) -> &'static [Slot] {
         match self.slot {
             Slot::SliderA => &[Slot::Force],
+            Slot::ServoCommand | Slot::ServoError => &[Slot::XRef],
+            Slot::VoltageD | Slot::VoltageQ => &[
+                Slot::VoltageA,
+                Slot::VoltageB,
+                Slot::VoltageC,
+                Slot::XRef,
+                Slot::SpeedRef,
+                Slot::IqRef,
+            ],
             _ => &[],
+        }
+    }
+
+    /// Whether this unknown depends on `input` linearly with a coefficient fixed at
+    /// initialization (FMI dependenciesKind "fixed"; else "dependent"): the voltages, forces
+    /// and accelerations enter the state derivatives so (1 / L_s, 1 / m_eff, Gamma_i), and
+    /// the external position command is the command; the servo's commands pass through its
+    /// limits and the Park transform, whose coefficients depend on the state.
+    pub fn fixed_dependency(&self, input: Slot) -> bool {
+        match (self.slot, input) {
+            (Slot::VoltageD | Slot::VoltageQ, _) => false,
+            (Slot::ServoCommand | Slot::ServoError, Slot::XRef) => true,
+            (_, Slot::XRef | Slot::SpeedRef | Slot::IqRef) => false,
+            _ => true,
         }
     }
 }
@@ -497,8 +636,8 @@ const SPECS: &[Spec] = &[
     real(0, "time", C::Independent, V::Continuous, Some("s"), None, NONE, DRIVE | ARM | SYSTEM, Slot::Time, "Simulation time"),
     Spec {
         vr: 1, name: "supply.mode", ty: Type::Enumeration("SupplyMode"), causality: C::Parameter, variability: V::Fixed,
-        unit: None, display: None, range: (Some(1.0), Some(4.0)), models: MOTOR, slot: Slot::SupplyMode,
-        description: "Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4",
+        unit: None, display: None, range: (Some(1.0), Some(5.0)), models: MOTOR, slot: Slot::SupplyMode,
+        description: "Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5",
     },
     real(2, "supply.f", C::Parameter, V::Tunable, Some("Hz"), None, POS, MOTOR, Slot::SupplyF,
         "Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)"),
@@ -538,6 +677,52 @@ const SPECS: &[Spec] = &[
     },
     param(47, "base.v0", "m/s", NONE, ARM, Slot::BaseV0,
         "Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i' = -Gamma_i v0"),
+    param(70, "inverter.U_dc", "V", POS, MOTOR, Slot::InverterUdc,
+        "Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)"),
+    param(71, "servo.i_max", "A", POS, MOTOR, Slot::ServoIMax, "Current limit, peak phase current (estimate: 3 x rated)"),
+    param(72, "servo.f_current", "Hz", POS, MOTOR, Slot::ServoFCurrent,
+        "Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)"),
+    param(73, "servo.f_speed", "Hz", POS, MOTOR, Slot::ServoFSpeed,
+        "Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)"),
+    param(74, "servo.f_position", "Hz", POS, MOTOR, Slot::ServoFPosition,
+        "Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)"),
+    param(75, "servo.k_ff", "", (Some(0.0), Some(1.0)), MOTOR, Slot::ServoKff,
+        "Speed feed-forward gain: share of the command's speed added to the speed reference"),
+    Spec {
+        vr: 76, name: "servo.control", ty: Type::Enumeration("ServoControl"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(3.0)), models: MOTOR, slot: Slot::ServoControl,
+        description: "Outermost closed loop: position = 1, speed = 2, current = 3",
+    },
+    Spec {
+        vr: 77, name: "servo.profile", ty: Type::Enumeration("MoveProfile"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(3.0)), models: MOTOR, slot: Slot::ServoProfile,
+        description: "Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3",
+    },
+    real(78, "servo.distance", C::Parameter, V::Fixed, Some("m"), Some("mm"), NONE, MOTOR, Slot::ServoDistance,
+        "Move distance from the initial position (built-in profiles)"),
+    param(79, "servo.v_max", "m/s", POS, MOTOR, Slot::ServoVMax, "Speed limit of the move"),
+    param(80, "servo.a_max", "m/s2", POS, MOTOR, Slot::ServoAMax, "Acceleration limit of the move"),
+    param(81, "servo.j_max", "m/s3", POS, MOTOR, Slot::ServoJMax, "Jerk limit of the S-curve move"),
+    param(82, "servo.t_start", "s", POS, MOTOR, Slot::ServoTStart, "Start time of the move"),
+    Spec {
+        vr: 83, name: "servo.shaper", ty: Type::Enumeration("Shaper"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(3.0)), models: MOTOR, slot: Slot::ServoShaper,
+        description: "Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3",
+    },
+    param(84, "servo.shaper_f", "Hz", POS, MOTOR, Slot::ServoShaperF,
+        "Shaper frequency; 0 tunes it to the arm's first clamped-free mode (arm.f[1]) with damping arm.zeta"),
+    real(90, "servo.Kp_i", C::CalculatedParameter, V::Fixed, Some("Ohm"), None, NONE, MOTOR, Slot::ServoGain(0),
+        "Current-loop proportional gain L_s 2 pi f_current"),
+    real(91, "servo.Ki_i", C::CalculatedParameter, V::Fixed, Some("Ohm/s"), None, NONE, MOTOR, Slot::ServoGain(1),
+        "Current-loop integral gain R 2 pi f_current"),
+    real(92, "servo.Kp_w", C::CalculatedParameter, V::Fixed, Some("A.s/rad"), None, NONE, MOTOR, Slot::ServoGain(2),
+        "Speed-loop proportional gain J 2 pi f_speed / K_t"),
+    real(93, "servo.Ki_w", C::CalculatedParameter, V::Fixed, Some("A/rad"), None, NONE, MOTOR, Slot::ServoGain(3),
+        "Speed-loop integral gain Kp_w 2 pi f_speed / 10"),
+    real(94, "servo.Kp_x", C::CalculatedParameter, V::Fixed, Some("1/s"), None, NONE, MOTOR, Slot::ServoGain(4),
+        "Position-loop gain 2 pi f_position (rotor angle error to speed reference)"),
+    real(95, "servo.f_shaper", C::CalculatedParameter, V::Fixed, Some("Hz"), None, NONE, MOTOR, Slot::ServoGain(5),
+        "Frequency the shaper is tuned to"),
     real(60, "arm.m", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmMass, "Arm mass rho A L"),
     real(61, "arm.m_residual", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmResidualMass,
         "Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base"),
@@ -547,15 +732,26 @@ const SPECS: &[Spec] = &[
     input(103, "slider.F_arm", "N", DRIVE, Slot::Force, "Force of the arm on the slider (connect FlexibleArm's arm.F_base)"),
     input(104, "slider.F_ext", "N", SYSTEM, Slot::Force, "External force on the slider in the direction of travel"),
     input(105, "base.a", "m/s2", ARM, Slot::BaseAccel, "Base acceleration (connect RPDrive's slider.a)"),
+    input(106, "servo.x_ref", "m", MOTOR, Slot::XRef, "Servo position command (mode servo, profile external)"),
+    input(107, "servo.speed_ref", "rad/s", MOTOR, Slot::SpeedRef, "Servo rotor speed command (mode servo, control speed)"),
+    input(108, "servo.i_q_ref", "A", MOTOR, Slot::IqRef, "Servo q-current command (mode servo, control current)"),
     output(200, "motor.speed", "rad/s", Some("rpm"), MOTOR, Slot::Speed, "Rotor speed"),
     output(201, "motor.theta", "rad", Some("deg"), MOTOR, Slot::Theta, "Rotor angle"),
     output(202, "motor.i_a", "A", None, MOTOR, Slot::CurrentA, "Phase a current"),
     output(203, "motor.i_b", "A", None, MOTOR, Slot::CurrentB, "Phase b current"),
     output(204, "motor.i_c", "A", None, MOTOR, Slot::CurrentC, "Phase c current"),
     output(205, "motor.torque", "N.m", None, MOTOR, Slot::Torque, "Electromagnetic torque"),
+    output(206, "motor.i_d", "A", None, MOTOR, Slot::CurrentD, "Direct-axis current (amplitude-invariant Park transform)"),
+    output(207, "motor.i_q", "A", None, MOTOR, Slot::CurrentQ, "Quadrature-axis current; torque = 1.5 p psi_f i_q"),
+    output(208, "motor.u_d", "V", None, MOTOR, Slot::VoltageD, "Direct-axis phase voltage"),
+    output(209, "motor.u_q", "V", None, MOTOR, Slot::VoltageQ, "Quadrature-axis phase voltage"),
     output(210, "slider.x", "m", Some("mm"), MOTOR, Slot::SliderX, "Slider position"),
     output(211, "slider.v", "m/s", Some("mm/s"), MOTOR, Slot::SliderV, "Slider speed"),
     output(212, "slider.a", "m/s2", None, MOTOR, Slot::SliderA, "Slider acceleration (depends directly on the slider force input)"),
+    output(213, "servo.x_cmd", "m", Some("mm"), MOTOR, Slot::ServoCommand,
+        "Servo position command after shaping (mode servo, position control; else 0)"),
+    output(214, "servo.error", "m", Some("mm"), MOTOR, Slot::ServoError,
+        "Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)"),
     output(220, "arm.w_tip", "m", Some("mm"), BEAM, Slot::TipDeflection, "Tip deflection relative to the base"),
     output(230, "arm.F_base", "N", None, BEAM, Slot::BaseForce,
         "Force of the arm's modes on the base (connect to RPDrive's slider.F_arm); depends on the arm's state only"),
@@ -635,6 +831,23 @@ fn add_states(v: &mut Vec<Variable>) {
         Slot::State(ix::TWIST),
         "Screw twist theta - 2 pi x / lead (continuous state)".into(),
     ));
+    for (k, (name, unit, what)) in [
+        ("servo.z_d", "V", "d-current PI"),
+        ("servo.z_q", "V", "q-current PI"),
+        ("servo.z_w", "A", "speed PI"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        v.push(local(
+            241 + k as u32,
+            name.into(),
+            Some(unit),
+            MOTOR,
+            Slot::State(ix::Z_D + k),
+            format!("Integral term of the {what} (continuous state; 0 outside mode servo)"),
+        ));
+    }
     for i in 0..MAX_MODES {
         v.push(local(
             250 + i as u32,
@@ -659,17 +872,20 @@ fn add_states(v: &mut Vec<Variable>) {
             ),
         ));
     }
-    let der_units: [(&str, Option<&'static str>); 6] = [
+    let der_units: [(&str, Option<&'static str>); 9] = [
         ("motor.i_a", Some("A/s")),
         ("motor.i_b", Some("A/s")),
         ("screw.twist", Some("rad/s")),
         ("motor.speed", Some("rad/s2")),
         ("slider.x", Some("m/s")),
         ("slider.v", Some("m/s2")),
+        ("servo.z_d", Some("V/s")),
+        ("servo.z_q", Some("V/s")),
+        ("servo.z_w", Some("A/s")),
     ];
     for (i, (name, unit)) in der_units.iter().enumerate() {
         v.push(local(
-            300 + i as u32,
+            derivative_vr(i),
             format!("der({name})"),
             *unit,
             MOTOR,
@@ -679,7 +895,7 @@ fn add_states(v: &mut Vec<Variable>) {
     }
     for i in 0..MAX_MODES {
         v.push(local(
-            (300 + ix::Q + i) as u32,
+            derivative_vr(ix::Q + i),
             format!("der(arm.q[{}])", i + 1),
             None,
             BEAM,
@@ -687,7 +903,7 @@ fn add_states(v: &mut Vec<Variable>) {
             format!("Time derivative of arm.q[{}]", i + 1),
         ));
         v.push(local(
-            (300 + ix::QD + i) as u32,
+            derivative_vr(ix::QD + i),
             format!("der(arm.qd[{}])", i + 1),
             None,
             BEAM,
@@ -695,6 +911,12 @@ fn add_states(v: &mut Vec<Variable>) {
             format!("Time derivative of arm.qd[{}]", i + 1),
         ));
     }
+}
+
+/// Value reference of der(state i): 300 + i, so that the derivatives' order by value reference
+/// is the state order.
+fn derivative_vr(i: usize) -> u32 {
+    300 + i as u32
 }
 
 /// The state vector component a variable holds, if it is a continuous state.
@@ -718,6 +940,9 @@ pub fn input_index(slot: Slot) -> Option<usize> {
         Slot::VoltageC => Some(2),
         Slot::Force => Some(3),
         Slot::BaseAccel => Some(4),
+        Slot::XRef => Some(5),
+        Slot::SpeedRef => Some(6),
+        Slot::IqRef => Some(7),
         _ => None,
     }
 }
@@ -788,6 +1013,21 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmZeta => p.arm.zeta,
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
+        Slot::InverterUdc => p.servo.u_dc,
+        Slot::ServoIMax => p.servo.i_max,
+        Slot::ServoFCurrent => p.servo.f_current,
+        Slot::ServoFSpeed => p.servo.f_speed,
+        Slot::ServoFPosition => p.servo.f_position,
+        Slot::ServoKff => p.servo.k_ff,
+        Slot::ServoControl => p.servo.control as i32 as f64,
+        Slot::ServoProfile => p.servo.profile as i32 as f64,
+        Slot::ServoDistance => p.servo.distance,
+        Slot::ServoVMax => p.servo.v_max,
+        Slot::ServoAMax => p.servo.a_max,
+        Slot::ServoJMax => p.servo.j_max,
+        Slot::ServoTStart => p.servo.t_start,
+        Slot::ServoShaper => p.servo.shaper as i32 as f64,
+        Slot::ServoShaperF => p.servo.shaper_f,
         _ => return None,
     })
 }
@@ -807,6 +1047,12 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
         Slot::TipDeflection => out.w_tip,
         Slot::ModeDeflection(i) => *out.w_mode.get(i)?,
         Slot::BaseForce => out.f_base,
+        Slot::CurrentD => out.i_d,
+        Slot::CurrentQ => out.i_q,
+        Slot::VoltageD => out.u_d,
+        Slot::VoltageQ => out.u_q,
+        Slot::ServoCommand => out.x_cmd,
+        Slot::ServoError => out.error,
         _ => return None,
     })
 }
@@ -840,6 +1086,16 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         Slot::VoltageC => inp.u[2],
         Slot::Force => inp.force,
         Slot::BaseAccel => inp.base_a,
+        Slot::XRef => inp.x_ref,
+        Slot::SpeedRef => inp.speed_ref,
+        Slot::IqRef => inp.i_q_ref,
+        Slot::ServoGain(k) => servo_gain(sim, k),
+        Slot::CurrentD => out().i_d,
+        Slot::CurrentQ => out().i_q,
+        Slot::VoltageD => out().u_d,
+        Slot::VoltageQ => out().u_q,
+        Slot::ServoCommand => out().x_cmd,
+        Slot::ServoError => out().error,
         Slot::Speed => out().speed,
         Slot::Theta => out().theta,
         Slot::CurrentA => out().i[0],
@@ -855,6 +1111,19 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         Slot::BaseForce => out().f_base,
         // Parameters were answered above.
         _ => f64::NAN,
+    }
+}
+
+/// The servo's computed gain `k` (see [`Slot::ServoGain`]).
+fn servo_gain(sim: &Simulation, k: usize) -> f64 {
+    let g = sim.model.servo_gains();
+    match k {
+        0 => g.kp_c,
+        1 => g.ki_c,
+        2 => g.kp_w,
+        3 => g.ki_w,
+        4 => g.kp_x,
+        _ => sim.model.command().shaper_frequency,
     }
 }
 
@@ -879,7 +1148,7 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
             p.supply.mode =
                 SupplyMode::from_i32(integral(v, "supply.mode")? as i32).ok_or_else(|| {
                     format!(
-                    "supply.mode must be 1 (direct), 2 (ramp), 3 (ideal) or 4 (external), got {v}"
+                    "supply.mode must be 1 (direct), 2 (ramp), 3 (ideal), 4 (external) or 5 (servo), got {v}"
                 )
                 })?
         }
@@ -920,6 +1189,38 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
             p.arm.n_modes = n as usize
         }
         Slot::BaseV0 => p.arm.v0 = v,
+        Slot::InverterUdc => p.servo.u_dc = v,
+        Slot::ServoIMax => p.servo.i_max = v,
+        Slot::ServoFCurrent => p.servo.f_current = v,
+        Slot::ServoFSpeed => p.servo.f_speed = v,
+        Slot::ServoFPosition => p.servo.f_position = v,
+        Slot::ServoKff => p.servo.k_ff = v,
+        Slot::ServoControl => {
+            p.servo.control = ServoControl::from_i32(integral(v, "servo.control")? as i32)
+                .ok_or_else(|| {
+                    format!("servo.control must be 1 (position), 2 (speed) or 3 (current), got {v}")
+                })?
+        }
+        Slot::ServoProfile => {
+            p.servo.profile = MoveProfile::from_i32(integral(v, "servo.profile")? as i32)
+                .ok_or_else(|| {
+                    format!(
+                        "servo.profile must be 1 (external), 2 (trapezoid) or 3 (scurve), got {v}"
+                    )
+                })?
+        }
+        Slot::ServoDistance => p.servo.distance = v,
+        Slot::ServoVMax => p.servo.v_max = v,
+        Slot::ServoAMax => p.servo.a_max = v,
+        Slot::ServoJMax => p.servo.j_max = v,
+        Slot::ServoTStart => p.servo.t_start = v,
+        Slot::ServoShaper => {
+            p.servo.shaper = ShaperKind::from_i32(integral(v, "servo.shaper")? as i32)
+                .ok_or_else(|| {
+                    format!("servo.shaper must be 1 (none), 2 (ZV) or 3 (ZVD), got {v}")
+                })?
+        }
+        Slot::ServoShaperF => p.servo.shaper_f = v,
         _ => return Err("not a parameter".to_string()),
     }
     p.validate().map_err(|e| e.to_string())?;
@@ -938,6 +1239,9 @@ pub fn set_input(inp: &mut Inputs, slot: Slot, v: f64) -> Result<(), String> {
         Slot::VoltageC => inp.u[2] = v,
         Slot::Force => inp.force = v,
         Slot::BaseAccel => inp.base_a = v,
+        Slot::XRef => inp.x_ref = v,
+        Slot::SpeedRef => inp.speed_ref = v,
+        Slot::IqRef => inp.i_q_ref = v,
         _ => return Err("not an input".to_string()),
     }
     Ok(())
@@ -1003,8 +1307,50 @@ pub fn knowns(kind: ModelKind) -> Vec<&'static Variable> {
 type Dependencies = Vec<(u32, Vec<u32>)>;
 
 fn probe_dependencies(kind: ModelKind) -> Dependencies {
-    let mut p = Params::default();
-    p.supply.mode = SupplyMode::External;
+    // The union over the supply modes whose equations differ in structure: external voltages,
+    // and the servo closing each of its loops outermost, with the limits out of reach (every
+    // path through the current limit live) and with the voltage limit acting (which couples
+    // the d and q axes); an external position command, the one that depends on an input.
+    let mut external = Params::default();
+    external.supply.mode = SupplyMode::External;
+    let mut configs = vec![external];
+    for control in [
+        ServoControl::Position,
+        ServoControl::Speed,
+        ServoControl::Current,
+    ] {
+        for u_dc in [1e9, 1.0] {
+            let mut p = Params::default();
+            p.supply.mode = SupplyMode::Servo;
+            p.servo.control = control;
+            p.servo.profile = MoveProfile::External;
+            p.servo.i_max = 1e9;
+            p.servo.u_dc = u_dc;
+            configs.push(p);
+        }
+    }
+    let mut deps: Dependencies = Vec::new();
+    for p in configs {
+        for (u, d) in probe_dependencies_with(kind, p) {
+            match deps.iter_mut().find(|(v, _)| *v == u) {
+                Some((_, all)) => {
+                    for k in d {
+                        if !all.contains(&k) {
+                            all.push(k);
+                        }
+                    }
+                }
+                None => deps.push((u, d)),
+            }
+        }
+    }
+    for (_, d) in deps.iter_mut() {
+        d.sort_unstable();
+    }
+    deps
+}
+
+fn probe_dependencies_with(kind: ModelKind, mut p: Params) -> Dependencies {
     p.arm.n_modes = MAX_MODES;
     let Ok(mut sim) = Simulation::new(kind.variant(), p, 0.0123, 1e-6) else {
         return Vec::new();
@@ -1016,6 +1362,9 @@ fn probe_dependencies(kind: ModelKind) -> Dependencies {
         u: [3.1, -1.7, 2.3],
         force: 0.9,
         base_a: 1.3,
+        x_ref: 0.07,
+        speed_ref: 41.0,
+        i_q_ref: 0.8,
     };
     let unknowns: Vec<&Variable> = variables(kind)
         .filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))

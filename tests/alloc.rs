@@ -126,9 +126,9 @@ fn the_model_exchange_loop_allocates_nothing() {
         let vrs = outputs(&fmu);
         let mut values = vec![0.0; vrs.len()];
         let nx = match kind {
-            ModelKind::RpDrive => 6,
+            ModelKind::RpDrive => 9,
             ModelKind::FlexibleArm => 12,
-            ModelKind::RpSystem => 18,
+            ModelKind::RpSystem => 21,
         };
         let mut x = vec![0.0; nx];
         let mut dx = vec![0.0; nx];

@@ -545,7 +545,7 @@ fn model_exchange_by_explicit_integration_matches_co_simulation() {
     assert_eq!(unsafe { fmi2NewDiscreteStates(me.c, &mut info) }, fmi2OK);
     assert_eq!(info.nextEventTimeDefined, fmi2False);
     assert_eq!(unsafe { fmi2EnterContinuousTimeMode(me.c) }, fmi2OK);
-    let nx = 18;
+    let nx = 21;
     let mut x = vec![0.0; nx];
     assert_eq!(
         unsafe { fmi2GetContinuousStates(me.c, x.as_mut_ptr(), nx) },
@@ -609,7 +609,7 @@ fn model_exchange_by_explicit_integration_matches_co_simulation() {
         unsafe { fmi2GetContinuousStates(me.c, x.as_mut_ptr(), 3) },
         fmi2Error
     );
-    me.expect_log("has 18 continuous states, not 3");
+    me.expect_log("has 21 continuous states, not 3");
 }
 
 #[test]

@@ -369,7 +369,7 @@ fn power_balance_holds_exactly_in_the_equations() {
         let inputs = Inputs {
             u: [0.0; 3],
             force: 3.0,
-            base_a: 0.0,
+            ..Inputs::default()
         };
         for t in [0.0, 0.013, 0.2] {
             let mut dx = [0.0; NX];

@@ -127,9 +127,10 @@ pub fn enumerations_used(kind: ModelKind) -> Vec<&'static variables::Enumeration
 
 /// The knowns an output or derivative of `kind` depends on directly, as ascending 1-based
 /// indices with their `dependenciesKind`, from [`variables::dependencies`] (the pattern of the
-/// exact Jacobian). Inputs enter the equations linearly with coefficients fixed at
+/// exact Jacobian). Most inputs enter the equations linearly with coefficients fixed at
 /// initialization (inductances, masses, modal participation), so their kind is `fixed`; the
-/// states enter non-linearly and are `dependent`.
+/// servo's commands and the states enter non-linearly and are `dependent`
+/// ([`Variable::fixed_dependency`]).
 ///
 /// # Panics
 /// If a dependency is not a variable of `kind`: a bug of the variable table.
@@ -147,7 +148,9 @@ fn dependencies(
                     unknown.name
                 )
             });
-            let dep_kind = if vars[j].causality == Causality::Input {
+            let dep_kind = if vars[j].causality == Causality::Input
+                && unknown.fixed_dependency(vars[j].slot)
+            {
                 "fixed"
             } else {
                 "dependent"

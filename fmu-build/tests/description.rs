@@ -433,7 +433,11 @@ fn descriptions_are_well_formed_fmi2() {
             );
             for (d, k) in deps.iter().zip(&kinds) {
                 match causality(*d) {
-                    "input" => assert_eq!(*k, "fixed", "{id}: {me} on input {d}"),
+                    "input" => {
+                        let fixed = table[me - 1].fixed_dependency(table[*d - 1].slot);
+                        let want = if fixed { "fixed" } else { "dependent" };
+                        assert_eq!(*k, want, "{id}: {me} on input {d}")
+                    }
                     _ if state_vars.contains(d) => {
                         assert_eq!(*k, "dependent", "{id}: {me} on state {d}")
                     }

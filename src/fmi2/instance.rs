@@ -9,7 +9,7 @@ use super::description;
 use super::logger::{Category, Logger};
 use super::types::*;
 use crate::model::simulation::{MAX_INPUT_ORDER, N_INPUTS};
-use crate::model::{Params, Simulation, SupplyMode, NX};
+use crate::model::{Params, Simulation, NX};
 use crate::variables::{self, Causality, Evaluated, ModelKind, Slot, Type, Variability, Variable};
 use std::fmt;
 
@@ -967,15 +967,11 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2NewDiscreteStates: nothing discrete; the end of the V/f ramp is a time event (the
-    /// supply's frequency has a kink there).
+    /// fmi2NewDiscreteStates: nothing discrete; the model's time events (the end of the V/f
+    /// ramp, the servo move's phase boundaries) are announced one at a time.
     pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
         let c = &mut self.core;
-        let p = c.sim.model.params();
-        let ramp_end = (self.kind != ModelKind::FlexibleArm
-            && p.supply.mode == SupplyMode::Ramp
-            && c.sim.t < p.supply.t_ramp * (1.0 - 1e-12))
-            .then_some(p.supply.t_ramp);
+        let next_event = c.sim.model.next_time_event(c.sim.t);
         let info = fmi2EventInfo {
             newDiscreteStatesNeeded: fmi2False,
             terminateSimulation: fmi2False,
@@ -985,12 +981,12 @@ impl Instance {
             } else {
                 fmi2False
             },
-            nextEventTimeDefined: if ramp_end.is_some() {
+            nextEventTimeDefined: if next_event.is_some() {
                 fmi2True
             } else {
                 fmi2False
             },
-            nextEventTime: ramp_end.unwrap_or(0.0),
+            nextEventTime: next_event.unwrap_or(0.0),
         };
         c.states_changed = false;
         Ok(info)

@@ -11,7 +11,7 @@ use crate::variables::ModelKind;
 
 const MAGIC: &[u8; 8] = b"RPFMUSTA";
 /// Bumped whenever the payload's layout changes.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 fn fnv1a_64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

@@ -1,7 +1,10 @@
 //! A minimal little-endian byte codec for saving a simulation: fixed field order, every f64 by
 //! its bits (so a restored run continues bit-identically), every read checked.
 
-use super::params::{Arm, Motor, Params, Screw, Slider, Supply, SupplyMode};
+use super::params::{
+    Arm, Motor, MoveProfile, Params, Screw, Servo, ServoControl, ShaperKind, Slider, Supply,
+    SupplyMode,
+};
 
 /// Appends values to a byte buffer.
 #[derive(Default)]
@@ -80,6 +83,20 @@ pub fn put_params(e: &mut Enc, p: &Params) {
     e.f64s(&[a.length, a.width, a.thickness, a.rho, a.e, a.zeta]);
     e.u64(a.n_modes as u64);
     e.f64(a.v0);
+    let s = &p.servo;
+    e.f64s(&[
+        s.u_dc,
+        s.i_max,
+        s.f_current,
+        s.f_speed,
+        s.f_position,
+        s.k_ff,
+    ]);
+    e.u8(s.control as u8);
+    e.u8(s.profile as u8);
+    e.f64s(&[s.distance, s.v_max, s.a_max, s.j_max, s.t_start]);
+    e.u8(s.shaper as u8);
+    e.f64(s.shaper_f);
 }
 
 /// Reads what [`put_params`] wrote and validates it.
@@ -95,6 +112,18 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
     let [length, width, thickness, rho, e, zeta] = d.f64s()?;
     let n_modes = usize::try_from(d.u64()?).map_err(|_| "bad mode count")?;
     let v0 = d.f64()?;
+    let [u_dc, i_max, f_current, f_speed, f_position, k_ff] = d.f64s()?;
+    let control = d.u8()?;
+    let control = ServoControl::from_i32(i32::from(control))
+        .ok_or_else(|| format!("bad servo control {control}"))?;
+    let profile = d.u8()?;
+    let profile = MoveProfile::from_i32(i32::from(profile))
+        .ok_or_else(|| format!("bad servo profile {profile}"))?;
+    let [distance, v_max, a_max, j_max, t_start] = d.f64s()?;
+    let shaper = d.u8()?;
+    let shaper =
+        ShaperKind::from_i32(i32::from(shaper)).ok_or_else(|| format!("bad shaper {shaper}"))?;
+    let shaper_f = d.f64()?;
     let p = Params {
         supply: Supply {
             mode,
@@ -131,6 +160,23 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
             zeta,
             n_modes,
             v0,
+        },
+        servo: Servo {
+            u_dc,
+            i_max,
+            f_current,
+            f_speed,
+            f_position,
+            k_ff,
+            control,
+            profile,
+            distance,
+            v_max,
+            a_max,
+            j_max,
+            t_start,
+            shaper,
+            shaper_f,
         },
     };
     p.validate().map_err(|e| e.to_string())?;

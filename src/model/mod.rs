@@ -2,15 +2,17 @@
 
 pub mod arm;
 pub mod codec;
+pub mod motion;
 pub mod params;
 pub mod pmsm;
 pub mod scalar;
 pub mod screw;
+pub mod servo;
 pub mod simulation;
 pub mod solver;
 pub mod supply;
 pub mod system;
 
-pub use params::{ParamError, Params, SupplyMode};
+pub use params::{MoveProfile, ParamError, Params, ServoControl, ShaperKind, SupplyMode};
 pub use simulation::Simulation;
 pub use system::{Inputs, Model, Outputs, State, Variant, NX};

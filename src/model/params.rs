@@ -18,6 +18,9 @@ pub enum SupplyMode {
     Ideal = 3,
     /// Phase voltages are inputs.
     External = 4,
+    /// Servo drive: field-oriented current control under speed and position loops
+    /// ([`super::servo`]), the command from [`Servo`].
+    Servo = 5,
 }
 
 impl SupplyMode {
@@ -28,6 +31,7 @@ impl SupplyMode {
             2 => Some(Self::Ramp),
             3 => Some(Self::Ideal),
             4 => Some(Self::External),
+            5 => Some(Self::Servo),
             _ => None,
         }
     }
@@ -112,6 +116,95 @@ pub struct Arm {
     pub v0: f64,
 }
 
+/// Which loop the servo closes outermost (an amplifier's control mode).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ServoControl {
+    /// Position loop over the speed loop over the current loops; the command is `servo.profile`.
+    Position = 1,
+    /// Speed loop over the current loops; the command is the input `servo.speed_ref`.
+    Speed = 2,
+    /// Current loops only; the command is the input `servo.i_q_ref`.
+    Current = 3,
+}
+
+/// Where the position command comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MoveProfile {
+    /// The input `servo.x_ref`.
+    External = 1,
+    /// Trapezoidal speed: limited speed and acceleration.
+    Trapezoid = 2,
+    /// Jerk-limited (S-curve): limited speed, acceleration and jerk.
+    SCurve = 3,
+}
+
+/// Input shaper applied to a built-in move.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShaperKind {
+    /// The profile unshaped.
+    None = 1,
+    /// Zero vibration: two impulses half a damped period apart.
+    Zv = 2,
+    /// Zero vibration and derivative: three impulses over one damped period.
+    Zvd = 3,
+}
+
+macro_rules! from_i32 {
+    ($t:ty, $($v:literal => $e:expr),+) => {
+        impl $t {
+            /// The item with FMI enumeration value `v`, if any.
+            pub fn from_i32(v: i32) -> Option<Self> {
+                match v {
+                    $($v => Some($e),)+
+                    _ => None,
+                }
+            }
+        }
+    };
+}
+from_i32!(ServoControl, 1 => Self::Position, 2 => Self::Speed, 3 => Self::Current);
+from_i32!(MoveProfile, 1 => Self::External, 2 => Self::Trapezoid, 3 => Self::SCurve);
+from_i32!(ShaperKind, 1 => Self::None, 2 => Self::Zv, 3 => Self::Zvd);
+
+/// Servo amplifier and command parameters (supply mode `servo`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Servo {
+    /// DC-bus voltage of the inverter [V]; 300 V, a 200 V class drive (rectified 230 V ac
+    /// under load); the phase-voltage amplitude reaches U_dc / sqrt(3) with space vectors.
+    pub u_dc: f64,
+    /// Current limit, peak phase current [A]; estimate: about 3 x the rated 2.7 A rms of a
+    /// 400 W servo motor with K_t = 0.50 N m/A rms.
+    pub i_max: f64,
+    /// Current-loop bandwidth [Hz]; estimate (servo amplifiers: 1 to 3 kHz).
+    pub f_current: f64,
+    /// Speed-loop bandwidth [Hz]; estimate (100 to 400 Hz, at least 4 x below the current loop).
+    pub f_speed: f64,
+    /// Position-loop bandwidth [Hz] (proportional gain K_p = 2 pi f [1/s]); estimate
+    /// (position gains of 30 to 100 1/s are usual on ball-screw axes).
+    pub f_position: f64,
+    /// Speed feed-forward gain [-], 0 to 1: the share of the command's speed added to the
+    /// speed reference (1 makes the following error small; 0 is the bare cascade).
+    pub k_ff: f64,
+    /// Outermost closed loop.
+    pub control: ServoControl,
+    /// Source of the position command.
+    pub profile: MoveProfile,
+    /// Move distance [m] (built-in profiles; negative moves backwards).
+    pub distance: f64,
+    /// Speed limit of the move [m/s].
+    pub v_max: f64,
+    /// Acceleration limit of the move [m/s^2].
+    pub a_max: f64,
+    /// Jerk limit of the S-curve [m/s^3].
+    pub j_max: f64,
+    /// Start time of the move [s].
+    pub t_start: f64,
+    /// Input shaper on the built-in move.
+    pub shaper: ShaperKind,
+    /// Shaper frequency [Hz]; 0 tunes it to the arm's first clamped-free mode.
+    pub shaper_f: f64,
+}
+
 /// Every parameter of the model.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -120,6 +213,7 @@ pub struct Params {
     pub screw: Screw,
     pub slider: Slider,
     pub arm: Arm,
+    pub servo: Servo,
 }
 
 impl Default for Params {
@@ -160,6 +254,23 @@ impl Default for Params {
                 zeta: 0.01,
                 n_modes: 3,
                 v0: 0.0,
+            },
+            servo: Servo {
+                u_dc: 300.0,
+                i_max: 10.0,
+                f_current: 1000.0,
+                f_speed: 100.0,
+                f_position: 10.0,
+                k_ff: 1.0,
+                control: ServoControl::Position,
+                profile: MoveProfile::Trapezoid,
+                distance: 0.1,
+                v_max: 0.2,
+                a_max: 2.0,
+                j_max: 40.0,
+                t_start: 0.0,
+                shaper: ShaperKind::None,
+                shaper_f: 0.0,
             },
         }
     }
@@ -255,6 +366,25 @@ impl Params {
         check(a.v0.is_finite(), "base.v0", || {
             format!("must be finite, got {}", a.v0)
         })?;
+        let v = &self.servo;
+        positive(v.u_dc, "inverter.U_dc")?;
+        positive(v.i_max, "servo.i_max")?;
+        positive(v.f_current, "servo.f_current")?;
+        positive(v.f_speed, "servo.f_speed")?;
+        positive(v.f_position, "servo.f_position")?;
+        check(
+            v.k_ff.is_finite() && (0.0..=1.0).contains(&v.k_ff),
+            "servo.k_ff",
+            || format!("must be in [0, 1], got {}", v.k_ff),
+        )?;
+        check(v.distance.is_finite(), "servo.distance", || {
+            format!("must be finite, got {}", v.distance)
+        })?;
+        positive(v.v_max, "servo.v_max")?;
+        positive(v.a_max, "servo.a_max")?;
+        positive(v.j_max, "servo.j_max")?;
+        non_negative(v.t_start, "servo.t_start")?;
+        non_negative(v.shaper_f, "servo.shaper_f")?;
         self.validate_derived()
     }
 
@@ -277,6 +407,12 @@ impl Params {
         check(usable(1.0 / self.j_total()), "motor.J", || {
             format!("J_m + J_b = {} kg m^2 is too small", self.j_total())
         })?;
+        if self.supply.mode == SupplyMode::Servo {
+            let k_t = self.torque_constant();
+            check(usable(k_t) && usable(1.0 / k_t), "motor.psi_f", || {
+                format!("the servo needs a torque constant 1.5 p psi_f > 0, got {k_t} N m/A")
+            })?;
+        }
         let a = &self.arm;
         let ei = a.e * a.width * a.thickness.powi(3) / 12.0;
         let rho_a = a.rho * a.width * a.thickness;
@@ -309,6 +445,12 @@ impl Params {
     /// Screw ratio 2 pi / lead [rad/m]: rotor angle per metre of travel.
     pub fn screw_ratio(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.screw.lead
+    }
+
+    /// Torque constant K_t = 1.5 p psi_f [N m/A] per ampere of i_q (amplitude-invariant Park
+    /// transform: i_q is the peak phase current).
+    pub fn torque_constant(&self) -> f64 {
+        1.5 * f64::from(self.motor.p) * self.motor.psi_f
     }
 
     /// Synchronous base speed f · lead / p [m/s].

@@ -18,6 +18,8 @@ pub trait Scalar:
     fn cst(v: f64) -> Self;
     /// sin and cos.
     fn sin_cos(self) -> (Self, Self);
+    /// Square root.
+    fn sqrt(self) -> Self;
     /// The value without derivative.
     fn value(self) -> f64;
 }
@@ -30,6 +32,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sin_cos(self) -> (Self, Self) {
         f64::sin_cos(self)
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
     }
     #[inline(always)]
     fn value(self) -> f64 {
@@ -117,6 +123,10 @@ impl Scalar for Dual {
     fn sin_cos(self) -> (Self, Self) {
         let (s, c) = self.v.sin_cos();
         (Dual::new(s, c * self.d), Dual::new(c, -s * self.d))
+    }
+    fn sqrt(self) -> Self {
+        let r = self.v.sqrt();
+        Dual::new(r, self.d / (2.0 * r))
     }
     fn value(self) -> f64 {
         self.v

@@ -7,8 +7,9 @@ use super::scalar::Dual;
 use super::solver::{Dopri5, Memory, SolverError, Stats, Tolerance};
 use super::system::{pack, unpack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
 
-/// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration.
-pub const N_INPUTS: usize = 5;
+/// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration, servo position, speed
+/// and q-current commands.
+pub const N_INPUTS: usize = 8;
 
 /// Highest input derivative order used to extrapolate inputs over a step.
 pub const MAX_INPUT_ORDER: usize = 3;
@@ -18,7 +19,10 @@ fn input_mut<T>(inputs: &mut Inputs<T>, i: usize) -> &mut T {
     match i {
         0..=2 => &mut inputs.u[i],
         3 => &mut inputs.force,
-        _ => &mut inputs.base_a,
+        4 => &mut inputs.base_a,
+        5 => &mut inputs.x_ref,
+        6 => &mut inputs.speed_ref,
+        _ => &mut inputs.i_q_ref,
     }
 }
 
@@ -26,7 +30,10 @@ fn input<T: Copy>(inputs: &Inputs<T>, i: usize) -> T {
     match i {
         0..=2 => inputs.u[i],
         3 => inputs.force,
-        _ => inputs.base_a,
+        4 => inputs.base_a,
+        5 => inputs.x_ref,
+        6 => inputs.speed_ref,
+        _ => inputs.i_q_ref,
     }
 }
 

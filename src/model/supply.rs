@@ -23,7 +23,8 @@ pub fn phase(s: &Supply, t: f64) -> f64 {
 }
 
 /// Phase voltages [V] at `t` [s]: the V/f rule U = k_u psi_f 2 pi f(t) for the direct and ramp
-/// modes, `external` in the external mode, zero in the ideal mode (the motor is bypassed).
+/// modes, `external` in the external mode, zero in the ideal mode (the motor is bypassed) and
+/// in the servo mode, whose voltages the controller sets (`servo::control`).
 /// `phase_offset` [rad] keeps the phase continuous after `f` was retuned.
 pub fn voltages<T: Scalar>(
     s: &Supply,
@@ -34,7 +35,7 @@ pub fn voltages<T: Scalar>(
 ) -> [T; 3] {
     match s.mode {
         SupplyMode::External => *external,
-        SupplyMode::Ideal => [T::cst(0.0); 3],
+        SupplyMode::Ideal | SupplyMode::Servo => [T::cst(0.0); 3],
         SupplyMode::Direct | SupplyMode::Ramp => {
             let amplitude = s.k_u * psi_f * 2.0 * PI * frequency(s, t);
             let (_, cos_k) = phase_sin_cos(phase(s, t) + phase_offset);

@@ -8,15 +8,19 @@
 //! — a function of the arm's states only — as an input; the Arm takes S'' as an input.
 
 use super::arm::{Modal, MAX_MODES};
-use super::params::{ParamError, Params, SupplyMode};
+use super::motion::Command;
+use super::params::{ParamError, Params, ServoControl, SupplyMode};
 use super::scalar::Scalar;
+use super::servo::{self, Action, Gains, Measured, Reference};
 use super::{pmsm, screw, supply};
 
 /// Number of states: two independent phase currents, screw twist, rotor speed, slider position
-/// and speed, then MAX_MODES modal coordinates and MAX_MODES modal velocities.
-pub const NX: usize = 6 + 2 * MAX_MODES;
+/// and speed, the servo's three integrators, then MAX_MODES modal coordinates and MAX_MODES
+/// modal velocities.
+pub const NX: usize = 9 + 2 * MAX_MODES;
 
-/// The state vector (the size is fixed; modes beyond `arm.n_modes` stay zero).
+/// The state vector (the size is fixed; modes beyond `arm.n_modes` stay zero, and so do the
+/// servo integrators outside the servo mode).
 pub type State = [f64; NX];
 
 /// Indices into [`State`].
@@ -33,69 +37,79 @@ pub mod ix {
     pub const X: usize = 4;
     /// Slider speed [m/s].
     pub const V: usize = 5;
+    /// Integral term of the d-current PI, z_d [V].
+    pub const Z_D: usize = 6;
+    /// Integral term of the q-current PI, z_q [V].
+    pub const Z_Q: usize = 7;
+    /// Integral term of the speed PI, z_w [A].
+    pub const Z_W: usize = 8;
     /// First modal coordinate q_1 [sqrt(kg) m].
-    pub const Q: usize = 6;
+    pub const Q: usize = 9;
     /// First modal velocity q_1' [sqrt(kg) m/s].
-    pub const QD: usize = 6 + super::MAX_MODES;
+    pub const QD: usize = 9 + super::MAX_MODES;
 }
 
-/// Where the modal coordinates sit in a state vector: the public order ([`ix`]) or the packed
-/// order the integrator works in.
+/// Where a state sits in a state vector: the public order ([`ix`]) or the packed order the
+/// integrator works in.
 pub(crate) trait Layout {
+    /// Index of the state whose public index is `i`.
+    fn at(i: usize) -> usize;
     /// Index of q_i.
-    fn q(i: usize) -> usize;
+    #[inline(always)]
+    fn q(i: usize) -> usize {
+        Self::at(ix::Q + i)
+    }
     /// Index of q_i'.
-    fn qd(i: usize) -> usize;
+    #[inline(always)]
+    fn qd(i: usize) -> usize {
+        Self::at(ix::QD + i)
+    }
 }
 
-/// The public state order: drive states, q_1..q_6, q_1'..q_6' ([`ix`]).
+/// The public state order ([`ix`]).
 pub(crate) struct Public;
 
 impl Layout for Public {
     #[inline(always)]
-    fn q(i: usize) -> usize {
-        ix::Q + i
-    }
-    #[inline(always)]
-    fn qd(i: usize) -> usize {
-        ix::QD + i
+    fn at(i: usize) -> usize {
+        i
     }
 }
 
-/// The integrator's order: drive states, then (q_i, q_i') pairs, so that the states in use
-/// are contiguous for every variant and number of modes: System 0..6+2n, Drive 0..6,
-/// Arm 6..6+2n ([`Model::packed_active`]).
+/// The integrator's order: the servo integrators, the drive states, then (q_i, q_i') pairs,
+/// so that the states in use are contiguous for every variant, supply mode and number of
+/// modes ([`Model::packed_active`]): System 3..9+2n (servo 0..9+2n), Drive 3..9 (servo 0..9),
+/// Arm 9..9+2n. Outside the servo mode the integrator sees exactly the states it saw before
+/// the servo existed.
 pub(crate) struct Packed;
 
 impl Layout for Packed {
     #[inline(always)]
-    fn q(i: usize) -> usize {
-        ix::Q + 2 * i
-    }
-    #[inline(always)]
-    fn qd(i: usize) -> usize {
-        ix::Q + 2 * i + 1
+    fn at(i: usize) -> usize {
+        if i < ix::Z_D {
+            i + 3
+        } else if i < ix::Q {
+            i - ix::Z_D
+        } else if i < ix::QD {
+            ix::Q + 2 * (i - ix::Q)
+        } else {
+            ix::Q + 2 * (i - ix::QD) + 1
+        }
     }
 }
 
 /// `x` (public order) in the packed order.
 pub(crate) fn pack(x: &State) -> State {
-    let mut p = *x;
-    for i in 0..MAX_MODES {
-        p[Packed::q(i)] = x[Public::q(i)];
-        p[Packed::qd(i)] = x[Public::qd(i)];
+    let mut p = [0.0; NX];
+    for (i, v) in x.iter().enumerate() {
+        p[Packed::at(i)] = *v;
     }
     p
 }
 
 /// `p` (packed order) in the public order.
 pub(crate) fn unpack(p: &State) -> State {
-    let mut x = *p;
-    for i in 0..MAX_MODES {
-        x[Public::q(i)] = p[Packed::q(i)];
-        x[Public::qd(i)] = p[Packed::qd(i)];
-    }
-    x
+    std::array::from_fn(|i| p[Packed::at(i)])
 }
 
 /// Typical magnitudes of the states, for absolute tolerances and model-exchange nominals.
@@ -107,6 +121,9 @@ pub const NOMINALS: State = {
     n[ix::OMEGA] = 100.0;
     n[ix::X] = 0.1;
     n[ix::V] = 0.1;
+    n[ix::Z_D] = 10.0;
+    n[ix::Z_Q] = 10.0;
+    n[ix::Z_W] = 1.0;
     let mut i = 0;
     while i < MAX_MODES {
         n[ix::Q + i] = 1e-4;
@@ -136,6 +153,12 @@ pub struct Inputs<T = f64> {
     pub force: T,
     /// Base acceleration [m/s^2] (Arm only).
     pub base_a: T,
+    /// Servo position command [m] (profile external).
+    pub x_ref: T,
+    /// Servo speed command, rotor [rad/s] (speed control).
+    pub speed_ref: T,
+    /// Servo q-current command [A] (current control).
+    pub i_q_ref: T,
 }
 
 /// Everything that is observed from the outside at one instant.
@@ -161,6 +184,16 @@ pub struct Outputs<T = f64> {
     pub w_mode: [T; MAX_MODES],
     /// Force the arm's modes put on the base [N] (beyond the residual rigid mass).
     pub f_base: T,
+    /// Currents in the rotor frame (amplitude-invariant Park transform) [A].
+    pub i_d: T,
+    pub i_q: T,
+    /// Phase voltages in the rotor frame [V].
+    pub u_d: T,
+    pub u_q: T,
+    /// Servo position command after shaping [m] (0 outside position control).
+    pub x_cmd: T,
+    /// Servo following error, command minus slider position [m] (0 outside position control).
+    pub error: T,
 }
 
 /// Power flows at one instant [W].
@@ -190,6 +223,10 @@ pub struct Model {
     inv_m_eff: f64,
     /// Slider mass plus the whole arm [kg] (kinetic energy).
     m_rigid: f64,
+    /// Servo gains and limits.
+    gains: Gains,
+    /// The servo's built-in position command.
+    command: Command,
 }
 
 impl Model {
@@ -208,7 +245,10 @@ impl Model {
             ),
             Variant::Arm => (0.0, 0.0),
         };
+        let x0 = params.motor.theta0 / params.screw_ratio();
         Ok(Model {
+            gains: Gains::new(&params, m_rigid),
+            command: Command::new(&params.servo, &modal, x0),
             variant,
             l_s: params.l_s(),
             j_total: params.j_total(),
@@ -242,6 +282,37 @@ impl Model {
 
     fn ideal(&self) -> bool {
         self.has_drive() && self.params.supply.mode == SupplyMode::Ideal
+    }
+
+    fn servo(&self) -> bool {
+        self.has_drive() && self.params.supply.mode == SupplyMode::Servo
+    }
+
+    /// The servo's gains and limits.
+    pub fn servo_gains(&self) -> &Gains {
+        &self.gains
+    }
+
+    /// The servo's built-in command.
+    pub fn command(&self) -> &Command {
+        &self.command
+    }
+
+    /// The first time after `t` [s] where the equations change in time without warning in the
+    /// state: the end of the V/f ramp, the phase boundaries of the servo's shaped move (time
+    /// events for model exchange).
+    pub fn next_time_event(&self, t: f64) -> Option<f64> {
+        let s = &self.params.supply;
+        if !self.has_drive() {
+            return None;
+        }
+        match s.mode {
+            SupplyMode::Ramp => (t < s.t_ramp * (1.0 - 1e-12)).then_some(s.t_ramp),
+            SupplyMode::Servo if self.gains.control == ServoControl::Position => {
+                self.command.next_event_after(t)
+            }
+            _ => None,
+        }
     }
 
     /// The state at t = 0: at rest with the screw relaxed at theta0, or, for the ideal start,
@@ -305,10 +376,11 @@ impl Model {
     /// The states the integrator works on, in the packed order ([`Packed`]).
     pub(crate) fn packed_active(&self) -> std::ops::Range<usize> {
         let modes = ix::Q..ix::Q + 2 * self.modal.n;
+        let first = if self.servo() { 0 } else { 3 };
         match self.variant {
-            Variant::Drive => 0..ix::Q,
+            Variant::Drive => first..ix::Q,
             Variant::Arm => modes,
-            Variant::System => 0..modes.end,
+            Variant::System => first..modes.end,
         }
     }
 
@@ -323,12 +395,76 @@ impl Model {
         f
     }
 
-    fn currents<T: Scalar>(x: &[T; NX]) -> [T; 3] {
-        [x[ix::I_A], x[ix::I_B], -x[ix::I_A] - x[ix::I_B]]
+    #[inline(always)]
+    fn currents<T: Scalar, L: Layout>(x: &[T; NX]) -> [T; 3] {
+        let (i_a, i_b) = (x[L::at(ix::I_A)], x[L::at(ix::I_B)]);
+        [i_a, i_b, -i_a - i_b]
     }
 
-    fn rotor_angle<T: Scalar>(&self, x: &[T; NX]) -> T {
-        x[ix::TWIST] + x[ix::X] * self.ratio
+    #[inline(always)]
+    fn rotor_angle<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> T {
+        x[L::at(ix::TWIST)] + x[L::at(ix::X)] * self.ratio
+    }
+
+    /// The servo's position command [m] and its speed [m/s] at `t`: the built-in shaped move,
+    /// or the input `servo.x_ref` without feed-forward (its rate is not known).
+    #[inline(always)]
+    fn position_command<T: Scalar>(&self, t: f64, inputs: &Inputs<T>) -> (T, T) {
+        match self.command.at(t) {
+            Some((x, v)) => (T::cst(x), T::cst(v)),
+            None => (inputs.x_ref, T::cst(0.0)),
+        }
+    }
+
+    /// The servo controller's action at (`t`, `x`) with `inputs`; `sin_k`, `cos_k` of the
+    /// electrical angle, `i` the phase currents.
+    #[inline(always)]
+    fn servo_action<T: Scalar, L: Layout>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        i: [T; 3],
+        sin_k: [T; 3],
+        cos_k: [T; 3],
+    ) -> Action<T> {
+        let (x_cmd, v_cmd) = self.position_command(t, inputs);
+        let m = Measured {
+            i,
+            sin_k,
+            cos_k,
+            omega: x[L::at(ix::OMEGA)],
+            theta: self.rotor_angle::<T, L>(x),
+            z: [ix::Z_D, ix::Z_Q, ix::Z_W].map(|k| x[L::at(k)]),
+        };
+        let r = Reference {
+            theta: x_cmd * self.ratio,
+            omega_ff: v_cmd * self.ratio,
+            omega: inputs.speed_ref,
+            i_q: inputs.i_q_ref,
+        };
+        servo::control(&self.gains, &m, &r)
+    }
+
+    /// The servo controller's action at (`t`, `x`) with `inputs` (None outside the servo mode).
+    pub fn servo_action_at(&self, t: f64, x: &State, inputs: &Inputs) -> Option<Action<f64>> {
+        self.servo().then(|| {
+            let pp = f64::from(self.params.motor.p);
+            let (sin_k, cos_k) = pmsm::phase_sin_cos(self.rotor_angle::<f64, Public>(x) * pp);
+            let i = Self::currents::<f64, Public>(x);
+            self.servo_action::<f64, Public>(t, x, inputs, i, sin_k, cos_k)
+        })
+    }
+
+    /// Phase voltages [V] at (`t`, `x`): the supply's, or the servo inverter's.
+    fn phase_voltages(&self, t: f64, x: &State, inputs: &Inputs) -> [f64; 3] {
+        match self.servo_action_at(t, x, inputs) {
+            Some(a) => a.u,
+            None => {
+                let p = &self.params;
+                supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u)
+            }
+        }
     }
 
     /// The right-hand side: `dx` = dx/dt at (`t`, `x`) with `inputs`.
@@ -370,15 +506,15 @@ impl Model {
     /// Slider acceleration from the screw, friction, the external force and (System) the
     /// modes' force `modal` (see [`Model::modal_force`]); not for the ideal start.
     #[inline(always)]
-    fn slider_acceleration<T: Scalar>(
+    fn slider_acceleration<T: Scalar, L: Layout>(
         &self,
         x: &[T; NX],
         inputs: &Inputs<T>,
         modal: Option<T>,
     ) -> T {
         let p = &self.params;
-        let mut force = screw::nut_force(self.ratio, p.screw.k, x[ix::TWIST])
-            - x[ix::V] * p.slider.r_f
+        let mut force = screw::nut_force(self.ratio, p.screw.k, x[L::at(ix::TWIST)])
+            - x[L::at(ix::V)] * p.slider.r_f
             + inputs.force;
         if let Some(f) = modal {
             force += f;
@@ -402,33 +538,44 @@ impl Model {
         dx: &mut [T; NX],
     ) -> T {
         let p = &self.params;
-        let v = x[ix::V];
-        dx[ix::X] = v;
+        let zero = T::cst(0.0);
+        let v = x[L::at(ix::V)];
+        dx[L::at(ix::X)] = v;
+        if !self.servo() {
+            for k in [ix::Z_D, ix::Z_Q, ix::Z_W] {
+                dx[L::at(k)] = zero;
+            }
+        }
         if self.ideal() {
-            let zero = T::cst(0.0);
-            dx[ix::I_A] = zero;
-            dx[ix::I_B] = zero;
-            dx[ix::TWIST] = zero;
-            dx[ix::OMEGA] = zero;
-            dx[ix::V] = zero;
+            for k in [ix::I_A, ix::I_B, ix::TWIST, ix::OMEGA, ix::V] {
+                dx[L::at(k)] = zero;
+            }
             return zero;
         }
-        let omega = x[ix::OMEGA];
-        let twist = x[ix::TWIST];
-        let i = Self::currents(x);
+        let omega = x[L::at(ix::OMEGA)];
+        let twist = x[L::at(ix::TWIST)];
+        let i = Self::currents::<T, L>(x);
         let pp = f64::from(p.motor.p);
-        let (sin_k, _) = pmsm::phase_sin_cos(self.rotor_angle(x) * pp);
+        let (sin_k, cos_k) = pmsm::phase_sin_cos(self.rotor_angle::<T, L>(x) * pp);
         let e = pmsm::back_emf(pp, p.motor.psi_f, omega, &sin_k);
-        let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+        let u = if self.servo() {
+            let act = self.servo_action::<T, L>(t, x, inputs, i, sin_k, cos_k);
+            dx[L::at(ix::Z_D)] = act.dz[0];
+            dx[L::at(ix::Z_Q)] = act.dz[1];
+            dx[L::at(ix::Z_W)] = act.dz[2];
+            act.u
+        } else {
+            supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u)
+        };
         let di = pmsm::current_derivatives(&u, &i, &e, p.motor.r, self.l_s);
         let t_e = pmsm::torque(pp, p.motor.psi_f, &i, &sin_k);
-        dx[ix::I_A] = di[0];
-        dx[ix::I_B] = di[1];
-        dx[ix::OMEGA] =
+        dx[L::at(ix::I_A)] = di[0];
+        dx[L::at(ix::I_B)] = di[1];
+        dx[L::at(ix::OMEGA)] =
             screw::rotor_acceleration(self.j_total, t_e, p.motor.r_b, omega, p.screw.k, twist);
-        dx[ix::TWIST] = screw::twist_rate(omega, self.ratio, v);
-        let a = self.slider_acceleration(x, inputs, self.arm_force::<T, L>(x));
-        dx[ix::V] = a;
+        dx[L::at(ix::TWIST)] = screw::twist_rate(omega, self.ratio, v);
+        let a = self.slider_acceleration::<T, L>(x, inputs, self.arm_force::<T, L>(x));
+        dx[L::at(ix::V)] = a;
         a
     }
 
@@ -452,27 +599,41 @@ impl Model {
     /// Outputs in any [`Scalar`].
     pub fn outputs_t<T: Scalar + Default>(
         &self,
-        _t: f64,
+        t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
     ) -> Outputs<T> {
-        // What DoStep's finiteness check and every GetReal batch compute, so kept lean: the
-        // slider acceleration is the right-hand side's expression without the supply and the
-        // current derivatives (it depends on neither, nor on the time), and one sin_cos serves
-        // the torque.
+        // What every GetReal batch computes, so kept lean: the slider acceleration is the
+        // right-hand side's expression without the supply and the current derivatives (it
+        // depends on neither, nor on the time), and one sin_cos serves torque and Park.
         let mut o = Outputs::<T>::default();
         let f_base = self.arm_force::<T, Public>(x);
         if self.has_drive() {
             o.speed = x[ix::OMEGA];
-            o.theta = self.rotor_angle(x);
+            o.theta = self.rotor_angle::<T, Public>(x);
             o.x = x[ix::X];
             o.v = x[ix::V];
             if !self.ideal() {
-                o.a = self.slider_acceleration(x, inputs, f_base);
-                o.i = Self::currents(x);
+                o.a = self.slider_acceleration::<T, Public>(x, inputs, f_base);
+                o.i = Self::currents::<T, Public>(x);
                 let pp = f64::from(self.params.motor.p);
-                let (sin_k, _) = pmsm::phase_sin_cos(o.theta * pp);
+                let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
                 o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
+                let (u_d, u_q) = if self.servo() {
+                    let act = self.servo_action::<T, Public>(t, x, inputs, o.i, sin_k, cos_k);
+                    (act.u_d, act.u_q)
+                } else {
+                    let p = &self.params;
+                    let u =
+                        supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+                    servo::park(&u, &sin_k, &cos_k)
+                };
+                (o.i_d, o.i_q) = servo::park(&o.i, &sin_k, &cos_k);
+                (o.u_d, o.u_q) = (u_d, u_q);
+            }
+            if self.servo() && self.gains.control == ServoControl::Position {
+                o.x_cmd = self.position_command(t, inputs).0;
+                o.error = o.x_cmd - o.x;
             }
         } else {
             o.a = inputs.base_a;
@@ -496,7 +657,7 @@ impl Model {
         let mut e = 0.0;
         let v = if self.has_drive() { x[ix::V] } else { 0.0 };
         if self.has_drive() {
-            e += pmsm::magnetic_energy(self.l_s, &Self::currents(x));
+            e += pmsm::magnetic_energy(self.l_s, &Self::currents::<f64, Public>(x));
             e += 0.5 * self.j_total * x[ix::OMEGA].powi(2);
             e += screw::elastic_energy(p.screw.k, x[ix::TWIST]);
             e += 0.5 * self.m_rigid * v * v;
@@ -520,8 +681,8 @@ impl Model {
         let mut input = 0.0;
         let mut loss = 0.0;
         if self.has_drive() && !self.ideal() {
-            let i = Self::currents(x);
-            let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+            let i = Self::currents::<f64, Public>(x);
+            let u = self.phase_voltages(t, x, inputs);
             // sum i_k = 0, so the neutral point's potential does no work.
             input += u[0] * i[0] + u[1] * i[1] + u[2] * i[2] + inputs.force * x[ix::V];
             loss += p.motor.r * (i[0] * i[0] + i[1] * i[1] + i[2] * i[2]);

@@ -1,0 +1,579 @@
+//! The servo drive (supply mode `servo`): moves reach their target, the current and voltage
+//! limits hold with anti-windup, each loop's measured bandwidth matches its setting, energy
+//! still balances; the command's profiles and shapers against their closed forms.
+
+use rp_fmu::model::motion::{Move, Shaper};
+use rp_fmu::model::servo::{self, Action, Measured, Reference};
+use rp_fmu::model::system::NX;
+use rp_fmu::model::{
+    Inputs, Model, MoveProfile, Outputs, Params, ServoControl, ShaperKind, Simulation, SupplyMode,
+    Variant,
+};
+use rp_fmu::variables::{self, Slot};
+use std::f64::consts::PI;
+
+fn servo_params() -> Params {
+    let mut p = Params::default();
+    p.supply.mode = SupplyMode::Servo;
+    p
+}
+
+/// Samples of a run.
+#[derive(Default)]
+struct Run {
+    t: Vec<f64>,
+    x: Vec<f64>,
+    error: Vec<f64>,
+    w_tip: Vec<f64>,
+    i_q_peak: f64,
+    u_peak: f64,
+}
+
+fn run(variant: Variant, p: Params, t_end: f64, dt: f64) -> Run {
+    let mut sim = Simulation::new(variant, p, 0.0, 1e-7).unwrap();
+    let mut r = Run::default();
+    let n = (t_end / dt).round() as usize;
+    for k in 1..=n {
+        sim.advance_to(k as f64 * dt).unwrap();
+        let o = sim.outputs();
+        r.t.push(sim.t);
+        r.x.push(o.x);
+        r.error.push(o.error);
+        r.w_tip.push(o.w_tip);
+        r.i_q_peak = r.i_q_peak.max(o.i_d.hypot(o.i_q));
+        r.u_peak = r.u_peak.max(o.u_d.hypot(o.u_q));
+    }
+    r
+}
+
+fn move_end(p: &Params) -> f64 {
+    Model::new(Variant::System, p.clone())
+        .unwrap()
+        .command()
+        .end()
+        .unwrap()
+}
+
+fn peak_after(r: &Run, y: &[f64], t0: f64) -> f64 {
+    r.t.iter()
+        .zip(y)
+        .filter(|(t, _)| **t >= t0)
+        .fold(0.0, |m, (_, v)| m.max(v.abs()))
+}
+
+#[test]
+fn moves_reach_the_target_and_shaping_cuts_the_residual_vibration() {
+    let mut residual = Vec::new();
+    for (profile, shaper) in [
+        (MoveProfile::Trapezoid, ShaperKind::None),
+        (MoveProfile::SCurve, ShaperKind::None),
+        (MoveProfile::Trapezoid, ShaperKind::Zv),
+        (MoveProfile::Trapezoid, ShaperKind::Zvd),
+    ] {
+        let mut p = servo_params();
+        p.servo.profile = profile;
+        p.servo.shaper = shaper;
+        let end = move_end(&p);
+        let r = run(Variant::System, p.clone(), end + 1.0, 1e-3);
+        let last = r.x.len() - 1;
+        assert!(
+            r.error[last].abs() < 10e-6 && (r.x[last] - p.servo.distance).abs() < 10e-6,
+            "{profile:?} {shaper:?}: error {} m, position {} m",
+            r.error[last],
+            r.x[last]
+        );
+        // No overshoot worth the name: the command is followed.
+        let over = r.x.iter().fold(0.0f64, |m, x| m.max(x - p.servo.distance));
+        assert!(over < 0.1e-3, "{profile:?} {shaper:?}: overshoot {over} m");
+        residual.push(peak_after(&r, &r.w_tip, end));
+    }
+    let trapezoid = residual[0];
+    assert!(
+        trapezoid > 1e-4,
+        "the trapezoid leaves the arm ringing: {trapezoid} m"
+    );
+    for (name, r) in ["S-curve", "ZV", "ZVD"].iter().zip(&residual[1..]) {
+        assert!(
+            *r < 0.25 * trapezoid,
+            "{name}: residual {r} m, trapezoid {trapezoid} m"
+        );
+    }
+}
+
+#[test]
+fn current_limit_holds_and_the_speed_integrator_does_not_wind_up() {
+    let mut p = servo_params();
+    // 2 m/s^2 needs about 0.33 A of i_q; allow 0.2 A.
+    p.servo.i_max = 0.2;
+    let end = move_end(&p);
+    let r = run(Variant::System, p.clone(), end + 1.0, 1e-4);
+    assert!(
+        r.i_q_peak <= 0.2 * 1.02,
+        "current {} A over the 0.2 A limit",
+        r.i_q_peak
+    );
+    assert!(
+        r.i_q_peak >= 0.19,
+        "the limit was reached: {} A",
+        r.i_q_peak
+    );
+    // The slider comes in late and overshoots a little on catching up.
+    let over = r.x.iter().fold(0.0f64, |m, x| m.max(x - p.servo.distance));
+    assert!(over < 5e-3, "overshoot {over} m");
+    let last = r.x.len() - 1;
+    assert!(
+        r.error[last].abs() < 10e-6,
+        "final error {} m",
+        r.error[last]
+    );
+}
+
+#[test]
+fn voltage_limit_holds_and_the_current_integrators_do_not_wind_up() {
+    let mut p = servo_params();
+    // u_max = 40 / sqrt 3 = 23 V is below the 30 V of back EMF at 0.2 m/s: the speed is
+    // voltage-limited to about 0.15 m/s.
+    p.servo.u_dc = 40.0;
+    let u_max = 40.0 / 3f64.sqrt();
+    let end = move_end(&p);
+    let r = run(Variant::System, p.clone(), end + 1.0, 1e-4);
+    assert!(
+        r.u_peak <= u_max * (1.0 + 1e-12),
+        "voltage {} V over {u_max} V",
+        r.u_peak
+    );
+    assert!(
+        r.u_peak >= u_max * 0.999,
+        "the limit was reached: {} V",
+        r.u_peak
+    );
+    let over = r.x.iter().fold(0.0f64, |m, x| m.max(x - p.servo.distance));
+    assert!(over < 5e-3, "overshoot {over} m");
+    let last = r.x.len() - 1;
+    assert!(
+        r.error[last].abs() < 10e-6,
+        "final error {} m",
+        r.error[last]
+    );
+}
+
+/// z' of the controller at a fixed operating point with integrators `z`.
+fn integrator_rates(model: &Model, z: [f64; 3], i_q: f64, omega: f64) -> ([f64; 3], Action<f64>) {
+    let g = model.servo_gains();
+    // At electrical angle 0 with i_d = 0: i_k = -i_q sin(-phi_k).
+    let sin_k = [0.0, -(2.0 * PI / 3.0).sin(), (2.0 * PI / 3.0).sin()];
+    let m = Measured {
+        i: sin_k.map(|s| -i_q * s),
+        sin_k,
+        cos_k: [1.0, -0.5, -0.5],
+        omega,
+        theta: 0.0,
+        z,
+    };
+    let r = Reference {
+        theta: 0.5,
+        omega_ff: 0.0,
+        omega: 0.0,
+        i_q: 0.0,
+    };
+    let a = servo::control(g, &m, &r);
+    (a.dz, a)
+}
+
+#[test]
+fn back_calculation_holds_the_integrators_while_a_limit_acts() {
+    // A standing position error of 0.5 rad asks for far more than i_max, and a rotor at
+    // 150 rad/s for more voltage than U_dc gives: with the limits acting for a long time, each
+    // integrator settles where its back-calculation balances its error (K_i e = w (free -
+    // limited)), so the demand stays within (K_i / w) e of the limit instead of growing as
+    // K_i e t.
+    let mut p = servo_params();
+    p.servo.u_dc = 40.0;
+    let model = Model::new(Variant::Drive, p).unwrap();
+    let g = model.servo_gains().clone();
+    let (omega, i_q) = (150.0, 0.05);
+    let mut z = [0.0; 3];
+    let dt = 1e-6;
+    for _ in 0..200_000 {
+        let (dz, _) = integrator_rates(&model, z, i_q, omega);
+        for k in 0..3 {
+            z[k] += dt * dz[k];
+        }
+    }
+    let (dz, a) = integrator_rates(&model, z, i_q, omega);
+    assert!(
+        dz.iter()
+            .zip(&z)
+            .all(|(d, z)| d.abs() * 0.01 < 1e-6 * z.abs().max(1.0)),
+        "settled: {dz:?}"
+    );
+    let e_w = g.kp_x * 0.5 - omega;
+    assert!(
+        a.i_q_free.abs() > g.i_max
+            && a.i_q_free.abs() - g.i_max <= (g.ki_w / g.w_s * e_w).abs() * 1.001,
+        "{} A",
+        a.i_q_free
+    );
+    assert!(
+        // The current error is -i_max - i_q; K_i / w_c = R.
+        a.u_free > g.u_max && a.u_free - g.u_max <= g.ki_c / g.w_c * (g.i_max + i_q) * 1.001,
+        "{} V",
+        a.u_free
+    );
+    assert!((a.u_d.hypot(a.u_q) - g.u_max).abs() < 1e-9);
+}
+
+/// Closed-loop response T(j 2 pi f) (re, im): `read` against a sine of amplitude `amp` on
+/// input `input` (5 x_ref, 6 speed_ref, 7 i_q_ref), after `settle` [s], from the response's
+/// Fourier coefficients at `f` over five periods (RPDrive: the loop without the arm).
+fn response_at(
+    p: &Params,
+    input: usize,
+    amp: f64,
+    read: fn(&Outputs) -> f64,
+    f: f64,
+    settle: f64,
+) -> (f64, f64) {
+    let mut sim = Simulation::new(Variant::Drive, p.clone(), 0.0, 1e-8).unwrap();
+    let w = 2.0 * PI * f;
+    let per = 40;
+    let dt = 1.0 / (f * per as f64);
+    let skip = (settle / dt).ceil() as usize;
+    let n = 5 * per;
+    let (mut a, mut b) = (0.0, 0.0);
+    let set = |sim: &mut Simulation, t: f64| {
+        let (s, c) = (w * t).sin_cos();
+        let v = [amp * s, amp * w * c, -amp * w * w * s, -amp * w * w * w * c];
+        match input {
+            5 => sim.inputs.x_ref = v[0],
+            6 => sim.inputs.speed_ref = v[0],
+            _ => sim.inputs.i_q_ref = v[0],
+        }
+        for (order, d) in v.iter().enumerate().skip(1) {
+            sim.set_input_derivative(input, order, *d);
+        }
+    };
+    set(&mut sim, 0.0);
+    for k in 1..=skip + n {
+        let t = k as f64 * dt;
+        sim.advance_to(t).unwrap();
+        set(&mut sim, t);
+        if k > skip {
+            let y = read(&sim.outputs());
+            a += y * (w * t).sin();
+            b += y * (w * t).cos();
+        }
+    }
+    // y = A sin(w t + phi) gives a = n A cos(phi) / 2, b = n A sin(phi) / 2.
+    let k = 2.0 / (n as f64 * amp);
+    (a * k, b * k)
+}
+
+/// The loop's measured bandwidth [Hz], its gain crossover: where the open loop
+/// L = T / (1 - T), known from the measured closed loop T of a unity-feedback loop, has
+/// |L| = 1 (the frequency the tuning rules set); and the closed loop's -3 dB frequency [Hz].
+fn bandwidth(
+    p: &Params,
+    input: usize,
+    amp: f64,
+    read: fn(&Outputs) -> f64,
+    f_set: f64,
+) -> (f64, f64) {
+    let settle = |f: f64| (8.0 / f).max(12.0 / (2.0 * PI * p.servo.f_speed / 10.0));
+    let open = |f: f64| {
+        let (re, im) = response_at(p, input, amp, read, f, settle(f));
+        re.hypot(im) / (1.0 - re).hypot(im)
+    };
+    let closed = |f: f64| {
+        let (re, im) = response_at(p, input, amp, read, f, settle(f));
+        re.hypot(im) * 2f64.sqrt()
+    };
+    (bisect(open, f_set), bisect(closed, f_set))
+}
+
+/// Where a decreasing `g` crosses 1, by bisection in log frequency around `f_set`.
+fn bisect(g: impl Fn(f64) -> f64, f_set: f64) -> f64 {
+    let (mut lo, mut hi) = (f_set / 3.0, f_set * 3.0);
+    assert!(
+        g(lo) > 1.0 && g(hi) < 1.0,
+        "no crossing within a factor 3 of {f_set} Hz"
+    );
+    for _ in 0..12 {
+        let mid = (lo * hi).sqrt();
+        if g(mid) > 1.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (lo * hi).sqrt()
+}
+
+#[test]
+fn each_loop_bandwidth_is_within_20_percent_of_its_setting() {
+    let base = servo_params();
+    let mut current = base.clone();
+    current.servo.control = ServoControl::Current;
+    let f_c = bandwidth(&current, 7, 0.1, |o| o.i_q, base.servo.f_current);
+    let mut speed = base.clone();
+    speed.servo.control = ServoControl::Speed;
+    let f_s = bandwidth(&speed, 6, 1.0, |o| o.speed, base.servo.f_speed);
+    let mut position = base.clone();
+    position.servo.profile = MoveProfile::External;
+    // The bare cascade: with speed feed-forward the command passes straight through.
+    position.servo.k_ff = 0.0;
+    let f_p = bandwidth(
+        &position,
+        5,
+        1e-4,
+        |o| o.theta * 0.010 / (2.0 * PI),
+        base.servo.f_position,
+    );
+    println!(
+        "measured crossover (-3 dB): current {:.1} ({:.1}) Hz, set {}; speed {:.1} ({:.1}) Hz, \
+         set {}; position {:.2} ({:.2}) Hz, set {}",
+        f_c.0,
+        f_c.1,
+        base.servo.f_current,
+        f_s.0,
+        f_s.1,
+        base.servo.f_speed,
+        f_p.0,
+        f_p.1,
+        base.servo.f_position
+    );
+    let (f_c, f_s, f_p) = (f_c.0, f_s.0, f_p.0);
+    for (name, got, want) in [
+        ("current", f_c, base.servo.f_current),
+        ("speed", f_s, base.servo.f_speed),
+        ("position", f_p, base.servo.f_position),
+    ] {
+        assert!(
+            (got / want - 1.0).abs() < 0.2,
+            "{name} loop: {got} Hz against {want} Hz"
+        );
+    }
+}
+
+#[test]
+fn power_balance_holds_exactly_in_the_servo_equations() {
+    // E is quadratic in the state, so a central difference along dx/dt gives dE/dt exactly;
+    // the controller's integrators store no energy.
+    for variant in [Variant::System, Variant::Drive] {
+        let model = Model::new(variant, servo_params()).unwrap();
+        let mut x = model.initial_state();
+        let excited = [
+            (0, 2.0),
+            (1, -0.5),
+            (2, 1e-3),
+            (3, 40.0),
+            (5, 0.05),
+            (6, 3.0),
+            (7, -8.0),
+            (8, 0.4),
+        ];
+        for (i, v) in excited {
+            x[i] = v;
+        }
+        x[rp_fmu::model::system::ix::Q] = 1e-4;
+        let inputs = Inputs {
+            force: 3.0,
+            ..Inputs::default()
+        };
+        for t in [0.0, 0.05, 0.3, 0.59] {
+            let mut dx = [0.0; NX];
+            model.rhs(t, &x, &inputs, &mut dx);
+            let eps = 1e-6;
+            let (mut xp, mut xm) = (x, x);
+            for i in 0..NX {
+                xp[i] += eps * dx[i];
+                xm[i] -= eps * dx[i];
+            }
+            let de_dt = (model.energy(&xp) - model.energy(&xm)) / (2.0 * eps);
+            let pw = model.power(t, &x, &inputs);
+            let scale = pw.input.abs() + pw.loss.abs();
+            assert!(
+                scale > 1.0,
+                "{variant:?}: the inverter does work: {scale} W"
+            );
+            assert!(
+                (de_dt - (pw.input - pw.loss)).abs() < 1e-8 * scale,
+                "{variant:?} t={t}: dE/dt {de_dt}, in {} loss {}",
+                pw.input,
+                pw.loss
+            );
+        }
+    }
+}
+
+#[test]
+fn energy_balance_over_a_move_within_tolerance() {
+    let p = servo_params();
+    let model = Model::new(Variant::System, p.clone()).unwrap();
+    let mut sim = Simulation::new(Variant::System, p, 0.0, 1e-9).unwrap();
+    let inputs = Inputs::default();
+    let dt = 1e-5;
+    let (mut net, mut supplied) = (0.0, 0.0);
+    let mut prev = model.power(0.0, &sim.x, &inputs);
+    for k in 1..=40000 {
+        sim.advance_to(k as f64 * dt).unwrap();
+        let pw = model.power(sim.t, &sim.x, &inputs);
+        net += 0.5 * dt * ((prev.input - prev.loss) + (pw.input - pw.loss));
+        supplied += 0.5 * dt * (prev.input.abs() + pw.input.abs());
+        prev = pw;
+    }
+    let stored = model.energy(&sim.x);
+    assert!(supplied > 0.01, "the inverter did work: {supplied} J");
+    assert!(
+        (stored - net).abs() < 1e-4 * supplied,
+        "stored {stored} J, net input {net} J, |supplied| {supplied} J"
+    );
+}
+
+#[test]
+fn out_of_range_servo_parameters_are_refused_with_their_name() {
+    let cases = [
+        (Slot::ServoFSpeed, -10.0, "servo.f_speed"),
+        (Slot::ServoFCurrent, 0.0, "servo.f_current"),
+        (Slot::ServoVMax, 0.0, "servo.v_max"),
+        (Slot::ServoAMax, -1.0, "servo.a_max"),
+        (Slot::ServoJMax, 0.0, "servo.j_max"),
+        (Slot::ServoKff, 1.5, "servo.k_ff"),
+        (Slot::InverterUdc, 0.0, "inverter.U_dc"),
+        (Slot::ServoIMax, -2.0, "servo.i_max"),
+        (Slot::ServoTStart, -0.1, "servo.t_start"),
+        (Slot::ServoShaperF, -5.0, "servo.shaper_f"),
+        (Slot::ServoShaper, 4.0, "servo.shaper"),
+        (Slot::ServoProfile, 0.0, "servo.profile"),
+        (Slot::ServoControl, 2.5, "servo.control"),
+        (Slot::SupplyMode, 6.0, "supply.mode"),
+    ];
+    for (slot, v, name) in cases {
+        let mut p = Params::default();
+        let err = variables::set_parameter(&mut p, slot, v).unwrap_err();
+        assert!(err.contains(name), "{name} = {v}: {err}");
+        assert_eq!(
+            p,
+            Params::default(),
+            "{name}: a refused value changes nothing"
+        );
+    }
+    let mut p = Params::default();
+    variables::set_parameter(&mut p, Slot::SupplyMode, 5.0).unwrap();
+    assert_eq!(p.supply.mode, SupplyMode::Servo);
+}
+
+/// Position, speed, acceleration and jerk of a move sampled every `dt` (by differences).
+fn sampled(m: &Move, dt: f64) -> (f64, f64, f64, f64) {
+    let n = (m.duration() / dt).ceil() as usize + 2;
+    let x: Vec<f64> = (0..=n).map(|k| m.at(k as f64 * dt).0).collect();
+    let (mut v, mut a, mut j) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 3..x.len() {
+        v = v.max(((x[k] - x[k - 1]) / dt).abs());
+        a = a.max(((x[k] - 2.0 * x[k - 1] + x[k - 2]) / (dt * dt)).abs());
+        j = j.max(((x[k] - 3.0 * x[k - 1] + 3.0 * x[k - 2] - x[k - 3]) / (dt * dt * dt)).abs());
+    }
+    (x[n], v, a, j)
+}
+
+#[test]
+fn profiles_match_their_closed_forms_and_limits() {
+    // 100 mm at 0.2 m/s, 2 m/s^2: T = D/v + v/a = 0.6 s; with 40 m/s^3, T = D/v + v/a + a/j.
+    let t = Move::trapezoid(0.1, 0.2, 2.0);
+    assert!((t.duration() - 0.6).abs() < 1e-15);
+    let s = Move::s_curve(0.1, 0.2, 2.0, 40.0);
+    assert!((s.duration() - 0.65).abs() < 1e-15);
+    for (m, j_lim) in [(&t, f64::INFINITY), (&s, 40.0)] {
+        let (end, v, a, j) = sampled(m, 1e-4);
+        assert_eq!(end, 0.1);
+        assert!(v <= 0.2 * (1.0 + 1e-9) && v > 0.199, "speed {v}");
+        assert!(a <= 2.0 * 1.001 && a > 1.99, "acceleration {a}");
+        if j_lim.is_finite() {
+            assert!(j <= j_lim * 1.001 && j > 39.0, "jerk {j}");
+        }
+        let (x, v) = m.at(m.duration() / 2.0);
+        assert!(
+            (x - 0.05).abs() < 1e-15 && (v - 0.2).abs() < 1e-15,
+            "midpoint {x} {v}"
+        );
+    }
+    // Short moves lower the speed (and for the S-curve the acceleration) to fit the distance.
+    let tri = Move::trapezoid(0.01, 0.2, 2.0);
+    assert!((tri.duration() - 2.0 * (0.01f64 / 2.0).sqrt()).abs() < 1e-15);
+    for m in [
+        Move::s_curve(0.01, 0.2, 2.0, 40.0),
+        Move::s_curve(0.001, 0.2, 2.0, 40.0),
+    ] {
+        let (end, v, a, j) = sampled(&m, 1e-5);
+        assert_eq!(end, m.at(1e9).0);
+        assert!(
+            v <= 0.2 && a <= 2.0 * 1.001 && j <= 40.0 * 1.001,
+            "{v} {a} {j}"
+        );
+    }
+    let back = Move::s_curve(-0.05, 0.2, 2.0, 40.0);
+    assert_eq!(back.at(10.0).0, -0.05);
+}
+
+/// Residual vibration of a shaper's impulse train on a mode (f [Hz], zeta), relative to one
+/// unit impulse (the "percentage vibration" of input-shaping texts).
+fn residual(s: &Shaper, f: f64, zeta: f64) -> f64 {
+    let w = 2.0 * PI * f;
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    let t_n = s.delay[s.n - 1];
+    let (mut c, mut sn) = (0.0, 0.0);
+    for k in 0..s.n {
+        let e = (zeta * w * (s.delay[k] - t_n)).exp();
+        c += s.weight[k] * e * (wd * s.delay[k]).cos();
+        sn += s.weight[k] * e * (wd * s.delay[k]).sin();
+    }
+    c.hypot(sn)
+}
+
+#[test]
+fn shapers_cancel_the_tuned_mode_and_zvd_is_robust() {
+    let (f, zeta) = (18.6, 0.01);
+    let zv = Shaper::new(ShaperKind::Zv, f, zeta);
+    let zvd = Shaper::new(ShaperKind::Zvd, f, zeta);
+    for s in [&zv, &zvd] {
+        assert!((s.weight[..s.n].iter().sum::<f64>() - 1.0).abs() < 1e-15);
+        assert!(residual(s, f, zeta) < 1e-12);
+    }
+    // Half the damped period between impulses.
+    let t2 = 0.5 / (f * (1.0 - zeta * zeta).sqrt());
+    assert!((zv.delay[1] - t2).abs() < 1e-15 && (zvd.delay[2] - 2.0 * t2).abs() < 1e-15);
+    for off in [0.8, 1.2] {
+        let (a, b) = (residual(&zv, f * off, zeta), residual(&zvd, f * off, zeta));
+        // ZVD leaves under 10 % where ZV leaves 30 % (physics.md's "about +-20 % for 5 %" is
+        // optimistic: 5 % is reached at about +-15 %).
+        assert!(b < 0.1 && b < a / 3.0, "at {off} f: ZV {a}, ZVD {b}");
+    }
+}
+
+#[test]
+fn the_moves_phase_boundaries_are_the_time_events() {
+    let mut p = servo_params();
+    p.servo.t_start = 0.1;
+    let model = Model::new(Variant::System, p.clone()).unwrap();
+    let mut events = vec![];
+    let mut t = 0.0;
+    while let Some(e) = model.next_time_event(t) {
+        events.push(e);
+        t = e;
+    }
+    assert_eq!(events, vec![0.1, 0.1 + 0.1, 0.1 + 0.5, 0.1 + 0.6]);
+    p.servo.shaper = ShaperKind::Zv;
+    let model = Model::new(Variant::System, p).unwrap();
+    let t2 = model.command().shaper.delay[1];
+    let mut t = 0.0;
+    let mut n = 0;
+    while let Some(e) = model.next_time_event(t) {
+        assert!(e > t);
+        t = e;
+        n += 1;
+    }
+    assert_eq!(n, 8, "two copies of four boundaries");
+    assert!((t - (0.7 + t2)).abs() < 1e-12, "last event {t}");
+    // The servo's shaper is tuned to the arm's first clamped-free mode.
+    assert!((model.command().shaper_frequency - model.modal().frequency_hz(0)).abs() < 1e-12);
+}
