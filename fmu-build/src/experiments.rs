@@ -56,6 +56,8 @@ pub struct Report {
     pub ramp: Vec<(f64, f64)>,
     /// Peak tip deflection of RPDrive + FlexibleArm and of RPSystem at 30 Hz [m].
     pub cosim_peak: (f64, f64),
+    /// The servo's point-to-point moves and input shaping.
+    pub servo: crate::servo_study::ServoReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -148,7 +150,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     let system = fmus.join("RPSystem.fmu");
     let drive = fmus.join("RPDrive.fmu");
     let arm = fmus.join("FlexibleArm.fmu");
-    let total = 3 * 3 + RAMP_TIMES.len() + 2;
+    let total = 3 * 3 + RAMP_TIMES.len() + 2 + 4 + crate::servo_study::E_RATIOS.len();
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -406,10 +408,13 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     };
     save_svg(out, "soft_start_peaks_50Hz.svg", &fig_peaks, &mut files)?;
 
+    let servo = crate::servo_study::run(fmus, out, &mut tick)?;
+    files.extend(servo.files.iter().cloned());
     let report = Report {
         rows,
         ramp: ramp_peaks,
         cosim_peak,
+        servo,
         files,
     };
     let md = summary_markdown(&report);
@@ -474,6 +479,8 @@ pub fn summary_markdown(r: &Report) -> String {
         sys * 1e3,
         (co / sys - 1.0) * 100.0
     );
+    let _ = writeln!(s);
+    s.push_str(&crate::servo_study::markdown(&r.servo));
     s
 }
 

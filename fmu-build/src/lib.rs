@@ -14,6 +14,7 @@ pub mod importer;
 pub mod package;
 pub mod pipeline;
 pub mod plot;
+pub mod servo_study;
 pub mod ssp;
 pub mod symbols;
 pub mod xml;

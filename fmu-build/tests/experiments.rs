@@ -72,6 +72,25 @@ fn experiments_reproduce_the_study_numbers_and_write_every_figure() {
         );
     }
     assert!(summary.contains("Co-simulation RPDrive + FlexibleArm"));
+    // The servo moves: the shaped and jerk-limited commands leave far less ringing than the
+    // trapezoid (residual peak, fourth number of the row: [time, in position, peak, %, ...]).
+    let residual = |name: &str| {
+        let line = summary
+            .lines()
+            .find(|l| l.starts_with(&format!("| {name} |")))
+            .unwrap_or_else(|| panic!("no servo row {name} in\n{summary}"));
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        cells[4].split(' ').next().unwrap().parse::<f64>().unwrap()
+    };
+    let trapezoid = residual("trapezoid");
+    assert!(trapezoid > 0.1, "trapezoid residual {trapezoid} mm");
+    for name in ["S-curve", "trapezoid + ZV", "trapezoid + ZVD"] {
+        assert!(residual(name) < 0.2 * trapezoid, "{name}");
+    }
+    for fig in ["servo_moves_tip", "servo_shaper_robustness"] {
+        let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
+        assert!(svg.contains("<polyline"), "{fig}");
+    }
 }
 
 #[test]

@@ -582,6 +582,13 @@ pub fn cases() -> Vec<Case> {
         ("negative supply.k_U (tunable)", "supply.k_U", -1.0),
         ("zero screw.K", "screw.K", 0.0),
         ("negative supply.t_ramp", "supply.t_ramp", -0.1),
+        ("negative servo.f_speed", "servo.f_speed", -10.0),
+        ("zero servo.f_current", "servo.f_current", 0.0),
+        ("a move with servo.v_max = 0", "servo.v_max", 0.0),
+        ("zero servo.j_max", "servo.j_max", 0.0),
+        ("servo.k_ff = 2 (above 1)", "servo.k_ff", 2.0),
+        ("zero inverter.U_dc", "inverter.U_dc", 0.0),
+        ("negative servo.shaper_f", "servo.shaper_f", -1.0),
     ] {
         v.push(Case::new(Api::SetReal, arg, motor_err, move |c| {
             // L - M = 0 exactly, whatever the default L is.
@@ -661,7 +668,16 @@ pub fn cases() -> Vec<Case> {
         settable_verdict(supply_mode),
         |c| set_int(c, vr_of(c.kind, "supply.mode"), 4),
     ));
+    v.push(Case::new(
+        Api::SetInteger,
+        "supply.mode = 5 (servo)",
+        settable_verdict(supply_mode),
+        |c| set_int(c, vr_of(c.kind, "supply.mode"), 5),
+    ));
     for (arg, name, value) in [
+        ("servo.shaper = 4", "servo.shaper", 4),
+        ("servo.profile = 0", "servo.profile", 0),
+        ("servo.control = 9", "servo.control", 9),
         ("motor.p = 0", "motor.p", 0),
         ("motor.p = 65", "motor.p", 65),
         ("motor.p = i32::MIN", "motor.p", i32::MIN),
@@ -981,11 +997,11 @@ pub fn cases() -> Vec<Case> {
     );
     case!(
         DeSerializeFMUstate,
-        "format version 2, resealed",
+        "the next format version, resealed",
         err,
         |c| {
             let mut b = c.aux.bytes.clone();
-            b[8] = 2;
+            b[8] = b[8].wrapping_add(1);
             deser(c, &reseal(b))
         }
     );

@@ -529,7 +529,7 @@ impl Run<'_> {
                 Ok(())
             }
             Op::SetInteger(items) => {
-                let mut bad = false;
+                let (mut bad, mut unsure) = (false, false);
                 let mut vrs = Vec::new();
                 let mut vals = Vec::new();
                 for (i, v) in items {
@@ -540,16 +540,30 @@ impl Run<'_> {
                             && match var.slot {
                                 Slot::MotorP => (1..=64).contains(v),
                                 Slot::ArmNModes => (1..=MAX_MODES as i32).contains(v),
-                                Slot::SupplyMode => (1..=4).contains(v),
+                                Slot::SupplyMode => (1..=5).contains(v),
+                                Slot::ServoControl | Slot::ServoProfile | Slot::ServoShaper => {
+                                    (1..=3).contains(v)
+                                }
                                 _ => false,
                             }
                     });
+                    // The servo needs a torque constant: a random motor.psi_f of 0 refuses it.
+                    unsure |= good
+                        && *v == 5
+                        && self.var(vr).is_some_and(|var| var.slot == Slot::SupplyMode);
                     bad |= !good;
                     vrs.push(vr);
                     vals.push(*v);
                 }
                 let got = unsafe { fmi2SetInteger(c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) };
-                let exp = self.expect(Api::SetInteger, &[if bad { fmi2Error } else { fmi2OK }]);
+                let ok: &[fmi2Status] = if bad {
+                    &[fmi2Error]
+                } else if unsure {
+                    &[fmi2OK, fmi2Error]
+                } else {
+                    &[fmi2OK]
+                };
+                let exp = self.expect(Api::SetInteger, ok);
                 self.check(Api::SetInteger, &exp, got, None)
             }
             Op::SetBoolean(n) | Op::SetString(n) => {

@@ -1,0 +1,322 @@
+//! The servo drive's point-to-point move (issue 15), through the RPSystem FMU: 100 mm at
+//! 0.2 m/s and 2 m/s^2 with the trapezoid, the S-curve, and the trapezoid shaped by ZV and
+//! ZVD; the residual tip vibration after the move, and how ZV and ZVD hold up when the arm's
+//! stiffness differs from the one the shaper was tuned to.
+
+use crate::importer::{self, SimOptions, Table};
+use crate::plot::{Figure, Panel, Series};
+use anyhow::{Context, Result};
+use rp_fmu::model::arm::Modal;
+use rp_fmu::model::Params;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+const DISTANCE: f64 = 0.1;
+const V_MAX: f64 = 0.2;
+const A_MAX: f64 = 2.0;
+/// The S-curve's jerk limit [m/s^3]: 50 ms to reach a_max.
+const J_MAX: f64 = 40.0;
+/// Residual vibration is measured over this window after the command ends [s].
+pub const WINDOW: f64 = 0.5;
+const STOP: f64 = 1.2;
+const STEP: f64 = 1e-4;
+const TOL: f64 = 1e-6;
+/// arm.E over its nominal value in the robustness sweep.
+pub const E_RATIOS: [f64; 13] = [
+    0.70, 0.75, 0.80, 0.85, 0.90, 0.95, 1.00, 1.05, 1.10, 1.15, 1.20, 1.25, 1.30,
+];
+
+/// One move's metrics.
+#[derive(Clone, Debug)]
+pub struct MoveRow {
+    /// Name of the command.
+    pub name: &'static str,
+    /// When the (shaped) command reaches the target [s].
+    pub move_time: f64,
+    /// When the slider is within 10 um of the target for good [s].
+    pub in_position: f64,
+    /// Peak |tip deflection| over [move_time, move_time + WINDOW] [m].
+    pub residual_peak: f64,
+    /// RMS tip deflection over the same window [m].
+    pub residual_rms: f64,
+    /// Peak |following error| [m].
+    pub error_peak: f64,
+    /// Peak |i_q| [A].
+    pub i_q_peak: f64,
+}
+
+/// What the servo study produced.
+pub struct ServoReport {
+    /// Trapezoid, S-curve, ZV, ZVD.
+    pub moves: Vec<MoveRow>,
+    /// The arm's first clamped-free frequency, what the shapers are tuned to [Hz].
+    pub f_clamped: f64,
+    /// The tip's ringing frequency after the unshaped trapezoid, the closed-loop mode [Hz].
+    pub f_closed_loop: f64,
+    /// (E ratio, residual peak unshaped, ZV, ZVD) [m].
+    pub robustness: Vec<(f64, f64, f64, f64)>,
+    /// Files written.
+    pub files: Vec<PathBuf>,
+}
+
+/// The commands compared: name, servo.profile, servo.shaper.
+const MOVES: [(&str, f64, f64); 4] = [
+    ("trapezoid", 2.0, 1.0),
+    ("S-curve", 3.0, 1.0),
+    ("trapezoid + ZV", 2.0, 2.0),
+    ("trapezoid + ZVD", 2.0, 3.0),
+];
+
+fn simulate(fmu: &Path, extra: &[(&str, f64)]) -> Result<Table> {
+    let mut values = vec![
+        ("supply.mode", 5.0),
+        ("servo.distance", DISTANCE),
+        ("servo.v_max", V_MAX),
+        ("servo.a_max", A_MAX),
+        ("servo.j_max", J_MAX),
+    ];
+    values.extend_from_slice(extra);
+    let opts = SimOptions {
+        start: Some(0.0),
+        stop: Some(STOP),
+        step: Some(STEP),
+        tolerance: Some(TOL),
+        start_values: values.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
+        outputs: [
+            "arm.w_tip",
+            "slider.x",
+            "slider.v",
+            "servo.x_cmd",
+            "servo.error",
+            "motor.i_q",
+        ]
+        .map(String::from)
+        .to_vec(),
+        ..SimOptions::default()
+    };
+    importer::simulate(fmu, &opts).with_context(|| format!("simulating the servo with {values:?}"))
+}
+
+fn col<'a>(t: &'a Table, name: &str) -> Result<&'a [f64]> {
+    t.column(name).with_context(|| format!("no column {name}"))
+}
+
+fn peak(y: &[f64]) -> f64 {
+    y.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+}
+
+/// Peak and RMS of y over [t0, t0 + WINDOW].
+fn window(t: &[f64], y: &[f64], t0: f64) -> (f64, f64) {
+    let w: Vec<f64> = t
+        .iter()
+        .zip(y)
+        .filter(|(t, _)| **t >= t0 && **t <= t0 + WINDOW)
+        .map(|(_, y)| *y)
+        .collect();
+    let rms = (w.iter().map(|v| v * v).sum::<f64>() / w.len().max(1) as f64).sqrt();
+    (peak(&w), rms)
+}
+
+/// When the command reaches its final value for good [s].
+fn command_end(t: &[f64], x_cmd: &[f64]) -> f64 {
+    let last = x_cmd[x_cmd.len() - 1];
+    t.iter()
+        .zip(x_cmd)
+        .filter(|(_, x)| (*x - last).abs() > 1e-12)
+        .map(|(t, _)| *t)
+        .fold(0.0, f64::max)
+}
+
+/// Residual peak after the move of a run.
+fn residual(t: &Table) -> Result<(f64, f64, f64)> {
+    let end = command_end(&t.time, col(t, "servo.x_cmd")?);
+    let (p, r) = window(&t.time, col(t, "arm.w_tip")?, end);
+    Ok((end, p, r))
+}
+
+/// Runs the study with the FMUs in `fmus`, writing CSV and SVG files into `out`.
+pub fn run(fmus: &Path, out: &Path, tick: &mut dyn FnMut(&str)) -> Result<ServoReport> {
+    let system = fmus.join("RPSystem.fmu");
+    let mut files = Vec::new();
+    let mut runs = Vec::new();
+    let mut moves = Vec::new();
+    for (name, profile, shaper) in MOVES {
+        let t = simulate(
+            &system,
+            &[("servo.profile", profile), ("servo.shaper", shaper)],
+        )?;
+        let file = format!("RPSystem_servo_{}.csv", name.replace([' ', '+'], ""));
+        let p = out.join(file);
+        t.write_csv(&p)?;
+        files.push(p);
+        let (end, residual_peak, residual_rms) = residual(&t)?;
+        let x = col(&t, "slider.x")?;
+        let in_position = t
+            .time
+            .iter()
+            .zip(x)
+            .filter(|(_, x)| (*x - DISTANCE).abs() > 10e-6)
+            .map(|(t, _)| *t)
+            .fold(0.0, f64::max);
+        moves.push(MoveRow {
+            name,
+            move_time: end,
+            in_position,
+            residual_peak,
+            residual_rms,
+            error_peak: peak(col(&t, "servo.error")?),
+            i_q_peak: peak(col(&t, "motor.i_q")?),
+        });
+        runs.push(t);
+        tick(&format!("servo move, {name}"));
+    }
+    let nominal = Params::default();
+    let f_clamped = Modal::new(&nominal.arm).frequency_hz(0);
+    let f_closed_loop = {
+        let t = &runs[0];
+        crate::experiments::frequency_after(&t.time, col(t, "arm.w_tip")?, moves[0].move_time)
+    };
+
+    let mut robustness = Vec::new();
+    for ratio in E_RATIOS {
+        let e = nominal.arm.e * ratio;
+        let mut r = [0.0; 3];
+        for (k, shaper) in [1.0, 2.0, 3.0].into_iter().enumerate() {
+            // Tuned to the nominal arm whatever the actual one is.
+            let t = simulate(
+                &system,
+                &[
+                    ("servo.profile", 2.0),
+                    ("servo.shaper", shaper),
+                    ("servo.shaper_f", f_clamped),
+                    ("arm.E", e),
+                ],
+            )?;
+            r[k] = residual(&t)?.1;
+        }
+        robustness.push((ratio, r[0], r[1], r[2]));
+        tick(&format!("shaper robustness, arm.E x {ratio}"));
+    }
+    let mut table = Table::new(vec![
+        "residual_peak_none_mm".into(),
+        "residual_peak_ZV_mm".into(),
+        "residual_peak_ZVD_mm".into(),
+    ]);
+    for (ratio, a, b, c) in &robustness {
+        table.push(*ratio, &[a * 1e3, b * 1e3, c * 1e3]);
+    }
+    let p = out.join("servo_shaper_robustness.csv");
+    table.write_csv(&p)?;
+    files.push(p);
+
+    let series = |name: &str, k: f64| -> Result<Vec<Series>> {
+        runs.iter()
+            .zip(MOVES)
+            .map(|(t, (label, _, _))| {
+                Ok(Series::new(
+                    label,
+                    t.time.clone(),
+                    col(t, name)?.iter().map(|v| v * k).collect(),
+                ))
+            })
+            .collect()
+    };
+    let fig = Figure {
+        title: "Servo move, 100 mm at 0.2 m/s and 2 m/s² — tip deflection and slider speed".into(),
+        x_label: "time [s]".into(),
+        panels: vec![
+            Panel {
+                y_label: "tip deflection [mm]".into(),
+                series: series("arm.w_tip", 1e3)?,
+            },
+            Panel {
+                y_label: "slider speed [mm/s]".into(),
+                series: series("slider.v", 1e3)?,
+            },
+        ],
+    };
+    let p = out.join("servo_moves_tip.svg");
+    std::fs::write(&p, fig.to_svg()).with_context(|| format!("writing {}", p.display()))?;
+    files.push(p);
+    let fig = Figure {
+        title: format!(
+            "Shaper robustness — residual tip peak, shapers tuned to {f_clamped:.2} Hz (nominal arm.E)"
+        ),
+        x_label: "arm.E / nominal".into(),
+        panels: vec![Panel {
+            y_label: "residual tip peak [mm]".into(),
+            series: vec![
+                Series::new(
+                    "trapezoid, unshaped",
+                    table.time.clone(),
+                    table.columns[0].clone(),
+                ),
+                Series::new("ZV", table.time.clone(), table.columns[1].clone()),
+                Series::new("ZVD", table.time.clone(), table.columns[2].clone()),
+            ],
+        }],
+    };
+    let p = out.join("servo_shaper_robustness.svg");
+    std::fs::write(&p, fig.to_svg()).with_context(|| format!("writing {}", p.display()))?;
+    files.push(p);
+    Ok(ServoReport {
+        moves,
+        f_clamped,
+        f_closed_loop,
+        robustness,
+        files,
+    })
+}
+
+/// The servo tables as Markdown.
+pub fn markdown(r: &ServoReport) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "Servo move (RPSystem, supply.mode = servo): 100 mm at 0.2 m/s, 2 m/s² (S-curve: \
+         {J_MAX} m/s³); residual tip vibration over the {:.0} ms after the command ends.\n",
+        WINDOW * 1e3
+    );
+    let _ = writeln!(s, "| command | move time | in position (±10 µm) after | residual tip peak | residual tip RMS | peak following error | peak i_q |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let base = r.moves[0].residual_peak;
+    for m in &r.moves {
+        let _ = writeln!(
+            s,
+            "| {} | {:.3} s | {:.3} s | {:.4} mm ({:.0} %) | {:.4} mm | {:.1} µm | {:.3} A |",
+            m.name,
+            m.move_time,
+            m.in_position,
+            m.residual_peak * 1e3,
+            100.0 * m.residual_peak / base,
+            m.residual_rms * 1e3,
+            m.error_peak * 1e6,
+            m.i_q_peak
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nThe tip rings at {:.2} Hz after the move; the clamped-free first mode the shapers are \
+         tuned to is {:.2} Hz ({:+.2} %).\n",
+        r.f_closed_loop,
+        r.f_clamped,
+        100.0 * (r.f_closed_loop / r.f_clamped - 1.0)
+    );
+    let _ = write!(s, "| arm.E / nominal |");
+    for (ratio, ..) in &r.robustness {
+        let _ = write!(s, " {ratio:.2} |");
+    }
+    let _ = write!(s, "\n|---|");
+    for _ in &r.robustness {
+        let _ = write!(s, "---|");
+    }
+    for (k, name) in ["unshaped", "ZV", "ZVD"].iter().enumerate() {
+        let _ = write!(s, "\n| residual peak, {name} [mm] |");
+        for row in &r.robustness {
+            let v = [row.1, row.2, row.3][k];
+            let _ = write!(s, " {:.4} |", v * 1e3);
+        }
+    }
+    s.push('\n');
+    s
+}
