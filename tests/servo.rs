@@ -1,15 +1,22 @@
 //! The servo drive (supply mode `servo`): moves reach their target, the current and voltage
 //! limits hold with anti-windup, each loop's measured bandwidth matches its setting, energy
-//! still balances; the command's profiles and shapers against their closed forms.
+//! still balances; the command's profiles and shapers against their closed forms; through the
+//! C ABI, the move's time events in model exchange, a co-simulated move, and exact directional
+//! derivatives.
 
+mod common;
+
+use rp_fmu::fmi2::exports::*;
+use rp_fmu::fmi2::types::*;
 use rp_fmu::model::motion::{Move, Shaper};
+use rp_fmu::model::scalar::Dual;
 use rp_fmu::model::servo::{self, Action, Measured, Reference};
 use rp_fmu::model::system::NX;
 use rp_fmu::model::{
     Inputs, Model, MoveProfile, Outputs, Params, ServoControl, ShaperKind, Simulation, SupplyMode,
     Variant,
 };
-use rp_fmu::variables::{self, Slot};
+use rp_fmu::variables::{self, ModelKind, Slot};
 use std::f64::consts::PI;
 
 fn servo_params() -> Params {
@@ -576,4 +583,121 @@ fn the_moves_phase_boundaries_are_the_time_events() {
     assert!((t - (0.7 + t2)).abs() < 1e-12, "last event {t}");
     // The servo's shaper is tuned to the arm's first clamped-free mode.
     assert!((model.command().shaper_frequency - model.modal().frequency_hz(0)).abs() < 1e-12);
+}
+
+#[test]
+fn model_exchange_announces_the_moves_phase_boundaries_as_time_events() {
+    let fmu = common::Fmu::new_me(ModelKind::RpSystem);
+    assert_eq!(fmu.set_int("supply.mode", 5), fmi2OK);
+    assert_eq!(fmu.set_int("servo.shaper", 2), fmi2OK);
+    assert_eq!(fmu.set("servo.t_start", 0.05), fmi2OK);
+    fmu.init();
+    let t2 = 0.5 / (fmu.get("servo.f_shaper") * (1.0f64 - 0.01 * 0.01).sqrt());
+    let mut want: Vec<f64> = [0.0, 0.1, 0.5, 0.6]
+        .iter()
+        .flat_map(|b| [0.05 + b, 0.05 + t2 + b])
+        .collect();
+    want.sort_by(f64::total_cmp);
+    let mut got = Vec::new();
+    let mut info = fmi2EventInfo::default();
+    loop {
+        // SAFETY: a live ME instance in event mode (after initialization or fmi2EnterEventMode).
+        assert_eq!(unsafe { fmi2NewDiscreteStates(fmu.c, &mut info) }, fmi2OK);
+        if info.nextEventTimeDefined == fmi2False {
+            break;
+        }
+        got.push(info.nextEventTime);
+        // SAFETY: the ME calling sequence: continuous time, jump to the event, event mode.
+        unsafe {
+            assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), fmi2OK);
+            assert_eq!(fmi2SetTime(fmu.c, info.nextEventTime), fmi2OK);
+            assert_eq!(fmi2EnterEventMode(fmu.c), fmi2OK);
+        }
+    }
+    assert_eq!(got.len(), want.len(), "{got:?}");
+    for (g, w) in got.iter().zip(&want) {
+        assert!((g - w).abs() < 1e-12, "{got:?} against {want:?}");
+    }
+}
+
+#[test]
+fn a_move_through_the_c_abi_reaches_the_target_and_restores_bit_for_bit() {
+    let fmu = common::Fmu::new(ModelKind::RpSystem);
+    assert_eq!(fmu.set_int("supply.mode", 5), fmi2OK);
+    assert_eq!(fmu.set_int("servo.profile", 3), fmi2OK);
+    fmu.init();
+    let h = 1e-3;
+    for k in 0..300 {
+        assert_eq!(fmu.step(k as f64 * h, h), fmi2OK);
+    }
+    let s = common::get_state(&fmu);
+    let run = |fmu: &common::Fmu| {
+        for k in 300..1200 {
+            assert_eq!(fmu.step(k as f64 * h, h), fmi2OK);
+        }
+        [
+            "slider.x",
+            "servo.error",
+            "arm.w_tip",
+            "motor.i_q",
+            "servo.z_w",
+        ]
+        .map(|n| fmu.get(n))
+    };
+    let first = run(&fmu);
+    // SAFETY: a state this instance handed out and has not freed.
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, s) }, fmi2OK);
+    let again = run(&fmu);
+    assert_eq!(first.map(f64::to_bits), again.map(f64::to_bits));
+    assert!(
+        (first[0] - 0.1).abs() < 10e-6 && first[1].abs() < 10e-6,
+        "{first:?}"
+    );
+    common::free_state(&fmu, s);
+}
+
+#[test]
+fn directional_derivatives_are_exact_in_the_servo_mode() {
+    // Against central differences of the right-hand side, with the voltage limit acting and
+    // not, in each control mode (the limits are exact min/max on duals: away from their kinks
+    // the derivative is the one of the branch taken).
+    for (u_dc, control) in [
+        (300.0, ServoControl::Position),
+        (20.0, ServoControl::Position),
+        (300.0, ServoControl::Speed),
+        (20.0, ServoControl::Current),
+    ] {
+        let mut p = servo_params();
+        p.servo.u_dc = u_dc;
+        p.servo.control = control;
+        p.servo.profile = MoveProfile::External;
+        let mut sim = Simulation::new(Variant::System, p, 0.2, 1e-6).unwrap();
+        let excited = [0.4, -0.3, 2e-4, 30.0, 0.02, 0.04, 4.0, -3.0, 0.1];
+        sim.x[..9].copy_from_slice(&excited);
+        sim.inputs.x_ref = 0.021;
+        sim.inputs.speed_ref = 25.0;
+        sim.inputs.i_q_ref = 0.3;
+        for i in 0..NX {
+            let mut seed = [0.0; NX];
+            seed[i] = 1.0;
+            let (_, dx) = sim.directional(&seed, &[0.0; rp_fmu::model::simulation::N_INPUTS]);
+            let eps = 1e-7 * rp_fmu::model::system::NOMINALS[i];
+            let (mut xp, mut xm) = (sim.x, sim.x);
+            xp[i] += eps;
+            xm[i] -= eps;
+            let (mut fp, mut fm) = ([0.0; NX], [0.0; NX]);
+            sim.model.rhs(sim.t, &xp, &sim.inputs, &mut fp);
+            sim.model.rhs(sim.t, &xm, &sim.inputs, &mut fm);
+            for k in 0..NX {
+                let fd = (fp[k] - fm[k]) / (2.0 * eps);
+                let exact: Dual = dx[k];
+                let scale = exact.d.abs().max(fd.abs()).max(1e-6);
+                assert!(
+                    (exact.d - fd).abs() < 1e-5 * scale,
+                    "{control:?} U_dc {u_dc}: d der[{k}] / dx[{i}]: exact {}, central {fd}",
+                    exact.d
+                );
+            }
+        }
+    }
 }
