@@ -242,8 +242,8 @@ def retype_supply_mode(src: str, dst: str) -> None:
     fmi2Integer on the C side, and the GUID attribute stays). libcosim and ecos drop
     Enumeration variables from an FMU's interface, so without this neither can select the
     external supply."""
-    old = '<Enumeration declaredType="SupplyMode" min="1" max="4" start="1"/>'
-    new = '<Integer min="1" max="4" start="1"/>'
+    old = '<Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>'
+    new = '<Integer min="1" max="5" start="1"/>'
     with zipfile.ZipFile(src) as zi, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zo:
         for info in zi.infolist():
             data = zi.read(info.filename)
