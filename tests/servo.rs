@@ -701,3 +701,31 @@ fn directional_derivatives_are_exact_in_the_servo_mode() {
         }
     }
 }
+
+#[test]
+fn gains_follow_the_textbook_rules_of_physics_md() {
+    // physics.md, "Servo drive and input shaping": K_p = L_s w_c, K_i = R w_c; K_p = J w_s / K_t
+    // with K_t = 1.5 p psi_f, K_i = K_p w_s / 10 (within its w_s / 4 to w_s / 10); K_p = w_p;
+    // the inverter's reach U_dc / sqrt 3. RPSystem: J = J_m + J_b + (m_s + m_arm) (lead / 2 pi)^2.
+    let p = servo_params();
+    let model = Model::new(Variant::System, p.clone()).unwrap();
+    let g = model.servo_gains();
+    let k_t = 1.5 * 4.0 * 0.0589;
+    let lead = 0.010 / (2.0 * PI);
+    let j = 0.67e-4 + 1.56e-5 + (1.5 + model.modal().mass) * lead * lead;
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12 * b.abs();
+    assert!(close(p.torque_constant(), k_t));
+    assert!(close(g.kp_c, 5e-3 * 2.0 * PI * 1000.0), "{}", g.kp_c);
+    assert!(close(g.ki_c, 1.2 * 2.0 * PI * 1000.0));
+    assert!(close(g.kp_w, j * 2.0 * PI * 100.0 / k_t), "{}", g.kp_w);
+    assert!(close(g.ki_w, g.kp_w * 2.0 * PI * 100.0 / 10.0));
+    assert!(close(g.kp_x, 2.0 * PI * 10.0));
+    assert!(close(g.u_max, 300.0 / 3f64.sqrt()));
+    // The numbers the README quotes.
+    assert!((g.kp_c - 31.42).abs() < 0.01 && (g.ki_c - 7540.0).abs() < 1.0);
+    assert!((g.kp_w - 0.1543).abs() < 1e-4 && (g.ki_w - 9.69).abs() < 0.01);
+    // Each loop at least 4 x slower than the one inside it, as the rules want.
+    assert!(
+        p.servo.f_current >= 4.0 * p.servo.f_speed && p.servo.f_speed >= 4.0 * p.servo.f_position
+    );
+}
