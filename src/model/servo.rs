@@ -4,10 +4,13 @@
 //! taken as theta lead / 2 pi), with the inverter's voltage limit and the current limit, both
 //! with anti-windup by back-calculation.
 //!
-//! Continuous time with an averaged inverter: a drive samples at 8 to 16 kHz, 8 to 16 times
-//! above the 1 kHz current loop, so the sampling delay (about 5 % of phase at the current-loop
-//! crossover) matters less than the 16 000 events a second a sampled controller would cost;
-//! the PWM ripple is averaged out.
+//! Continuous time with an averaged inverter (the PWM ripple averaged out): a sampled
+//! controller at a drive's 8 to 16 kHz would cost 8 000 to 16 000 events a second in model
+//! exchange and a step-size cap in co-simulation, for the one effect it adds, the computation
+//! and PWM delay of about 1.5 sampling periods (90 us at 16 kHz, some 30 degrees of phase at
+//! a 1 kHz current crossover). The model therefore shows the loops as their tuning rules
+//! intend them; a delay-limited real current loop is slower, and its speed loop's phase
+//! margin at 100 Hz loses about 3 degrees.
 //!
 //! Gains by the textbook rules (physics.md, "Servo drive and input shaping"), from the loop
 //! bandwidths w = 2 pi f:
