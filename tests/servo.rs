@@ -729,3 +729,106 @@ fn gains_follow_the_textbook_rules_of_physics_md() {
         p.servo.f_current >= 4.0 * p.servo.f_speed && p.servo.f_speed >= 4.0 * p.servo.f_position
     );
 }
+
+/// [`response_at`] through RPDrive's co-simulation interface: the command set at each
+/// communication point with its first three time derivatives (canInterpolateInputs), the
+/// response read with fmi2GetReal.
+fn fmu_response_at(
+    control: i32,
+    command: &str,
+    response: Reader,
+    amp: f64,
+    f: f64,
+    settle: f64,
+) -> (f64, f64) {
+    let fmu = common::Fmu::new(ModelKind::RpDrive);
+    assert_eq!(fmu.set_int("supply.mode", 5), fmi2OK);
+    assert_eq!(fmu.set_int("servo.control", control), fmi2OK);
+    if control == 1 {
+        assert_eq!(fmu.set_int("servo.profile", 1), fmi2OK);
+        assert_eq!(fmu.set("servo.k_ff", 0.0), fmi2OK);
+    }
+    fmu.init_tol(1e-8);
+    let vr = fmu.vr(command);
+    let w = 2.0 * PI * f;
+    let per = 40;
+    let dt = 1.0 / (f * per as f64);
+    let skip = (settle / dt).ceil() as usize;
+    let n = 5 * per;
+    let set = |t: f64| {
+        let (s, c) = (w * t).sin_cos();
+        let d = [amp * w * c, -amp * w * w * s, -amp * w * w * w * c];
+        assert_eq!(fmu.set(command, amp * s), fmi2OK);
+        for (k, v) in d.iter().enumerate() {
+            let order = k as i32 + 1;
+            // SAFETY: one value reference, order and value, as the FMI contract wants.
+            assert_eq!(
+                unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &order, v) },
+                fmi2OK
+            );
+        }
+    };
+    set(0.0);
+    let (mut a, mut b) = (0.0, 0.0);
+    for k in 1..=skip + n {
+        assert_eq!(fmu.step((k - 1) as f64 * dt, dt), fmi2OK);
+        let t = k as f64 * dt;
+        set(t);
+        if k > skip {
+            let y = response(&fmu);
+            a += y * (w * t).sin();
+            b += y * (w * t).cos();
+        }
+    }
+    let k = 2.0 / (n as f64 * amp);
+    (a * k, b * k)
+}
+
+/// Reads a loop's response from an instance.
+type Reader = fn(&common::Fmu) -> f64;
+
+#[test]
+fn each_loop_bandwidth_measured_through_the_fmu_is_within_20_percent() {
+    let p = servo_params();
+    let settle = |f: f64| (8.0 / f).max(12.0 / (2.0 * PI * p.servo.f_speed / 10.0));
+    let cases: [(&str, i32, &str, Reader, f64, f64); 3] = [
+        (
+            "current",
+            3,
+            "servo.i_q_ref",
+            |m| m.get("motor.i_q"),
+            0.1,
+            p.servo.f_current,
+        ),
+        (
+            "speed",
+            2,
+            "servo.speed_ref",
+            |m| m.get("motor.speed"),
+            1.0,
+            p.servo.f_speed,
+        ),
+        (
+            "position",
+            1,
+            "servo.x_ref",
+            |m| m.get("motor.theta") * 0.010 / (2.0 * PI),
+            1e-4,
+            p.servo.f_position,
+        ),
+    ];
+    for (name, control, command, response, amp, f_set) in cases {
+        let crossover = bisect(
+            |f| {
+                let (re, im) = fmu_response_at(control, command, response, amp, f, settle(f));
+                re.hypot(im) / (1.0 - re).hypot(im)
+            },
+            f_set,
+        );
+        println!("{name} loop through the FMU: crossover {crossover:.2} Hz, set {f_set} Hz");
+        assert!(
+            (crossover / f_set - 1.0).abs() < 0.2,
+            "{name}: {crossover} Hz"
+        );
+    }
+}
