@@ -229,3 +229,34 @@ fn no_equilibrium_is_an_error() {
     let model = Model::new(Variant::System, p).unwrap();
     assert!(linear::linearize(&model, &[], &|_| Vec::new()).is_err());
 }
+
+/// The servo holding its position before the move: an equilibrium. With the back-EMF and the
+/// cross-coupling fed forward and the PI zero on R/L_s, the d-current loop is first order at
+/// exactly its bandwidth (physics.md, servo tuning), and the arm's first mode stays within
+/// 0.1 % of the clamped one on a stiff position loop.
+#[test]
+fn servo_at_standstill_has_the_current_loop_pole_and_the_arm_mode() {
+    let mut p = Params::default();
+    p.supply.mode = SupplyMode::Servo;
+    let f_current = p.servo.f_current;
+    let lin = linearize(Variant::System, p);
+    assert_eq!(lin.frame, linear::Frame::Equilibrium);
+    let modes = linear::modes(&lin.a, &lin.coords);
+    print(&modes);
+    let current = modes
+        .iter()
+        .filter(|m| m.frequency == 0.0)
+        .map(|m| rel(m.natural, f_current))
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        current < 1e-9,
+        "no real pole at {f_current} Hz ({current:e})"
+    );
+    let arm = modes.iter().find(|m| m.dominant() == Part::Arm).unwrap();
+    assert!(rel(arm.frequency, 18.600) < 1e-3, "{} Hz", arm.frequency);
+    assert!(
+        modes.iter().all(|m| m.eigenvalue.re < 0.0),
+        "unstable servo"
+    );
+    assert!(modes.iter().any(|m| m.share(Part::Controller) > 0.5));
+}

@@ -15,6 +15,7 @@ pub mod modes;
 pub mod package;
 pub mod pipeline;
 pub mod plot;
+pub mod servo_study;
 pub mod ssp;
 pub mod sweep;
 pub mod symbols;

@@ -89,6 +89,9 @@ fn crate_jacobian_is_the_fmus_directional_derivative() {
             u: [u[0], u[1], u[2]],
             force: u[3],
             base_a: u[4],
+            x_ref: u[5],
+            speed_ref: u[6],
+            i_q_ref: u[7],
         };
         let params = modes::params_with(
             kind,

@@ -57,15 +57,18 @@ pub enum Part {
     Slider,
     /// The arm's modal coordinates and velocities.
     Arm,
+    /// The servo controller's integral terms (supply mode servo only).
+    Controller,
 }
 
 /// Every part, in the order of [`Mode::participation`].
-pub const PARTS: [Part; 5] = [
+pub const PARTS: [Part; 6] = [
     Part::Currents,
     Part::Rotor,
     Part::Screw,
     Part::Slider,
     Part::Arm,
+    Part::Controller,
 ];
 
 impl Part {
@@ -77,6 +80,7 @@ impl Part {
             Part::Screw => "screw",
             Part::Slider => "slider",
             Part::Arm => "arm",
+            Part::Controller => "controller",
         }
     }
 }
@@ -92,6 +96,7 @@ impl Coord {
                 ix::OMEGA => Part::Rotor,
                 ix::TWIST => Part::Screw,
                 ix::X | ix::V => Part::Slider,
+                ix::Z_D | ix::Z_Q | ix::Z_W => Part::Controller,
                 _ => Part::Arm,
             },
         }
@@ -142,10 +147,12 @@ pub struct Linear {
 /// derivative parts (`.d`) of the chosen quantities, in a fixed order.
 pub type OutputSelection<'a> = &'a dyn Fn(&Outputs<Dual>) -> Vec<f64>;
 
-/// The states `model` uses, in the public order ([`ix`]): drive states, then q_i, then q_i'.
+/// The states `model` uses, in the public order ([`ix`]): drive states (the servo's integral
+/// terms only in supply mode servo), then q_i, then q_i'.
 pub fn active_states(model: &Model) -> Vec<usize> {
     let n = model.modal().n;
-    let drive = 0..ix::Q;
+    let servo = model.params().supply.mode == SupplyMode::Servo;
+    let drive = (0..ix::Q).filter(move |&i| servo || !matches!(i, ix::Z_D | ix::Z_Q | ix::Z_W));
     let arm = (ix::Q..ix::Q + n).chain(ix::QD..ix::QD + n);
     match model.variant {
         Variant::Drive => drive.collect(),
@@ -522,7 +529,8 @@ pub fn at_synchronous(
 
 /// The linear model at the operating point `model` naturally has: the synchronous steady state
 /// for a drive on a direct or ramp supply, else the equilibrium nearest its initial state with
-/// zero inputs (the ideal supply moves the base kinematically and has none).
+/// zero inputs at t = 0 (a servo at standstill before its move; the ideal supply moves the base
+/// kinematically and has none).
 pub fn linearize(
     model: &Model,
     inputs_ix: &[usize],
@@ -541,7 +549,9 @@ pub fn linearize(
                         .into(),
                 )
             }
-            SupplyMode::External => {}
+            // A servo holding its position (before the move starts) and an external supply
+            // at rest have an equilibrium.
+            SupplyMode::External | SupplyMode::Servo => {}
         }
     }
     let mut guess = model.initial_state();
