@@ -4,9 +4,11 @@ use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use fmu_build::cosim::{self, CosimOptions};
 use fmu_build::crosscheck;
+use fmu_build::dependencies;
 use fmu_build::experiments;
 use fmu_build::importer::{self, number, SimOptions, Table};
 use fmu_build::pipeline::{self, BuildOptions};
+use fmu_build::portable::Linking;
 use fmu_build::ssp;
 use fmu_build::symbols;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -34,6 +36,10 @@ enum Cmd {
         /// Pack even if the exports are not exactly the FMI 2.0 API (reported as a warning)
         #[arg(long)]
         skip_symbol_check: bool,
+        /// Link with the system's toolchain instead of the portable zig link (also
+        /// RP_FMU_NATIVE_LINK=1); the binaries then need this machine's glibc
+        #[arg(long)]
+        native_link: bool,
     },
     /// Simulate one FMU through its C interface
     Run {
@@ -139,7 +145,8 @@ enum Cmd {
         #[arg(long, value_name = "DIR", default_value = "results")]
         out: PathBuf,
     },
-    /// Check that a shared object exports exactly the 44 FMI 2.0 functions
+    /// Check that a shared object exports exactly the 44 FMI 2.0 functions, needs at most
+    /// GLIBC_2.17 and no library beyond libc, libm, libpthread, libdl, libgcc_s and the loader
     Check {
         /// The .so file
         so: PathBuf,
@@ -236,12 +243,21 @@ fn run(cli: Cli) -> Result<()> {
         Cmd::Build {
             out,
             skip_symbol_check,
+            native_link,
         } => {
             let opts = BuildOptions {
                 check_symbols: !skip_symbol_check,
+                linking: if native_link {
+                    Linking::Native
+                } else {
+                    Linking::from_env()
+                },
             };
             let built = pipeline::build_with(&out, &opts)?;
-            println!("library: {}", built.so.display());
+            println!("library: {} ({:?} link)", built.so.display(), built.linking);
+            if let Ok(deps) = &built.dependencies {
+                println!("dependencies: {}", deps.summary());
+            }
             if let Ok(report) = &built.symbols {
                 println!(
                     "exports: the {} FMI 2.0 functions{}",
@@ -369,17 +385,29 @@ fn run(cli: Cli) -> Result<()> {
             println!("wrote {}\nwrote {}", csv.display(), svg.display());
         }
         Cmd::Check { so } => {
-            let report = symbols::check(&so)?;
-            println!(
-                "{}: exports exactly the {} FMI 2.0 functions",
-                so.display(),
-                report.exports.fmi2_functions.len()
-            );
-            if !report.exports.toolchain.is_empty() {
+            // Both checks run and report before either fails the command.
+            let deps = dependencies::check(&so);
+            let exports = symbols::check(&so);
+            if let Ok(d) = &deps {
+                println!("{}: {}", so.display(), d.summary());
+            }
+            if let Ok(report) = &exports {
                 println!(
-                    "also exported, by the linker: {}",
-                    report.exports.toolchain.join(", ")
+                    "{}: exports exactly the {} FMI 2.0 functions",
+                    so.display(),
+                    report.exports.fmi2_functions.len()
                 );
+                if !report.exports.toolchain.is_empty() {
+                    println!(
+                        "also exported, by the linker: {}",
+                        report.exports.toolchain.join(", ")
+                    );
+                }
+            }
+            match (deps, exports) {
+                (Ok(_), Ok(_)) => {}
+                (Err(e), Ok(_)) | (Ok(_), Err(e)) => return Err(e),
+                (Err(a), Err(b)) => anyhow::bail!("{a:#}\nerror: {b:#}"),
             }
         }
         Cmd::Ssp {

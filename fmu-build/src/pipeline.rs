@@ -1,9 +1,11 @@
 //! The whole build: compile the cdylib, check its exports, write the model descriptions into
 //! the workspace and pack the three FMUs.
 
-use crate::{package, symbols, xml};
+use crate::portable::{self, Linking};
+use crate::{dependencies, package, symbols, xml};
 use anyhow::{bail, ensure, Context, Result};
 use rp_fmu::variables::ModelKind;
+use std::fs::File;
 use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -15,6 +17,11 @@ pub struct BuildOutput {
     pub so: PathBuf,
     /// Its export check (also when the check was not enforced).
     pub symbols: Result<symbols::Report, String>,
+    /// Its glibc versions and libraries, or why they exceed the floor (an error only reported
+    /// for a native link).
+    pub dependencies: Result<dependencies::Dependencies, String>,
+    /// How it was linked.
+    pub linking: Linking,
     /// `<workspace>/modelDescription/<Identifier>.xml`.
     pub descriptions: Vec<PathBuf>,
     /// `<out_dir>/<Identifier>.fmu`.
@@ -27,12 +34,18 @@ pub struct BuildOptions {
     /// Fail when the exports are not exactly the FMI 2.0 API (default true). Off, the
     /// problems are only reported: useful while the exports are being written.
     pub check_symbols: bool,
+    /// Portable (default; `RP_FMU_NATIVE_LINK=1` makes it native) or native link. A portable
+    /// binary that needs more than glibc 2.17 or a library outside
+    /// [`dependencies::ALLOWED_LIBRARIES`] fails the build; a native one is only reported,
+    /// since it needs the build machine's glibc by choice.
+    pub linking: Linking,
 }
 
 impl Default for BuildOptions {
     fn default() -> Self {
         BuildOptions {
             check_symbols: true,
+            linking: Linking::from_env(),
         }
     }
 }
@@ -42,12 +55,16 @@ fn workspace_manifest() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../Cargo.toml")
 }
 
-fn cargo() -> Command {
-    Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
+fn cargo_path() -> PathBuf {
+    std::env::var_os("CARGO").map_or_else(|| "cargo".into(), PathBuf::from)
 }
 
-/// The workspace root, as Cargo reports it.
-pub fn workspace_root() -> Result<PathBuf> {
+fn cargo() -> Command {
+    Command::new(cargo_path())
+}
+
+/// One field of `cargo metadata` for this workspace.
+fn metadata(field: &str) -> Result<PathBuf> {
     let out = cargo()
         .args([
             "metadata",
@@ -67,31 +84,107 @@ pub fn workspace_root() -> Result<PathBuf> {
     );
     let meta: serde_json::Value =
         serde_json::from_slice(&out.stdout).context("parsing cargo metadata's output")?;
-    let root = meta["workspace_root"]
+    let value = meta[field]
         .as_str()
-        .context("cargo metadata gave no workspace_root")?;
-    Ok(PathBuf::from(root))
+        .with_context(|| format!("cargo metadata gave no {field}"))?;
+    Ok(PathBuf::from(value))
 }
 
-/// Runs `cargo build --release -p rp-fmu --lib` and returns the cdylib it produced, read from
-/// Cargo's JSON messages so that a custom target directory is honoured.
-pub fn compile() -> Result<PathBuf> {
-    let mut child = cargo()
-        .args([
-            "build",
-            "--release",
-            "-p",
-            "rp-fmu",
-            "--lib",
-            "--message-format=json-render-diagnostics",
-            "--manifest-path",
-        ])
-        .arg(workspace_manifest())
+/// The workspace root, as Cargo reports it.
+pub fn workspace_root() -> Result<PathBuf> {
+    metadata("workspace_root")
+}
+
+/// The target directory, as Cargo reports it (`CARGO_TARGET_DIR` and config honoured).
+pub fn target_dir() -> Result<PathBuf> {
+    metadata("target_directory")
+}
+
+/// What [`compile`] builds.
+#[derive(Clone, Debug)]
+pub struct CompileOptions {
+    /// Portable (the default, see [`portable`]) or native link.
+    pub linking: Linking,
+    /// Cargo features of rp-fmu to turn on.
+    pub features: Vec<String>,
+}
+
+impl Default for CompileOptions {
+    fn default() -> Self {
+        CompileOptions {
+            linking: Linking::from_env(),
+            features: Vec::new(),
+        }
+    }
+}
+
+/// The one place the library is built: `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`
+/// (installing the tools on first use) or `cargo build` for a native link, in release mode with
+/// `opts.features`. Returns a private copy of the cdylib, found from Cargo's JSON messages (so
+/// a custom target directory is honoured) and copied to
+/// `<target>/fmu-build/<linking>[-<features>]/librp_fmu.so` while a lock is held: Cargo writes
+/// every feature set to the same file, and another build may start right after this one.
+pub fn compile(opts: &CompileOptions) -> Result<PathBuf> {
+    let target = target_dir()?;
+    let mut name = match opts.linking {
+        Linking::Portable => "portable".to_string(),
+        Linking::Native => "native".to_string(),
+    };
+    for f in &opts.features {
+        name += "-";
+        name += f;
+    }
+    let dir = target.join("fmu-build").join(&name);
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let lock_path = target.join("fmu-build").join("compile.lock");
+    let lock =
+        File::create(&lock_path).with_context(|| format!("creating {}", lock_path.display()))?;
+    lock.lock()
+        .with_context(|| format!("locking {}", lock_path.display()))?;
+
+    let mut cmd = match opts.linking {
+        Linking::Portable => {
+            let tools = portable::ensure_tools(&target.join("tools"), &cargo_path())?;
+            let mut cmd = tools.command();
+            cmd.args(["--target", portable::TARGET]);
+            cmd
+        }
+        Linking::Native => {
+            let mut cmd = cargo();
+            cmd.arg("build");
+            cmd
+        }
+    };
+    cmd.args([
+        "--release",
+        "-p",
+        "rp-fmu",
+        "--lib",
+        "--message-format=json-render-diagnostics",
+    ]);
+    if !opts.features.is_empty() {
+        cmd.arg("--features").arg(opts.features.join(","));
+    }
+    let what = format!("{cmd:?}");
+    let built = run_cargo(cmd.arg("--manifest-path").arg(workspace_manifest()), &what)?;
+    let copy = dir.join("librp_fmu.so");
+    let partial = dir.join("librp_fmu.so.partial");
+    std::fs::copy(&built, &partial)
+        .with_context(|| format!("copying {} to {}", built.display(), partial.display()))?;
+    // The rename is atomic: a reader of the previous copy keeps reading the previous file.
+    std::fs::rename(&partial, &copy)
+        .with_context(|| format!("renaming {} to {}", partial.display(), copy.display()))?;
+    Ok(copy)
+}
+
+/// Runs a `cargo build`-like command with JSON messages and returns the cdylib of rp-fmu.
+fn run_cargo(cmd: &mut Command, what: &str) -> Result<PathBuf> {
+    let mut child = cmd
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
         .stdin(Stdio::null())
         .spawn()
-        .context("starting cargo build")?;
+        .with_context(|| format!("starting {what}"))?;
     let stdout = child.stdout.take().context("cargo build has no stdout")?;
     let mut so = None;
     for line in std::io::BufReader::new(stdout).lines() {
@@ -117,10 +210,7 @@ pub fn compile() -> Result<PathBuf> {
         }
     }
     let status = child.wait().context("waiting for cargo build")?;
-    ensure!(
-        status.success(),
-        "cargo build --release -p rp-fmu --lib failed ({status})"
-    );
+    ensure!(status.success(), "{what} failed ({status})");
     match so {
         Some(p) if p.is_file() => Ok(p),
         Some(p) => bail!("cargo reported {} but it does not exist", p.display()),
@@ -151,7 +241,10 @@ pub fn build(out_dir: &Path) -> Result<BuildOutput> {
 
 /// [`build`] with options.
 pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
-    let so = compile()?;
+    let so = compile(&CompileOptions {
+        linking: opts.linking,
+        features: Vec::new(),
+    })?;
     let workspace = workspace_root()?;
     let date = xml::generation_date();
     let descriptions = write_descriptions(&workspace, &date)?;
@@ -162,6 +255,13 @@ pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
         }
         eprintln!("warning: {e}");
     }
+    let dependencies = dependencies::check(&so).map_err(|e| format!("{e:#}"));
+    if let Err(e) = &dependencies {
+        if opts.linking == Linking::Portable {
+            bail!("{e}");
+        }
+        eprintln!("warning (native link): {e}");
+    }
     let fmus = ModelKind::ALL
         .into_iter()
         .map(|kind| package::package_with_date(kind, &so, out_dir, &date))
@@ -169,6 +269,8 @@ pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
     Ok(BuildOutput {
         so,
         symbols,
+        dependencies,
+        linking: opts.linking,
         descriptions,
         fmus,
     })
