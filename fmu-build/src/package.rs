@@ -45,8 +45,15 @@ pub fn package_with_date(
         std::fs::read(so_path).with_context(|| format!("reading {}", so_path.display()))?;
     std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let path = out_dir.join(format!("{}.fmu", kind.identifier()));
+    // Written next to its place and renamed into it: a test or importer reading the previous
+    // archive meanwhile keeps reading a whole file.
+    let partial = out_dir.join(format!(
+        ".{}.fmu.{}.partial",
+        kind.identifier(),
+        std::process::id()
+    ));
     let write = || -> Result<()> {
-        let file = File::create(&path)?;
+        let file = File::create(&partial)?;
         let mut zip = ZipWriter::new(BufWriter::new(file));
         // A fixed timestamp keeps the archive byte-for-byte reproducible.
         let options = SimpleFileOptions::default()
@@ -60,6 +67,7 @@ pub fn package_with_date(
         zip.start_file(doc, options.unix_permissions(0o644))?;
         zip.write_all(documentation(kind).as_bytes())?;
         zip.finish()?.flush()?;
+        std::fs::rename(&partial, &path)?;
         Ok(())
     };
     write().with_context(|| format!("writing {}", path.display()))?;

@@ -226,7 +226,14 @@ pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> 
         .into_iter()
         .map(|kind| {
             let path = dir.join(format!("{}.xml", kind.identifier()));
-            std::fs::write(&path, xml::model_description(kind, date))
+            // Renamed into place: the drift test may read the file while a build rewrites it.
+            let partial = dir.join(format!(
+                ".{}.xml.{}.partial",
+                kind.identifier(),
+                std::process::id()
+            ));
+            std::fs::write(&partial, xml::model_description(kind, date))
+                .and_then(|()| std::fs::rename(&partial, &path))
                 .with_context(|| format!("writing {}", path.display()))?;
             Ok(path)
         })

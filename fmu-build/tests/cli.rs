@@ -91,6 +91,50 @@ fn check_accepts_the_packaged_binary() {
     let o = fmu_build(&["check", so.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("exactly the 44"), "{}", stdout(&o));
+    let glibc = stdout(&o)
+        .split("needs GLIBC_2.")
+        .nth(1)
+        .and_then(|s| s.split(' ').next())
+        .and_then(|m| m.parse::<u32>().ok())
+        .unwrap_or_else(|| panic!("no glibc version in {}", stdout(&o)));
+    assert!(glibc <= 17, "{}", stdout(&o));
+}
+
+/// The opt-out: `build --native-link` links with the system toolchain, warns that the binary
+/// exceeds the floor (on a build machine with a newer glibc) and `check` then fails naming it.
+#[test]
+fn a_native_link_is_reported_and_check_names_the_versions_above_the_floor() {
+    let out = tempfile::tempdir().unwrap();
+    let o = fmu_build(&[
+        "build",
+        "--native-link",
+        "--out",
+        out.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("(Native link)"), "{}", stdout(&o));
+    let so = extract_binary(&out.path().join("RPSystem.fmu"), "RPSystem", out.path());
+    let deps = fmu_build::dependencies::read(&std::fs::read(&so).unwrap()).unwrap();
+    let c = fmu_build(&["check", so.to_str().unwrap()]);
+    assert!(stdout(&c).contains("exactly the 44"), "{}", stdout(&c));
+    match deps.max_glibc() {
+        Some(max) if max > fmu_build::dependencies::GLIBC_FLOOR => {
+            assert!(
+                stderr(&o).contains("warning (native link)"),
+                "{}",
+                stderr(&o)
+            );
+            assert_eq!(c.status.code(), Some(1), "{}", stdout(&c));
+            let e = stderr(&c);
+            assert!(e.contains(&format!("needs {max} at most")), "{e}");
+            assert!(
+                e.contains("versions above GLIBC_2.17") && e.contains(&max.to_string()),
+                "{e}"
+            );
+        }
+        // A build machine with an old glibc links within the floor natively too.
+        _ => assert!(c.status.success(), "{}", stderr(&c)),
+    }
 }
 
 #[test]

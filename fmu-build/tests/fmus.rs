@@ -6,7 +6,7 @@ mod common;
 use fmu_build::cosim::{cosimulate, CosimOptions};
 use fmu_build::importer::{simulate, FmiError, Fmu, SimOptions, Status, Table};
 use fmu_build::xml::model_description;
-use fmu_build::{package, symbols};
+use fmu_build::{dependencies, package, symbols};
 use rp_fmu::variables::ModelKind;
 use std::f64::consts::PI;
 use std::fs::File;
@@ -83,6 +83,31 @@ fn binaries_export_exactly_the_fmi2_api() {
             report.exports.foreign
         );
         assert_eq!(report.exports.fmi2_functions.len(), 44);
+    }
+}
+
+/// Issue 14: the packed binaries load on every Linux from glibc 2.17 (manylinux2014) on.
+#[test]
+fn binaries_need_at_most_glibc_2_17_and_only_system_libraries() {
+    for kind in ModelKind::ALL {
+        let id = kind.identifier();
+        let deps = dependencies::read(&entries(kind)[1].2).unwrap();
+        let max = deps.max_glibc().expect("a glibc version need");
+        assert!(max <= dependencies::GLIBC_FLOOR, "{id}: {}", deps.summary());
+        assert!(
+            deps.above_floor().is_empty(),
+            "{id}: {:?}",
+            deps.above_floor()
+        );
+        assert!(
+            deps.needed.iter().any(|n| n == "libc.so.6"),
+            "{id}: {deps:?}"
+        );
+        assert!(
+            deps.foreign_libraries().is_empty(),
+            "{id}: {:?}",
+            deps.foreign_libraries()
+        );
     }
 }
 
