@@ -122,8 +122,9 @@ impl Default for CompileOptions {
 /// (installing the tools on first use) or `cargo build` for a native link, in release mode with
 /// `opts.features`. Returns a private copy of the cdylib, found from Cargo's JSON messages (so
 /// a custom target directory is honoured) and copied to
-/// `<target>/fmu-build/<linking>[-<features>]/librp_fmu.so` while a lock is held: Cargo writes
-/// every feature set to the same file, and another build may start right after this one.
+/// `<target>/fmu-build/<linking>[-<features>]/librp_fmu.so` while a lock is held, since another
+/// build may start right after this one. A build with features has its own Cargo target
+/// directory below that folder.
 pub fn compile(opts: &CompileOptions) -> Result<PathBuf> {
     let target = target_dir()?;
     let mut name = match opts.linking {
@@ -163,7 +164,12 @@ pub fn compile(opts: &CompileOptions) -> Result<PathBuf> {
         "--message-format=json-render-diagnostics",
     ]);
     if !opts.features.is_empty() {
-        cmd.arg("--features").arg(opts.features.join(","));
+        // A target directory of its own: Cargo writes every feature set of a cdylib to the same
+        // file, so sharing one would relink at every switch between feature sets.
+        cmd.arg("--features")
+            .arg(opts.features.join(","))
+            .arg("--target-dir")
+            .arg(dir.join("cargo-target"));
     }
     let what = format!("{cmd:?}");
     let built = run_cargo(cmd.arg("--manifest-path").arg(workspace_manifest()), &what)?;

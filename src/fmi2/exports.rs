@@ -355,7 +355,12 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// FMI 2.0 contract: `c` from fmi2Instantiate.
 #[no_mangle]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    call(c, "fmi2Terminate", Function::Terminate, Instance::terminate)
+    call(c, "fmi2Terminate", Function::Terminate, |inst| {
+        if cfg!(feature = "panic-probe") {
+            panic!("panic-probe: fmi2Terminate panics on purpose (test-only feature)");
+        }
+        inst.terminate()
+    })
 }
 
 /// # Safety
