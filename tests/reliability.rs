@@ -8,7 +8,7 @@
 //! |---|---|---|---|
 //! | 1 | `bad_call_matrix` | 40 functions x every reachable state (co-simulation: instantiated, initializationMode, stepComplete, stepFailed, terminated, error; model exchange: instantiated, initializationMode, eventMode, continuousTimeMode, terminated, error) x 292 argument cases (NULL arrays with n > 0, unknown, out-of-range and foreign value references, wrong types, NaN, infinite and huge values, absurd parameters, bad steps and communication points, truncated, flipped, random and resealed serialized states, foreign FMU states, bad status kinds), 3 models: the exact status, the state afterwards, a message for every non-OK status, then fmi2Reset and a fresh start work. Plus every function with a NULL instance, fmi2GetTypesPlatform and fmi2GetVersion, and fmi2Instantiate with bad GUIDs, fmuTypes, names, callbacks and malformed resource URIs | 10 447 cases (10 236 + 43 + 168) in 0.2 s |
 //! | 2 | `random_call_sequences` | proptest, random calls with random arguments (garbage value references, NaN, inf, huge values, bad steps and points, FMU states, re-instantiation) against a model of the state machine: a status the rules allow, the predicted state (no illegal call accepted), a message for non-OK, no panic caught at the boundary, fmi2OK GetReal values finite | 2 000 sequences, ~400 000 calls, 3 s (`RP_FMU_SEQUENCES`, `PROPTEST_RNG_SEED` change them; 20 000 sequences / 4 million calls were run once) |
-//! | 3 | `memory_workload`; `valgrind_workload` via `tests/valgrind.sh` | instantiate/free cycles with steps, FMU state get/set/free, serialize/deserialize, refused and warned instantiation, error paths: 0 memcheck errors, 0 bytes definitely lost | 300 cycles always; 10 000 under valgrind (~40 s) |
+//! | 3 | `memory_workload`; `valgrind_workload` and F5's test via `tests/valgrind.sh` | instantiate/free cycles with steps, FMU state get/set/free, serialize/deserialize, refused and warned instantiation, error paths: 0 memcheck errors, 0 bytes definitely lost | 300 cycles always; 10 000 under valgrind (~40 s) |
 //! | 4 | `eight_instances_on_two_threads_are_bit_identical_to_a_sequential_run` | 8 instances made on one thread, stepped on 2 others in lock step, give every Real variable bit-identical to a run one after another | 8 x 300 steps |
 //! | 5 | `blow_ups_are_discards_...`, `a_step_beyond_the_step_budget_...`, `huge_steps_end_in_bounded_time` | parameter sets that blow the model up give fmi2Discard with fmi2LastSuccessfulTime and fmi2Terminated, never NaN with fmi2OK (also in model exchange); screw.K = 1e12 gives a Discard naming the step budget in bounded time, and a rollback recovers | 11 parameter sets; 2 models; 6 huge steps |
 //! | 6 | `serialized_states_resume_bit_for_bit_in_a_fresh_process` | a state serialized mid-run (inputs, input derivatives, a retuned frequency in it) and resumed by a child process reproduces the uninterrupted run bit for bit | 3 models x CS and ME |
@@ -1074,7 +1074,7 @@ fn forged_serialized_states_are_refused_or_harmless() {
 // -- Findings ---------------------------------------------------------------------------------
 // Where the first run of this suite found the FMU departing from the standard (or from the
 // suite's finiteness rule); each is fixed and its test now runs with the rest (F5, a leak, only
-// shows under valgrind: tests/valgrind.sh). The suite above asserts the implementation's
+// shows under valgrind: tests/valgrind.sh runs it). The suite above asserts the implementation's
 // behaviour exactly and counts
 // these cases where they occur.
 
@@ -1171,15 +1171,21 @@ fn finding_f4_set_integer_is_refused_in_continuous_time_mode() {
     );
 }
 
-/// Run under valgrind, this leaks: fmi2FreeInstance does not free FMU states the importer did
-/// not free (FMI 2.0 §2.1.5: fmi2FreeInstance "frees all the allocated memory ... allocated by
-/// the functions of the FMU interface").
-/// `valgrind --leak-check=full <test binary> --ignored --exact finding_f5_free_instance_leaves_no_fmu_state_behind`
+/// FMI 2.0 §2.1.5: fmi2FreeInstance "frees all the allocated memory ... allocated by the
+/// functions of the FMU interface", so FMU states the importer never freed go with their
+/// instance. Only memcheck sees a leak: tests/valgrind.sh runs this under valgrind (part of
+/// `bash tests/run_all.sh`) and fails on any byte definitely lost.
 #[test]
-#[ignore = "finding F5: run under valgrind; an FMU state not freed outlives fmi2FreeInstance"]
+#[ignore = "finding F5: run under valgrind by tests/valgrind.sh"]
 fn finding_f5_free_instance_leaves_no_fmu_state_behind() {
-    let fmu = Fmu::new(ModelKind::RpSystem);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, fmi2OK);
-    drop(fmu);
+    for kind in ModelKind::ALL {
+        let fmu = Fmu::new(kind);
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut s) }, fmi2OK);
+        let mut t: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut t) }, fmi2OK);
+        assert!(!s.is_null() && !t.is_null() && s != t);
+        drop(fmu);
+    }
+    println!("F5: instance freed with a state held");
 }
