@@ -6,5 +6,6 @@
 //! `fmu-build` writes into `modelDescription.xml`.
 
 pub mod fmi2;
+pub mod fmu;
 pub mod model;
 pub mod variables;

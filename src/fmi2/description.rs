@@ -71,10 +71,7 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 ];
 
 /// Default experiment: start, stop, step size [s] and relative tolerance.
-pub const DEFAULT_START: f64 = 0.0;
-pub const DEFAULT_STOP: f64 = 1.0;
-pub const DEFAULT_STEP: f64 = 1e-4;
-pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+pub use crate::fmu::{DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
 
 /// Model version, from the crate.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -115,22 +112,5 @@ fn compute_guid(kind: ModelKind) -> String {
     for v in variables::variables(kind) {
         let _ = write!(text, "{v:?}{:?}|", v.start());
     }
-    let h = fnv1a_128(text.as_bytes());
-    let hex = format!("{h:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..32]
-    )
-}
-
-fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e_07bb0142_62b82175_6295c58d;
-    const PRIME: u128 = 0x00000000_01000000_00000000_0000013b;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ u128::from(b)).wrapping_mul(PRIME))
+    crate::fmu::uuid_of(&text)
 }

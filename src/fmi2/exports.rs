@@ -9,8 +9,9 @@ use super::description;
 use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
 use super::logger::{log_raw, Category, Logger};
 use super::types::*;
+use crate::fmu::ffi::{c_str, c_strings, out, slice, slice_mut, state_id};
 use crate::variables::{ModelKind, Type};
-use std::ffi::{c_char, CStr, CString};
+use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;
 
@@ -46,68 +47,6 @@ fn call(
     }
 }
 
-/// `n` elements at `p` as a slice; `n == 0` never touches `p`.
-///
-/// # Safety
-/// If `n > 0` and `p` is not null, `p` must point to `n` readable elements (the FMI contract
-/// for array arguments).
-unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]> {
-    if n == 0 {
-        return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(Fail::error(format!("{what} is NULL but its length is {n}")));
-    }
-    if n.checked_mul(std::mem::size_of::<T>())
-        .is_none_or(|b| b > isize::MAX as usize)
-    {
-        return Err(Fail::error(format!("{what} length {n} is impossible")));
-    }
-    // SAFETY: non-null, length checked against the address space, and valid per the caller.
-    Ok(unsafe { std::slice::from_raw_parts(p, n) })
-}
-
-/// Like [`slice`], writable.
-///
-/// # Safety
-/// If `n > 0` and `p` is not null, `p` must point to `n` writable elements.
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mut [T]> {
-    if n == 0 {
-        return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(Fail::error(format!("{what} is NULL but its length is {n}")));
-    }
-    if n.checked_mul(std::mem::size_of::<T>())
-        .is_none_or(|b| b > isize::MAX as usize)
-    {
-        return Err(Fail::error(format!("{what} length {n} is impossible")));
-    }
-    // SAFETY: non-null, length checked against the address space, and valid per the caller.
-    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
-}
-
-/// A C string argument, if not NULL and UTF-8.
-///
-/// # Safety
-/// `p` must be NULL or point to a NUL-terminated string.
-unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
-    if p.is_null() {
-        return None;
-    }
-    // SAFETY: non-null and NUL-terminated per the caller.
-    unsafe { CStr::from_ptr(p) }.to_str().ok()
-}
-
-/// An out-pointer argument.
-///
-/// # Safety
-/// `p` must be NULL or point to a writable `T`.
-unsafe fn out<'a, T>(p: *mut T, what: &str) -> CallResult<&'a mut T> {
-    // SAFETY: NULL is checked; otherwise valid per the caller.
-    unsafe { p.as_mut() }.ok_or_else(|| Fail::error(format!("{what} is NULL")))
-}
-
 // ---------------------------------------------------------------------------------------------
 // Common functions
 
@@ -136,14 +75,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         Function::SetDebugLogging,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            let cats = unsafe { slice(categories, n, "categories") }?;
-            let mut names = Vec::with_capacity(n);
-            for (k, &p) in cats.iter().enumerate() {
-                // SAFETY: each element is NULL or a C string (FMI contract).
-                let name = unsafe { c_str(p) }
-                    .ok_or_else(|| Fail::error(format!("categories[{k}] is NULL or not UTF-8")))?;
-                names.push(name);
-            }
+            let names = unsafe { c_strings(categories, n) }?;
             inst.set_debug_logging(logging_on != fmi2False, &names)
         },
     )
@@ -239,7 +171,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 description::guid(ModelKind::RpSystem)
             ));
         };
-        if let Some(served) = super::library::served_model().filter(|m| *m != kind) {
+        if let Some(served) = crate::fmu::library::served_model().filter(|m| *m != kind) {
             return error(&format!(
                 "GUID {guid_str} belongs to {}, but this binary is {}.so, whose GUID is {}",
                 kind.identifier(),
@@ -522,10 +454,6 @@ pub unsafe extern "C" fn fmi2SetString(
 // An fmi2FMUstate is only an identity here: the instance keeps the states it hands out and
 // looks a pointer up among them, so a stale or foreign pointer is refused, never dereferenced.
 
-fn state_id(state: fmi2FMUstate) -> Option<usize> {
-    (!state.is_null()).then_some(state as usize)
-}
-
 /// # Safety
 /// FMI 2.0 contract: `state` points to a writable fmi2FMUstate.
 #[no_mangle]
@@ -661,9 +589,6 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                     slice_mut(dv_unknown, n_unknown, "dvUnknown")?,
                 )
             };
-            if let Some(v) = seed.iter().find(|v| !v.is_finite()) {
-                return Err(Fail::error(format!("dvKnown holds a non-finite value {v}")));
-            }
             inst.directional_derivative(u, k, seed, res)
         },
     )
@@ -910,7 +835,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     call(c, "fmi2SetTime", Function::SetTime, |inst| {
-        inst.set_time(time)
+        inst.core().set_time(time)
     })
 }
 
@@ -928,7 +853,8 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(
         Function::SetContinuousStates,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            inst.set_continuous_states(unsafe { slice(x, nx, "x") }?)
+            inst.core()
+                .set_continuous_states(unsafe { slice(x, nx, "x") }?)
         },
     )
 }
@@ -943,7 +869,8 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
 ) -> fmi2Status {
     call(c, "fmi2GetDerivatives", Function::GetStateValues, |inst| {
         // SAFETY: FMI contract for the array argument.
-        inst.derivatives(unsafe { slice_mut(dx, nx, "derivatives") }?)
+        inst.core()
+            .derivatives(unsafe { slice_mut(dx, nx, "derivatives") }?)
     })
 }
 
@@ -962,7 +889,7 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
         |inst| {
             // SAFETY: FMI contract for the array argument.
             unsafe { slice_mut(z, nz, "eventIndicators") }?;
-            inst.event_indicators(nz)
+            inst.core().event_indicators(nz)
         },
     )
 }
@@ -981,7 +908,8 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(
         Function::GetStateValues,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            inst.continuous_states(unsafe { slice_mut(x, nx, "x") }?)
+            inst.core()
+                .continuous_states(unsafe { slice_mut(x, nx, "x") }?)
         },
     )
 }
@@ -1000,7 +928,8 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
         Function::GetNominals,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            inst.nominals(unsafe { slice_mut(x_nominal, nx, "x_nominal") }?)
+            inst.core()
+                .nominals(unsafe { slice_mut(x_nominal, nx, "x_nominal") }?)
         },
     )
 }

@@ -5,7 +5,5 @@
 pub mod description;
 pub mod exports;
 pub mod instance;
-pub mod library;
 pub mod logger;
-pub mod serial;
 pub mod types;

@@ -1,17 +1,25 @@
 //! The serialized FMU state: a versioned, self-checking byte format.
 //!
-//! Layout (little endian): magic `RPFMUSTA` | format version u32 | interface u8 (0 co-simulation,
-//! 1 model exchange) | GUID length u8 | GUID | payload length u64 | payload | FNV-1a 64 checksum
-//! of everything before it. A state of another model, another version of the interface, or with
+//! Layout (little endian): magic `RPFMUSTA` | format version u32 | interface u8 ([`Interface`]:
+//! the standard and the interface type) | token length u8 | token (the GUID or instantiation
+//! token) | payload length u64 | payload | FNV-1a 64 checksum of everything before it. A state
+//! of another model, another standard or interface, another version of the interface, or with
 //! a flipped bit is refused before any value is used.
 
-use super::description::guid;
 use crate::model::codec::{Dec, Enc};
-use crate::variables::ModelKind;
 
 const MAGIC: &[u8; 8] = b"RPFMUSTA";
 /// Bumped whenever the payload's layout changes.
 pub const FORMAT_VERSION: u32 = 1;
+
+/// Which standard and interface type a state belongs to (its byte in the header).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    Fmi2CoSimulation = 0,
+    Fmi2ModelExchange = 1,
+    Fmi3CoSimulation = 2,
+    Fmi3ModelExchange = 3,
+}
 
 fn fnv1a_64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
@@ -19,15 +27,16 @@ fn fnv1a_64(bytes: &[u8]) -> u64 {
     })
 }
 
-/// Frames the payload that `write` produces.
-pub fn serialize(kind: ModelKind, model_exchange: bool, write: &dyn Fn(&mut Enc)) -> Vec<u8> {
+/// Frames the payload that `write` produces for a state of `interface` of the model whose
+/// GUID or instantiation token is `token`.
+pub fn serialize(interface: Interface, token: &str, write: &dyn Fn(&mut Enc)) -> Vec<u8> {
     let mut payload = Enc::default();
     write(&mut payload);
-    let g = guid(kind);
+    let g = token;
     let mut out = Vec::with_capacity(payload.0.len() + 80);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
-    out.push(u8::from(model_exchange));
+    out.push(interface as u8);
     out.push(g.len() as u8);
     out.extend_from_slice(g.as_bytes());
     out.extend_from_slice(&(payload.0.len() as u64).to_le_bytes());
@@ -37,11 +46,12 @@ pub fn serialize(kind: ModelKind, model_exchange: bool, write: &dyn Fn(&mut Enc)
     out
 }
 
-/// Checks the frame of `bytes` for `kind`, then hands the payload to `read`, which must use
-/// all of it.
+/// Checks the frame of `bytes` for `interface` and `token` (of the model `identifier`), then
+/// hands the payload to `read`, which must use all of it.
 pub fn deserialize<T>(
-    kind: ModelKind,
-    model_exchange: bool,
+    interface: Interface,
+    token: &str,
+    identifier: &str,
     bytes: &[u8],
     read: &dyn Fn(&mut Dec) -> Result<T, String>,
 ) -> Result<T, String> {
@@ -69,24 +79,22 @@ pub fn deserialize<T>(
             "format version {version}, this library reads version {FORMAT_VERSION}"
         ));
     }
-    let me = match body[12] {
-        0 => false,
-        1 => true,
-        b => return Err(format!("bad interface byte {b}")),
-    };
-    if me != model_exchange {
-        return Err(
-            "a state of the other interface (model exchange versus co-simulation)".to_string(),
-        );
+    if body[12] > Interface::Fmi3ModelExchange as u8 {
+        return Err(format!("bad interface byte {}", body[12]));
+    }
+    if body[12] != interface as u8 {
+        return Err(format!(
+            "a state of the other interface (model exchange versus co-simulation, FMI 2.0 \
+             versus 3.0): byte {}, this instance is {interface:?}",
+            body[12]
+        ));
     }
     let glen = usize::from(body[13]);
     let g = body.get(14..14 + glen).ok_or("truncated GUID")?;
-    if g != guid(kind).as_bytes() {
+    if g != token.as_bytes() {
         return Err(format!(
-            "the state belongs to model {}, not to {} {}",
+            "the state belongs to model {}, not to {identifier} {token}",
             String::from_utf8_lossy(g),
-            kind.identifier(),
-            guid(kind)
         ));
     }
     let rest = &body[14 + glen..];

@@ -1,5 +1,6 @@
 //! Which model this copy of the library serves. The three FMUs carry the same binary under
-//! their own names (`binaries/linux64/<modelIdentifier>.so`), so the file name tells which
+//! their own names (`binaries/linux64/<modelIdentifier>.so`, FMI 3.0:
+//! `binaries/x86_64-linux/<modelIdentifier>.so`), so the file name tells which
 //! GUID an instance may ask for; a binary not named after a model (the workspace's
 //! `librp_fmu.so`, the test harness) serves all three.
 

@@ -1,0 +1,610 @@
+//! What every FMU instance holds whatever the standard: the parameter set, the inputs, the
+//! simulation and the experiment, with the safe Rust behind the value, step, derivative and
+//! model-exchange calls. The standard's layer keeps its state machine apart and tells the core
+//! only the [`Phase`] it is in.
+
+use super::{CallResult, Fail, DEFAULT_START, DEFAULT_TOLERANCE};
+use crate::model::codec::{self, Dec, Enc};
+use crate::model::simulation::{MAX_INPUT_ORDER, N_INPUTS};
+use crate::model::solver::SolverError;
+use crate::model::{Params, Simulation, SupplyMode, NX};
+use crate::variables::{self, Causality, Evaluated, ModelKind, Slot, Type, Variability, Variable};
+
+/// What may be set now, as far as the model is concerned (the layer's state machine decides
+/// whether a set is allowed at all).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// Before the end of initialization: every parameter and input; the simulation is
+    /// rebuilt from the parameters when next needed.
+    Configuring,
+    /// Between steps or in event mode: inputs and tunable parameters, applied to the running
+    /// simulation.
+    Running,
+    /// Model exchange between events: inputs only.
+    ContinuousTime,
+}
+
+/// Everything that evolves in an instance, less the standard's state machine: an FMU state
+/// saves exactly this (with the layer's state).
+#[derive(Clone, Debug)]
+pub struct Core {
+    kind: ModelKind,
+    /// Parameter values as set; always a valid set.
+    params: Params,
+    sim: Simulation,
+    /// Parameters or the experiment changed since `sim` was built.
+    stale: bool,
+    start_time: f64,
+    stop_time: Option<f64>,
+    tolerance: f64,
+    /// Set by a failed step that the simulation cannot recover from.
+    terminate_requested: bool,
+    /// Model exchange: a retune moved the continuous states since the last event iteration.
+    states_changed: bool,
+}
+
+impl Core {
+    /// A new core of `kind` with default parameters and experiment.
+    pub fn new(kind: ModelKind) -> Result<Core, String> {
+        let params = Params::default();
+        let sim = Simulation::new(
+            kind.variant(),
+            params.clone(),
+            DEFAULT_START,
+            DEFAULT_TOLERANCE,
+        )
+        .map_err(|e| format!("default parameters rejected: {e}"))?;
+        Ok(Core {
+            kind,
+            params,
+            sim,
+            stale: false,
+            start_time: DEFAULT_START,
+            stop_time: None,
+            tolerance: DEFAULT_TOLERANCE,
+            terminate_requested: false,
+            states_changed: false,
+        })
+    }
+
+    /// The model.
+    pub fn kind(&self) -> ModelKind {
+        self.kind
+    }
+
+    /// The simulation (for tests and debugging).
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.sim.t
+    }
+
+    /// Whether a failed step asked the importer to stop.
+    pub fn terminate_requested(&self) -> bool {
+        self.terminate_requested
+    }
+
+    /// The experiment's start time [s].
+    pub fn start_time(&self) -> f64 {
+        self.start_time
+    }
+
+    /// Rebuilds the simulation from the parameters if they or the experiment changed.
+    pub fn rebuild_if_stale(&mut self) -> CallResult {
+        if self.stale {
+            let inputs = self.sim.inputs;
+            self.sim = Simulation::new(
+                self.kind.variant(),
+                self.params.clone(),
+                self.start_time,
+                self.tolerance,
+            )
+            .map_err(|e| Fail::error(e.to_string()))?;
+            self.sim.inputs = inputs;
+            self.stale = false;
+        }
+        Ok(())
+    }
+
+    /// The experiment: relative tolerance, start and stop time [s], each checked.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> CallResult {
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return Err(Fail::error(format!(
+                    "tolerance must be in (0, 1), got {tol}"
+                )));
+            }
+        }
+        if !start.is_finite() {
+            return Err(Fail::error(format!(
+                "start time must be finite, got {start}"
+            )));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(Fail::error(format!(
+                    "stop time must be finite and not before the start time {start}, got {stop}"
+                )));
+            }
+        }
+        self.tolerance = tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        self.start_time = start;
+        self.stop_time = stop;
+        self.stale = true;
+        Ok(())
+    }
+
+    /// The end of initialization: the simulation built and its outputs finite.
+    pub fn finish_initialization(&mut self) -> CallResult {
+        self.rebuild_if_stale()?;
+        let o = self.sim.outputs();
+        let finite = [o.speed, o.theta, o.torque, o.x, o.v, o.a, o.w_tip, o.f_base]
+            .iter()
+            .chain(o.i.iter())
+            .chain(o.w_mode.iter())
+            .all(|v| v.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err(Fail::discard(format!(
+                "outputs became non-finite at t = {}",
+                self.sim.t
+            )))
+        }
+    }
+
+    /// The variable with value reference `vr` (in the table's numbering).
+    pub fn lookup(&self, vr: u32) -> CallResult<&'static Variable> {
+        lookup(self.kind, vr)
+    }
+
+    /// Reads the variables `vars` yields, handing the `k`-th value to `write`; a value that is
+    /// not finite is refused with a discard.
+    pub fn get(
+        &mut self,
+        vars: impl Iterator<Item = CallResult<&'static Variable>>,
+        mut write: impl FnMut(usize, f64),
+    ) -> CallResult {
+        self.rebuild_if_stale()?;
+        let mut ev = Evaluated::default();
+        for (k, var) in vars.enumerate() {
+            let var = var?;
+            let v = variables::get(&self.sim, &mut ev, var.slot);
+            if !v.is_finite() {
+                return Err(Fail::discard(format!(
+                    "{} (vr {}) is not finite ({v}) at t = {}",
+                    var.name, var.vr, self.sim.t
+                )));
+            }
+            write(k, v);
+        }
+        Ok(())
+    }
+
+    fn settable(var: &Variable, phase: Phase) -> CallResult {
+        let ok = match (var.causality, var.variability) {
+            (Causality::Input, _) => true,
+            (Causality::Parameter, Variability::Tunable) => phase != Phase::ContinuousTime,
+            (Causality::Parameter, _) => phase == Phase::Configuring,
+            _ => false,
+        };
+        if ok {
+            return Ok(());
+        }
+        let why = match var.causality {
+            Causality::Parameter if var.variability == Variability::Tunable => {
+                "a tunable parameter: in model exchange settable in event mode, not in continuous-time mode"
+            }
+            Causality::Parameter => {
+                "a fixed parameter, settable only before the end of initialization"
+            }
+            Causality::CalculatedParameter => "a calculated parameter and cannot be set",
+            Causality::Output => "an output and cannot be set",
+            Causality::Local => "a state or derivative: set states with SetContinuousStates",
+            Causality::Independent => "the independent variable and cannot be set",
+            Causality::Input => "an input",
+        };
+        Err(Fail::error(format!(
+            "{} (vr {}) is {why}",
+            var.name, var.vr
+        )))
+    }
+
+    /// Writes the values `items` yields: all of them or, on any error, none.
+    pub fn set(
+        &mut self,
+        items: impl Iterator<Item = CallResult<(&'static Variable, f64)>>,
+        phase: Phase,
+    ) -> CallResult {
+        let mut params = self.params.clone();
+        let mut inputs = self.sim.inputs;
+        for item in items {
+            let (var, v) = item?;
+            Self::settable(var, phase)?;
+            let r = match var.causality {
+                Causality::Parameter => variables::set_parameter(&mut params, var.slot, v),
+                _ => variables::set_input(&mut inputs, var.slot, v),
+            };
+            r.map_err(|e| {
+                Fail::error(format!("{} (vr {}) = {v} rejected: {e}", var.name, var.vr))
+            })?;
+        }
+        if params != self.params {
+            if phase == Phase::Running {
+                let before = self.sim.x;
+                variables::retune(&mut self.sim, &params);
+                self.states_changed |= before != self.sim.x;
+            } else {
+                self.stale = true;
+            }
+            self.params = params;
+        }
+        self.sim.inputs = inputs;
+        Ok(())
+    }
+
+    /// Checks a communication step from `t` over `h` and returns its end.
+    pub fn check_step(&mut self, t: f64, h: f64) -> CallResult<f64> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(Fail::error(format!(
+                "communication step size must be finite and > 0, got {h}"
+            )));
+        }
+        let now = self.sim.t;
+        // Communication points are sums of steps: compare them with a tolerance, not ==.
+        let eps = 1e-9 * now.abs().max(1.0);
+        if !t.is_finite() || (t - now).abs() > eps {
+            return Err(Fail::error(format!(
+                "communication point {t} does not follow on the last one: the FMU is at t = {now}"
+            )));
+        }
+        let t_end = t + h;
+        if let Some(stop) = self.stop_time {
+            if t_end > stop + eps {
+                return Err(Fail::error(format!(
+                    "step to {t_end} goes past the stop time {stop}"
+                )));
+            }
+        }
+        self.sim.t = t;
+        Ok(t_end)
+    }
+
+    /// Integrates to `t_end` (one internal step only, if `one_step`): a failure is a discard
+    /// that names the last successful time.
+    pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
+        let t = self.sim.t;
+        let result = if one_step {
+            self.sim.advance_one_step(t_end).map(|_| ())
+        } else {
+            self.sim.advance_to(t_end)
+        };
+        // The integrator accepted only finite states; an output that still overflows (from an
+        // absurd input) is refused where it is read, with a discard, so the step does not pay
+        // for evaluating every output.
+        result.map_err(|e| {
+            self.terminate_requested = matches!(e, SolverError::NonFinite { .. });
+            Fail::discard(format!(
+                "integration from {t} to {t_end} stopped: {e}; the last successful time is {}",
+                self.sim.t
+            ))
+        })
+    }
+
+    /// The knowns and unknowns of a partial derivative: inputs and states as seeds.
+    fn seeds(
+        knowns: &[&'static Variable],
+        seed: &[f64],
+    ) -> CallResult<([f64; NX], [f64; N_INPUTS])> {
+        let mut seed_x = [0.0; NX];
+        let mut seed_u = [0.0; N_INPUTS];
+        for (var, &dv) in knowns.iter().zip(seed) {
+            if !dv.is_finite() {
+                return Err(Fail::error(format!(
+                    "the seed holds a non-finite value {dv}"
+                )));
+            }
+            if var.causality == Causality::Input {
+                seed_u[variables::input_index(var.slot).unwrap_or(0)] += dv;
+            } else if let Some(i) = variables::state_index(var.slot) {
+                seed_x[i] += dv;
+            } else {
+                return Err(Fail::error(format!(
+                    "known {} (vr {}) is neither an input nor a continuous state",
+                    var.name, var.vr
+                )));
+            }
+        }
+        Ok((seed_x, seed_u))
+    }
+
+    /// J·seed: the derivatives of `unknowns` along `seed` over `knowns`, exactly (dual
+    /// numbers).
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[&'static Variable],
+        knowns: &[&'static Variable],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        self.rebuild_if_stale()?;
+        let (seed_x, seed_u) = Self::seeds(knowns, seed)?;
+        let (outputs, dx) = self.sim.directional(&seed_x, &seed_u);
+        for (k, var) in unknowns.iter().enumerate() {
+            out[k] = match var.slot {
+                Slot::Derivative(i) => dx[i].d,
+                Slot::State(i) => seed_x[i],
+                s => match variables::output_value(&outputs, s) {
+                    Some(v) if var.causality == Causality::Output => v.d,
+                    _ => {
+                        return Err(Fail::error(format!(
+                            "unknown {} (vr {}) is neither an output nor a state derivative",
+                            var.name, var.vr
+                        )))
+                    }
+                },
+            };
+        }
+        Ok(())
+    }
+
+    /// seedᵀ·J: one sensitivity per known, each an exact directional derivative along that
+    /// known, weighted by `seed` over the unknowns.
+    pub fn adjoint_derivative(
+        &mut self,
+        unknowns: &[&'static Variable],
+        knowns: &[&'static Variable],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> CallResult {
+        if let Some(v) = seed.iter().find(|v| !v.is_finite()) {
+            return Err(Fail::error(format!(
+                "the seed holds a non-finite value {v}"
+            )));
+        }
+        let mut column = vec![0.0; unknowns.len()];
+        for (j, known) in knowns.iter().enumerate() {
+            self.directional_derivative(unknowns, &[known], &[1.0], &mut column)?;
+            out[j] = column.iter().zip(seed).map(|(c, s)| c * s).sum();
+        }
+        Ok(())
+    }
+
+    /// Output derivatives of first order, exactly; `order(k)` of the `k`-th of `vars`.
+    pub fn output_derivatives(
+        &mut self,
+        vars: &[&'static Variable],
+        order: impl Fn(usize) -> i64,
+        out: &mut [f64],
+    ) -> CallResult {
+        let mut derivs = None;
+        for (k, var) in vars.iter().enumerate() {
+            if var.causality != Causality::Output || var.ty != Type::Real {
+                return Err(Fail::error(format!(
+                    "{} (vr {}) is not a real output",
+                    var.name, var.vr
+                )));
+            }
+            let order = order(k);
+            if order != 1 {
+                return Err(Fail::error(format!(
+                    "derivative order {order} of {} requested; maxOutputDerivativeOrder is 1",
+                    var.name
+                )));
+            }
+            let d = derivs.get_or_insert_with(|| self.sim.output_derivatives());
+            out[k] = variables::output_value(d, var.slot)
+                .map(|v| v.d)
+                .unwrap_or(0.0);
+        }
+        Ok(())
+    }
+
+    /// Input derivatives: the inputs follow their Taylor polynomial over the next steps
+    /// (re-based at every communication point) until set again. All or none.
+    pub fn set_input_derivatives(
+        &mut self,
+        n: usize,
+        item: impl Fn(usize) -> CallResult<(&'static Variable, i64, f64)>,
+    ) -> CallResult {
+        let mut sets = Vec::with_capacity(n);
+        for k in 0..n {
+            let (var, order, v) = item(k)?;
+            let i = variables::input_index(var.slot)
+                .filter(|_| var.causality == Causality::Input)
+                .ok_or_else(|| {
+                    Fail::error(format!("{} (vr {}) is not an input", var.name, var.vr))
+                })?;
+            if !(1..=MAX_INPUT_ORDER as i64).contains(&order) {
+                return Err(Fail::error(format!(
+                    "derivative order {order} of {} is not in 1..={MAX_INPUT_ORDER}",
+                    var.name
+                )));
+            }
+            if !v.is_finite() {
+                return Err(Fail::error(format!(
+                    "derivative of {} is not finite: {v}",
+                    var.name
+                )));
+            }
+            sets.push((i, order as usize, v));
+        }
+        for (i, order, v) in sets {
+            self.sim.set_input_derivative(i, order, v);
+        }
+        Ok(())
+    }
+
+    // -- Model exchange ---------------------------------------------------------------------
+
+    fn states(&self) -> std::ops::Range<usize> {
+        variables::state_indices(self.kind)
+    }
+
+    /// The number of continuous states.
+    pub fn nx(&self) -> usize {
+        self.states().len()
+    }
+
+    fn check_nx(&self, nx: usize) -> CallResult {
+        let n = self.nx();
+        if nx == n {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "{} has {n} continuous states, not {nx}",
+                self.kind.identifier()
+            )))
+        }
+    }
+
+    /// Sets the time [s].
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(Fail::error(format!("time must be finite, got {t}")));
+        }
+        self.sim.t = t;
+        Ok(())
+    }
+
+    /// Sets the continuous states (model-exchange order).
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        self.check_nx(x.len())?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::error(format!("state {k} is not finite: {}", x[k])));
+        }
+        let r = self.states();
+        self.sim.x[r].copy_from_slice(x);
+        Ok(())
+    }
+
+    /// The continuous states.
+    pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
+        self.check_nx(x.len())?;
+        self.rebuild_if_stale()?;
+        x.copy_from_slice(&self.sim.x[self.states()]);
+        Ok(())
+    }
+
+    /// The state derivatives; not finite is a discard.
+    pub fn derivatives(&mut self, dx: &mut [f64]) -> CallResult {
+        self.check_nx(dx.len())?;
+        self.rebuild_if_stale()?;
+        let d = self.sim.derivatives();
+        dx.copy_from_slice(&d[self.states()]);
+        if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::discard(format!(
+                "derivative {k} is not finite at t = {}",
+                self.sim.t
+            )));
+        }
+        Ok(())
+    }
+
+    /// The nominal values of the continuous states.
+    pub fn nominals(&self, out: &mut [f64]) -> CallResult {
+        self.check_nx(out.len())?;
+        out.copy_from_slice(&crate::model::system::NOMINALS[self.states()]);
+        Ok(())
+    }
+
+    /// Event indicators: the models have none.
+    pub fn event_indicators(&self, n: usize) -> CallResult {
+        if n == 0 {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "{} has no event indicators, not {n}",
+                self.kind.identifier()
+            )))
+        }
+    }
+
+    /// The next time event [s]: the end of the V/f ramp (the supply's frequency has a kink
+    /// there), if it is still ahead.
+    pub fn next_time_event(&self) -> Option<f64> {
+        let p = self.sim.model.params();
+        (self.kind != ModelKind::FlexibleArm
+            && p.supply.mode == SupplyMode::Ramp
+            && self.sim.t < p.supply.t_ramp * (1.0 - 1e-12))
+            .then_some(p.supply.t_ramp)
+    }
+
+    /// Whether a retune moved the continuous states since the last call; clears the flag.
+    pub fn take_states_changed(&mut self) -> bool {
+        std::mem::take(&mut self.states_changed)
+    }
+
+    // -- Serialization ----------------------------------------------------------------------
+
+    /// Writes everything into the FMU-state payload.
+    pub fn encode(&self, e: &mut Enc) {
+        codec::put_params(e, &self.params);
+        self.sim.encode(e);
+        e.u8(u8::from(self.stale));
+        e.f64(self.start_time);
+        e.u8(u8::from(self.stop_time.is_some()));
+        e.f64(self.stop_time.unwrap_or(0.0));
+        e.f64(self.tolerance);
+        e.u8(u8::from(self.terminate_requested));
+        e.u8(u8::from(self.states_changed));
+    }
+
+    /// Reads what [`Core::encode`] wrote, checking every value.
+    pub fn decode(kind: ModelKind, d: &mut Dec) -> Result<Core, String> {
+        let params = codec::get_params(d)?;
+        let sim = Simulation::decode(kind.variant(), d)?;
+        let flag = |v: u8| match v {
+            0 => Ok(false),
+            1 => Ok(true),
+            _ => Err(format!("bad flag {v}")),
+        };
+        let stale = flag(d.u8()?)?;
+        let start_time = d.f64()?;
+        let has_stop = flag(d.u8()?)?;
+        let stop = d.f64()?;
+        let tolerance = d.f64()?;
+        let terminate_requested = flag(d.u8()?)?;
+        let states_changed = flag(d.u8()?)?;
+        if !(start_time.is_finite() && stop.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+            return Err("experiment settings out of range".to_string());
+        }
+        Ok(Core {
+            kind,
+            params,
+            sim,
+            stale,
+            start_time,
+            stop_time: has_stop.then_some(stop),
+            tolerance,
+            terminate_requested,
+            states_changed,
+        })
+    }
+}
+
+/// The variable of `kind` with value reference `vr` (in the table's numbering).
+pub fn lookup(kind: ModelKind, vr: u32) -> CallResult<&'static Variable> {
+    variables::by_vr(kind, vr).ok_or_else(|| {
+        Fail::error(format!(
+            "unknown value reference {vr} (no variable of {} has it)",
+            kind.identifier()
+        ))
+    })
+}
+
+/// The error for a variable reached through a function of another type.
+pub fn wrong_type(var: &Variable, function: &str) -> Fail {
+    Fail::error(format!(
+        "{} (vr {}) is of type {:?}, not reachable with {function}",
+        var.name, var.vr, var.ty
+    ))
+}

@@ -1,0 +1,79 @@
+//! The standard-neutral FMU runtime that the FMI 2.0 and FMI 3.0 layers share: the instance's
+//! parameters, inputs and simulation ([`core::Core`]), the FMU states it hands out
+//! ([`store::Store`]), their serialized form ([`serial`]), failed calls ([`Fail`]) and the
+//! pointer and slice checks of the C boundary ([`ffi`]). Knows nothing of either standard's C
+//! types or state machine, and nothing of motors: it reaches the model through
+//! [`crate::variables`] and [`crate::model::Simulation`].
+
+pub mod core;
+pub mod ffi;
+pub mod library;
+pub mod serial;
+pub mod store;
+
+pub use self::core::{Core, Phase};
+
+/// Default experiment: start, stop, step size [s] and relative tolerance.
+pub const DEFAULT_START: f64 = 0.0;
+/// Default stop time [s].
+pub const DEFAULT_STOP: f64 = 1.0;
+/// Default communication step size [s].
+pub const DEFAULT_STEP: f64 = 1e-4;
+/// Default relative tolerance of the integrator.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// How bad a failed call is; each standard maps it to its own status code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Severity {
+    /// The call did nothing that cannot be repeated (a non-finite value, a failed step).
+    Discard,
+    /// An illegal call or argument: the instance moves to its error state.
+    Error,
+}
+
+/// A failed call: how bad, and the message to log.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fail {
+    pub severity: Severity,
+    pub message: String,
+}
+
+impl Fail {
+    /// An error with `message`.
+    pub fn error(message: impl Into<String>) -> Fail {
+        Fail {
+            severity: Severity::Error,
+            message: message.into(),
+        }
+    }
+
+    /// A discard with `message`.
+    pub fn discard(message: impl Into<String>) -> Fail {
+        Fail {
+            severity: Severity::Discard,
+            message: message.into(),
+        }
+    }
+}
+
+/// Result of the safe instance methods.
+pub type CallResult<T = ()> = Result<T, Fail>;
+
+/// A GUID-formatted 128-bit FNV-1a hash of `text`: the identity of a model description, which
+/// changes whenever anything it declares changes.
+pub fn uuid_of(text: &str) -> String {
+    const OFFSET: u128 = 0x6c62272e_07bb0142_62b82175_6295c58d;
+    const PRIME: u128 = 0x00000000_01000000_00000000_0000013b;
+    let h = text
+        .bytes()
+        .fold(OFFSET, |h, b| (h ^ u128::from(b)).wrapping_mul(PRIME));
+    let hex = format!("{h:032x}");
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
+}
