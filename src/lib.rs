@@ -6,6 +6,7 @@
 //! `fmu-build` writes into `modelDescription.xml`.
 
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmu;
 pub mod model;
 pub mod variables;

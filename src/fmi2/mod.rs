@@ -3,6 +3,7 @@
 //! [`crate::variables`] and [`crate::model::Simulation`].
 
 pub mod description;
+#[cfg(feature = "fmi2")]
 pub mod exports;
 pub mod instance;
 pub mod logger;
