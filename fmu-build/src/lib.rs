@@ -17,5 +17,6 @@ pub mod plot;
 pub mod ssp;
 pub mod symbols;
 pub mod xml;
+pub mod xml3;
 
 pub use pipeline::build;

@@ -139,10 +139,14 @@ enum Cmd {
         #[arg(long, value_name = "DIR", default_value = "results")]
         out: PathBuf,
     },
-    /// Check that a shared object exports exactly the 44 FMI 2.0 functions
+    /// Check that a shared object exports exactly the 44 FMI 2.0 functions (or, with
+    /// --fmi3, the 75 FMI 3.0 functions)
     Check {
         /// The .so file
         so: PathBuf,
+        /// Check against FMI 3.0
+        #[arg(long)]
+        fmi3: bool,
     },
     /// Write an SSP 1.0 package of RPDrive + FlexibleArm (SystemStructure.ssd and the FMUs)
     Ssp {
@@ -242,10 +246,12 @@ fn run(cli: Cli) -> Result<()> {
             };
             let built = pipeline::build_with(&out, &opts)?;
             println!("library: {}", built.so.display());
-            if let Ok(report) = &built.symbols {
+            println!("FMI 3.0 library: {}", built.so3.display());
+            if let (Ok(report), Ok(report3)) = (&built.symbols, &built.symbols3) {
                 println!(
-                    "exports: the {} FMI 2.0 functions{}",
-                    report.exports.fmi2_functions.len(),
+                    "exports: the {} FMI 2.0 functions, the {} FMI 3.0 functions{}",
+                    report.exports.functions.len(),
+                    report3.exports.functions.len(),
                     if report.exports.toolchain.is_empty() {
                         String::new()
                     } else {
@@ -256,7 +262,12 @@ fn run(cli: Cli) -> Result<()> {
                     }
                 );
             }
-            for p in built.descriptions.iter().chain(&built.fmus) {
+            for p in built
+                .descriptions
+                .iter()
+                .chain(&built.fmus)
+                .chain(&built.fmus3)
+            {
                 println!("wrote {}", p.display());
             }
         }
@@ -368,12 +379,18 @@ fn run(cli: Cli) -> Result<()> {
             bar.finish_and_clear();
             println!("wrote {}\nwrote {}", csv.display(), svg.display());
         }
-        Cmd::Check { so } => {
-            let report = symbols::check(&so)?;
+        Cmd::Check { so, fmi3 } => {
+            let standard = if fmi3 {
+                symbols::Standard::Fmi3
+            } else {
+                symbols::Standard::Fmi2
+            };
+            let report = symbols::check(&so, standard)?;
             println!(
-                "{}: exports exactly the {} FMI 2.0 functions",
+                "{}: exports exactly the {} {} functions",
                 so.display(),
-                report.exports.fmi2_functions.len()
+                report.exports.functions.len(),
+                standard.name()
             );
             if !report.exports.toolchain.is_empty() {
                 println!(

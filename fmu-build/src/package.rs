@@ -1,6 +1,7 @@
-//! The `.fmu` archive (FMI 2.0 §2.3): model description, binary and documentation.
+//! The `.fmu` archive (FMI 2.0 §2.3, FMI 3.0 §2.5): model description, binary and
+//! documentation.
 
-use crate::xml;
+use crate::{xml, xml3};
 use anyhow::{Context, Result};
 use rp_fmu::variables::{self, Causality, ModelKind, Type};
 use std::fs::File;
@@ -11,6 +12,9 @@ use zip::{CompressionMethod, DateTime, ZipWriter};
 
 /// The platform folder of the binary inside the archive.
 pub const PLATFORM: &str = "linux64";
+
+/// The platform folder of the binary inside an FMI 3.0 archive (§2.5.1.4).
+pub const PLATFORM3: &str = "x86_64-linux";
 
 /// Path of the binary inside the archive of `kind`: named after the modelIdentifier, without
 /// a `lib` prefix, as the standard requires.
@@ -41,29 +45,71 @@ pub fn package_with_date(
     out_dir: &Path,
     date: &str,
 ) -> Result<PathBuf> {
+    let [md, bin, doc] = entries(kind);
+    let path = out_dir.join(format!("{}.fmu", kind.identifier()));
+    write_archive(
+        &path,
+        so_path,
+        [
+            (md, xml::model_description(kind, date)),
+            (bin, String::new()),
+            (doc, documentation2(kind)),
+        ],
+    )?;
+    Ok(path)
+}
+
+/// Packs the FMI 3.0 FMU `<out_dir>/<Identifier>.fmu` of `kind` from the FMI 3.0 shared object
+/// at `so_path`, with its binary at `binaries/x86_64-linux/<Identifier>.so`.
+pub fn package3(kind: ModelKind, so_path: &Path, out_dir: &Path, date: &str) -> Result<PathBuf> {
+    let path = out_dir.join(format!("{}.fmu", kind.identifier()));
+    write_archive(
+        &path,
+        so_path,
+        [
+            (
+                "modelDescription.xml".into(),
+                xml3::model_description(kind, date),
+            ),
+            (
+                format!("binaries/{PLATFORM3}/{}.so", kind.identifier()),
+                String::new(),
+            ),
+            (
+                "documentation/index.html".into(),
+                documentation(kind, "FMI 3.0", &rp_fmu::fmi3::description::token(kind)),
+            ),
+        ],
+    )?;
+    Ok(path)
+}
+
+/// Writes the archive at `path`: the description, the binary read from `so_path` (the second
+/// entry, whose text is ignored) and the documentation.
+fn write_archive(path: &Path, so_path: &Path, entries: [(String, String); 3]) -> Result<()> {
     let binary =
         std::fs::read(so_path).with_context(|| format!("reading {}", so_path.display()))?;
-    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
-    let path = out_dir.join(format!("{}.fmu", kind.identifier()));
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
     let write = || -> Result<()> {
-        let file = File::create(&path)?;
+        let file = File::create(path)?;
         let mut zip = ZipWriter::new(BufWriter::new(file));
         // A fixed timestamp keeps the archive byte-for-byte reproducible.
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
             .last_modified_time(DateTime::default());
-        let [md, bin, doc] = entries(kind);
+        let [(md, md_text), (bin, _), (doc, doc_text)] = entries;
         zip.start_file(md, options.unix_permissions(0o644))?;
-        zip.write_all(xml::model_description(kind, date).as_bytes())?;
+        zip.write_all(md_text.as_bytes())?;
         zip.start_file(bin, options.unix_permissions(0o755))?;
         zip.write_all(&binary)?;
         zip.start_file(doc, options.unix_permissions(0o644))?;
-        zip.write_all(documentation(kind).as_bytes())?;
+        zip.write_all(doc_text.as_bytes())?;
         zip.finish()?.flush()?;
         Ok(())
     };
-    write().with_context(|| format!("writing {}", path.display()))?;
-    Ok(path)
+    write().with_context(|| format!("writing {}", path.display()))
 }
 
 /// Escapes text for HTML element content and double-quoted attributes.
@@ -91,8 +137,14 @@ fn type_name(ty: Type) -> String {
     }
 }
 
-/// `documentation/index.html`: a self-contained page with the model's variables.
-pub fn documentation(kind: ModelKind) -> String {
+/// The FMI 2.0 FMU's `documentation/index.html`.
+pub fn documentation2(kind: ModelKind) -> String {
+    documentation(kind, "FMI 2.0", &rp_fmu::fmi2::description::guid(kind))
+}
+
+/// `documentation/index.html`: a self-contained page with the model's variables, for the
+/// `standard` ("FMI 2.0", "FMI 3.0") whose GUID or token is `token`.
+pub fn documentation(kind: ModelKind, standard: &str, token: &str) -> String {
     use rp_fmu::fmi2::description as d;
     let e = escape_html;
     let mut h = String::new();
@@ -111,10 +163,10 @@ pub fn documentation(kind: ModelKind) -> String {
     h += &format!("<h1>{}</h1>\n", e(kind.identifier()));
     h += &format!("<p>{}</p>\n", e(kind.description()));
     h += &format!(
-        "<p>FMI 2.0 co-simulation, version {}, GUID <code>{}</code>. Default experiment: \
-         {} s to {} s, step {} s, tolerance {}.</p>\n",
+        "<p>{standard} co-simulation and model exchange, version {}, GUID / instantiation token \
+         <code>{}</code>. Default experiment: {} s to {} s, step {} s, tolerance {}.</p>\n",
         e(d::VERSION),
-        e(&d::guid(kind)),
+        e(token),
         xml::real(d::DEFAULT_START),
         xml::real(d::DEFAULT_STOP),
         xml::real(d::DEFAULT_STEP),

@@ -1,7 +1,8 @@
-//! The whole build: compile the cdylib, check its exports, write the model descriptions into
-//! the workspace and pack the three FMUs.
+//! The whole build: compile the cdylib once per standard, check its exports, write the model
+//! descriptions into the workspace and pack the three FMUs of each standard.
 
-use crate::{package, symbols, xml};
+use crate::symbols::Standard;
+use crate::{package, symbols, xml, xml3};
 use anyhow::{bail, ensure, Context, Result};
 use rp_fmu::variables::ModelKind;
 use std::io::BufRead;
@@ -11,14 +12,20 @@ use std::process::{Command, Stdio};
 /// What [`build_with`] produced.
 #[derive(Clone, Debug)]
 pub struct BuildOutput {
-    /// The compiled shared object.
+    /// The compiled FMI 2.0 shared object.
     pub so: PathBuf,
     /// Its export check (also when the check was not enforced).
     pub symbols: Result<symbols::Report, String>,
-    /// `<workspace>/modelDescription/<Identifier>.xml`.
+    /// The compiled FMI 3.0 shared object.
+    pub so3: PathBuf,
+    /// Its export check.
+    pub symbols3: Result<symbols::Report, String>,
+    /// `<workspace>/modelDescription/<Identifier>.xml` and `.../fmi3/<Identifier>.xml`.
     pub descriptions: Vec<PathBuf>,
-    /// `<out_dir>/<Identifier>.fmu`.
+    /// `<out_dir>/<Identifier>.fmu` (FMI 2.0).
     pub fmus: Vec<PathBuf>,
+    /// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0).
+    pub fmus3: Vec<PathBuf>,
 }
 
 /// Options of [`build_with`].
@@ -48,6 +55,16 @@ fn cargo() -> Command {
 
 /// The workspace root, as Cargo reports it.
 pub fn workspace_root() -> Result<PathBuf> {
+    Ok(PathBuf::from(metadata("workspace_root")?))
+}
+
+/// The target directory, as Cargo reports it (honours CARGO_TARGET_DIR).
+pub fn target_directory() -> Result<PathBuf> {
+    Ok(PathBuf::from(metadata("target_directory")?))
+}
+
+/// One string field of `cargo metadata`.
+fn metadata(field: &str) -> Result<String> {
     let out = cargo()
         .args([
             "metadata",
@@ -67,15 +84,18 @@ pub fn workspace_root() -> Result<PathBuf> {
     );
     let meta: serde_json::Value =
         serde_json::from_slice(&out.stdout).context("parsing cargo metadata's output")?;
-    let root = meta["workspace_root"]
+    let value = meta[field]
         .as_str()
-        .context("cargo metadata gave no workspace_root")?;
-    Ok(PathBuf::from(root))
+        .with_context(|| format!("cargo metadata gave no {field}"))?;
+    Ok(value.to_string())
 }
 
-/// Runs `cargo build --release -p rp-fmu --lib` and returns the cdylib it produced, read from
-/// Cargo's JSON messages so that a custom target directory is honoured.
-pub fn compile() -> Result<PathBuf> {
+/// Runs `cargo build --release -p rp-fmu --lib` with the exports of `standard` alone and
+/// returns the cdylib it produced, read from Cargo's JSON messages. Each standard builds in a
+/// target directory of its own (`<target>/fmu-<prefix>`), so that the two feature sets do not
+/// overwrite each other's library and each stays cached.
+pub fn compile(standard: Standard) -> Result<PathBuf> {
+    let target = target_directory()?.join(format!("fmu-{}", standard.prefix()));
     let mut child = cargo()
         .args([
             "build",
@@ -83,9 +103,14 @@ pub fn compile() -> Result<PathBuf> {
             "-p",
             "rp-fmu",
             "--lib",
+            "--no-default-features",
+            "--features",
+            standard.prefix(),
             "--message-format=json-render-diagnostics",
-            "--manifest-path",
+            "--target-dir",
         ])
+        .arg(&target)
+        .arg("--manifest-path")
         .arg(workspace_manifest())
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
@@ -128,48 +153,68 @@ pub fn compile() -> Result<PathBuf> {
     }
 }
 
-/// Writes `<workspace>/modelDescription/<Identifier>.xml` for every model with `date`.
+/// Writes `<workspace>/modelDescription/<Identifier>.xml` (FMI 2.0) and
+/// `<workspace>/modelDescription/fmi3/<Identifier>.xml` (FMI 3.0) for every model with `date`.
 pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> {
-    let dir = workspace.join("modelDescription");
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    ModelKind::ALL
-        .into_iter()
-        .map(|kind| {
+    let mut written = Vec::new();
+    type Writer = fn(ModelKind, &str) -> String;
+    let writers: [(&str, Writer); 2] = [
+        ("", xml::model_description),
+        ("fmi3", xml3::model_description),
+    ];
+    for (sub, write) in writers {
+        let dir = workspace.join("modelDescription").join(sub);
+        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+        for kind in ModelKind::ALL {
             let path = dir.join(format!("{}.xml", kind.identifier()));
-            std::fs::write(&path, xml::model_description(kind, date))
+            std::fs::write(&path, write(kind, date))
                 .with_context(|| format!("writing {}", path.display()))?;
-            Ok(path)
-        })
-        .collect()
+            written.push(path);
+        }
+    }
+    Ok(written)
 }
 
-/// Compiles the library, checks its exports, writes the model descriptions into the workspace
-/// and packs `<out_dir>/<Identifier>.fmu` for every model.
+/// Compiles the library for each standard, checks its exports, writes the model descriptions
+/// into the workspace and packs `<out_dir>/<Identifier>.fmu` (FMI 2.0) and
+/// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0) for every model.
 pub fn build(out_dir: &Path) -> Result<BuildOutput> {
     build_with(out_dir, &BuildOptions::default())
 }
 
 /// [`build`] with options.
 pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
-    let so = compile()?;
+    let so = compile(Standard::Fmi2)?;
+    let so3 = compile(Standard::Fmi3)?;
     let workspace = workspace_root()?;
     let date = xml::generation_date();
     let descriptions = write_descriptions(&workspace, &date)?;
-    let symbols = symbols::check(&so).map_err(|e| format!("{e:#}"));
-    if let Err(e) = &symbols {
-        if opts.check_symbols {
-            bail!("{e}");
+    let check = |so: &Path, standard| {
+        let r = symbols::check(so, standard).map_err(|e| format!("{e:#}"));
+        match &r {
+            Err(e) if opts.check_symbols => bail!("{e}"),
+            Err(e) => eprintln!("warning: {e}"),
+            Ok(_) => {}
         }
-        eprintln!("warning: {e}");
-    }
+        Ok(r)
+    };
+    let symbols = check(&so, Standard::Fmi2)?;
+    let symbols3 = check(&so3, Standard::Fmi3)?;
     let fmus = ModelKind::ALL
         .into_iter()
         .map(|kind| package::package_with_date(kind, &so, out_dir, &date))
         .collect::<Result<Vec<_>>>()?;
+    let fmus3 = ModelKind::ALL
+        .into_iter()
+        .map(|kind| package::package3(kind, &so3, &out_dir.join("fmi3"), &date))
+        .collect::<Result<Vec<_>>>()?;
     Ok(BuildOutput {
         so,
         symbols,
+        so3,
+        symbols3,
         descriptions,
         fmus,
+        fmus3,
     })
 }

@@ -1,7 +1,9 @@
-//! The export check: the binary's dynamic symbol table must hold exactly the FMI 2.0 API.
+//! The export check: the binary's dynamic symbol table must hold exactly the API of its
+//! standard, the 44 functions of FMI 2.0 or the 75 of FMI 3.0's `fmi3Functions.h`.
 //!
-//! FMI 2.0 §2.3 requires every function to be exported, even for capabilities the FMU does
-//! not declare (model exchange here), so an importer's `dlsym` of any of them succeeds.
+//! FMI 2.0 §2.3 and FMI 3.0.1 §2.5 require every function to be exported, even for
+//! capabilities the FMU does not declare, so an importer's `dlsym` of any of them succeeds
+//! (FMPy resolves all 75 fmi3 symbols whatever the interface).
 
 use anyhow::{bail, Context, Result};
 use object::{Object, ObjectSymbol, SymbolKind};
@@ -71,6 +73,120 @@ pub fn required() -> impl Iterator<Item = &'static str> {
         .chain(MODEL_EXCHANGE)
 }
 
+/// The 75 functions of FMI 3.0's `fmi3Functions.h`, sorted.
+pub const FMI3: [&str; 75] = [
+    "fmi3ActivateModelPartition",
+    "fmi3CompletedIntegratorStep",
+    "fmi3DeserializeFMUState",
+    "fmi3DoStep",
+    "fmi3EnterConfigurationMode",
+    "fmi3EnterContinuousTimeMode",
+    "fmi3EnterEventMode",
+    "fmi3EnterInitializationMode",
+    "fmi3EnterStepMode",
+    "fmi3EvaluateDiscreteStates",
+    "fmi3ExitConfigurationMode",
+    "fmi3ExitInitializationMode",
+    "fmi3FreeFMUState",
+    "fmi3FreeInstance",
+    "fmi3GetAdjointDerivative",
+    "fmi3GetBinary",
+    "fmi3GetBoolean",
+    "fmi3GetClock",
+    "fmi3GetContinuousStateDerivatives",
+    "fmi3GetContinuousStates",
+    "fmi3GetDirectionalDerivative",
+    "fmi3GetEventIndicators",
+    "fmi3GetFMUState",
+    "fmi3GetFloat32",
+    "fmi3GetFloat64",
+    "fmi3GetInt16",
+    "fmi3GetInt32",
+    "fmi3GetInt64",
+    "fmi3GetInt8",
+    "fmi3GetIntervalDecimal",
+    "fmi3GetIntervalFraction",
+    "fmi3GetNominalsOfContinuousStates",
+    "fmi3GetNumberOfContinuousStates",
+    "fmi3GetNumberOfEventIndicators",
+    "fmi3GetNumberOfVariableDependencies",
+    "fmi3GetOutputDerivatives",
+    "fmi3GetShiftDecimal",
+    "fmi3GetShiftFraction",
+    "fmi3GetString",
+    "fmi3GetUInt16",
+    "fmi3GetUInt32",
+    "fmi3GetUInt64",
+    "fmi3GetUInt8",
+    "fmi3GetVariableDependencies",
+    "fmi3GetVersion",
+    "fmi3InstantiateCoSimulation",
+    "fmi3InstantiateModelExchange",
+    "fmi3InstantiateScheduledExecution",
+    "fmi3Reset",
+    "fmi3SerializeFMUState",
+    "fmi3SerializedFMUStateSize",
+    "fmi3SetBinary",
+    "fmi3SetBoolean",
+    "fmi3SetClock",
+    "fmi3SetContinuousStates",
+    "fmi3SetDebugLogging",
+    "fmi3SetFMUState",
+    "fmi3SetFloat32",
+    "fmi3SetFloat64",
+    "fmi3SetInt16",
+    "fmi3SetInt32",
+    "fmi3SetInt64",
+    "fmi3SetInt8",
+    "fmi3SetIntervalDecimal",
+    "fmi3SetIntervalFraction",
+    "fmi3SetShiftDecimal",
+    "fmi3SetShiftFraction",
+    "fmi3SetString",
+    "fmi3SetTime",
+    "fmi3SetUInt16",
+    "fmi3SetUInt32",
+    "fmi3SetUInt64",
+    "fmi3SetUInt8",
+    "fmi3Terminate",
+    "fmi3UpdateDiscreteStates",
+];
+
+/// The standard a binary is checked against.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Standard {
+    /// FMI 2.0: the 44 `fmi2*` functions.
+    Fmi2,
+    /// FMI 3.0: the 75 `fmi3*` functions.
+    Fmi3,
+}
+
+impl Standard {
+    /// The symbol prefix, `fmi2` or `fmi3`.
+    pub fn prefix(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "fmi2",
+            Standard::Fmi3 => "fmi3",
+        }
+    }
+
+    /// Its functions.
+    pub fn functions(self) -> Vec<&'static str> {
+        match self {
+            Standard::Fmi2 => required().collect(),
+            Standard::Fmi3 => FMI3.to_vec(),
+        }
+    }
+
+    /// "FMI 2.0" or "FMI 3.0".
+    pub fn name(self) -> &'static str {
+        match self {
+            Standard::Fmi2 => "FMI 2.0",
+            Standard::Fmi3 => "FMI 3.0",
+        }
+    }
+}
+
 /// Defined dynamic symbols that a linker, not the project's code, puts into a shared object.
 ///
 /// A Rust cdylib is linked with a version script that exports only `#[no_mangle]` items, so
@@ -82,10 +198,10 @@ pub const TOOLCHAIN_SYMBOLS: &[&str] = &["_init", "_fini", "_edata", "_end", "__
 /// The exported dynamic symbols of a binary, sorted.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Exports {
-    /// Defined functions whose name starts with `fmi2`.
-    pub fmi2_functions: Vec<String>,
-    /// Defined symbols starting with `fmi2` that are not functions (data, say).
-    pub fmi2_other: Vec<String>,
+    /// Defined functions whose name starts with the standard's prefix (`fmi2`, `fmi3`).
+    pub functions: Vec<String>,
+    /// Defined symbols with the prefix that are not functions (data, say).
+    pub other: Vec<String>,
     /// Other defined symbols from [`TOOLCHAIN_SYMBOLS`].
     pub toolchain: Vec<String>,
     /// Every other defined symbol.
@@ -99,19 +215,21 @@ pub struct Report {
     pub exports: Exports,
     /// FMI functions that are not exported.
     pub missing: Vec<String>,
-    /// Exported `fmi2*` symbols that are not FMI 2.0 functions (or not functions at all).
+    /// Exported symbols with the prefix that are not the standard's functions (or not
+    /// functions at all).
     pub extra: Vec<String>,
 }
 
 impl Report {
-    /// Whether the exports are exactly the FMI 2.0 API (toolchain symbols aside).
+    /// Whether the exports are exactly the standard's API (toolchain symbols aside).
     pub fn is_ok(&self) -> bool {
         self.missing.is_empty() && self.extra.is_empty() && self.exports.foreign.is_empty()
     }
 }
 
-/// Reads the defined, globally visible symbols of the ELF shared object's dynamic table.
-pub fn exports(data: &[u8]) -> Result<Exports> {
+/// Reads the defined, globally visible symbols of the ELF shared object's dynamic table,
+/// sorting out those of `standard` (another standard's are foreign).
+pub fn exports(data: &[u8], standard: Standard) -> Result<Exports> {
     let file = object::File::parse(data).context("not an object file")?;
     if file.format() != object::BinaryFormat::Elf {
         bail!("not an ELF file but {:?}", file.format());
@@ -129,11 +247,11 @@ pub fn exports(data: &[u8]) -> Result<Exports> {
         if name.is_empty() {
             continue;
         }
-        if name.starts_with("fmi2") {
+        if name.starts_with(standard.prefix()) {
             if sym.kind() == SymbolKind::Text {
-                out.fmi2_functions.push(name);
+                out.functions.push(name);
             } else {
-                out.fmi2_other.push(name);
+                out.other.push(name);
             }
         } else if TOOLCHAIN_SYMBOLS.contains(&name.as_str()) {
             out.toolchain.push(name);
@@ -142,8 +260,8 @@ pub fn exports(data: &[u8]) -> Result<Exports> {
         }
     }
     for list in [
-        &mut out.fmi2_functions,
-        &mut out.fmi2_other,
+        &mut out.functions,
+        &mut out.other,
         &mut out.toolchain,
         &mut out.foreign,
     ] {
@@ -153,18 +271,20 @@ pub fn exports(data: &[u8]) -> Result<Exports> {
     Ok(out)
 }
 
-/// Compares a binary's exports with the FMI 2.0 API.
-pub fn report(data: &[u8]) -> Result<Report> {
-    let exports = exports(data)?;
-    let missing = required()
-        .filter(|f| !exports.fmi2_functions.iter().any(|e| e == f))
-        .map(String::from)
+/// Compares a binary's exports with the API of `standard`.
+pub fn report(data: &[u8], standard: Standard) -> Result<Report> {
+    let exports = exports(data, standard)?;
+    let api = standard.functions();
+    let missing = api
+        .iter()
+        .filter(|f| !exports.functions.iter().any(|e| e == *f))
+        .map(|f| f.to_string())
         .collect();
     let mut extra: Vec<String> = exports
-        .fmi2_functions
+        .functions
         .iter()
-        .filter(|e| !required().any(|f| f == e.as_str()))
-        .chain(&exports.fmi2_other)
+        .filter(|e| !api.contains(&e.as_str()))
+        .chain(&exports.other)
         .cloned()
         .collect();
     extra.sort();
@@ -175,16 +295,18 @@ pub fn report(data: &[u8]) -> Result<Report> {
     })
 }
 
-/// Checks the shared object at `path`: Ok with the report when the exports are exactly the 44
-/// FMI 2.0 functions (plus [`TOOLCHAIN_SYMBOLS`]), else an error naming every missing and
-/// extra symbol.
-pub fn check(path: &Path) -> Result<Report> {
+/// Checks the shared object at `path`: Ok with the report when the exports are exactly the
+/// functions of `standard` (plus [`TOOLCHAIN_SYMBOLS`]), else an error naming every missing
+/// and extra symbol.
+pub fn check(path: &Path, standard: Standard) -> Result<Report> {
     let data = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
-    let report = report(&data).with_context(|| format!("reading symbols of {}", path.display()))?;
+    let report = report(&data, standard)
+        .with_context(|| format!("reading symbols of {}", path.display()))?;
     if !report.is_ok() {
         let mut msg = format!(
-            "{} does not export exactly the FMI 2.0 API:",
-            path.display()
+            "{} does not export exactly the {} API:",
+            path.display(),
+            standard.name()
         );
         if !report.missing.is_empty() {
             msg += &format!(
@@ -195,7 +317,8 @@ pub fn check(path: &Path) -> Result<Report> {
         }
         if !report.extra.is_empty() {
             msg += &format!(
-                "\n  extra fmi2 symbols ({}): {}",
+                "\n  extra {} symbols ({}): {}",
+                standard.prefix(),
                 report.extra.len(),
                 report.extra.join(", ")
             );
@@ -222,5 +345,13 @@ mod tests {
         all.sort_unstable();
         all.dedup();
         assert_eq!(all.len(), 44);
+    }
+
+    #[test]
+    fn fmi3_has_75_distinct_sorted_functions() {
+        let mut all = FMI3.to_vec();
+        all.sort_unstable();
+        all.dedup();
+        assert_eq!(all, FMI3.to_vec());
     }
 }

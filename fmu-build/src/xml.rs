@@ -68,7 +68,7 @@ pub fn real(x: f64) -> String {
 }
 
 /// A whole number stored as f64 in the table (Integer and Enumeration bounds and starts).
-fn integer(x: f64) -> String {
+pub(crate) fn integer(x: f64) -> String {
     assert!(
         x.is_finite() && x.fract() == 0.0,
         "integer attribute {x} is not a whole number"
@@ -76,7 +76,7 @@ fn integer(x: f64) -> String {
     format!("{}", x as i64)
 }
 
-fn flag(b: bool) -> String {
+pub(crate) fn flag(b: bool) -> String {
     b.to_string()
 }
 
@@ -257,11 +257,11 @@ pub fn initial_unknowns(kind: ModelKind) -> Vec<usize> {
     set
 }
 
-type Attrs = Vec<(&'static str, String)>;
+pub(crate) type Attrs = Vec<(&'static str, String)>;
 
 /// A thin layer over quick-xml's writer that takes owned attribute values.
-struct Doc {
-    w: Writer<Vec<u8>>,
+pub(crate) struct Doc {
+    pub(crate) w: Writer<Vec<u8>>,
 }
 
 impl Doc {
@@ -269,17 +269,17 @@ impl Doc {
         BytesStart::new(name).with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
     }
 
-    fn start(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
+    pub(crate) fn start(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
         self.w
             .write_event(Event::Start(Self::start_tag(name, attrs)))
     }
 
-    fn empty(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
+    pub(crate) fn empty(&mut self, name: &str, attrs: &Attrs) -> io::Result<()> {
         self.w
             .write_event(Event::Empty(Self::start_tag(name, attrs)))
     }
 
-    fn end(&mut self, name: &str) -> io::Result<()> {
+    pub(crate) fn end(&mut self, name: &str) -> io::Result<()> {
         self.w.write_event(Event::End(BytesEnd::new(name)))
     }
 }
@@ -417,7 +417,7 @@ fn write_co_simulation(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
 /// The attribute names of [`variables::Unit::exponents`], in order.
 pub const BASE_UNITS: [&str; 5] = ["kg", "m", "s", "A", "rad"];
 
-fn write_units(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+pub(crate) fn write_units(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     let units = units_used(kind);
     if units.is_empty() {
         return Ok(());
@@ -544,7 +544,7 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     doc.end("ModelVariables")
 }
 
-fn join(items: impl IntoIterator<Item = String>) -> String {
+pub(crate) fn join(items: impl IntoIterator<Item = String>) -> String {
     items.into_iter().collect::<Vec<_>>().join(" ")
 }
 

@@ -565,7 +565,7 @@ fn the_date_changes_the_file_but_not_the_guid() {
 #[test]
 fn documentation_lists_every_variable() {
     for kind in ModelKind::ALL {
-        let html = fmu_build::package::documentation(kind);
+        let html = fmu_build::package::documentation2(kind);
         assert!(html.starts_with("<!DOCTYPE html>"));
         for v in variables::variables(kind) {
             let cell = format!("<code>{}</code>", fmu_build::package::escape_html(&v.name));

@@ -58,7 +58,7 @@ fn archives_hold_exactly_description_binary_and_documentation() {
         );
         assert_eq!(
             String::from_utf8(e[2].2.clone()).unwrap(),
-            package::documentation(kind),
+            package::documentation2(kind),
             "{id}: documentation"
         );
         binaries.push(e[1].2.clone());
@@ -73,7 +73,7 @@ fn archives_hold_exactly_description_binary_and_documentation() {
 fn binaries_export_exactly_the_fmi2_api() {
     for kind in ModelKind::ALL {
         let e = entries(kind);
-        let report = symbols::report(&e[1].2).unwrap();
+        let report = symbols::report(&e[1].2, symbols::Standard::Fmi2).unwrap();
         assert!(
             report.is_ok(),
             "{}: missing {:?}, extra {:?}, foreign {:?}",
@@ -82,7 +82,7 @@ fn binaries_export_exactly_the_fmi2_api() {
             report.extra,
             report.exports.foreign
         );
-        assert_eq!(report.exports.fmi2_functions.len(), 44);
+        assert_eq!(report.exports.functions.len(), 44);
     }
 }
 

@@ -1,0 +1,314 @@
+//! The FMI 3.0 `modelDescription.xml` writer: a rendering of [`rp_fmu::fmi3::arrays`] (the
+//! variable table with its mode rows as arrays) and [`rp_fmu::fmi3::description`], like
+//! [`crate::xml`] for FMI 2.0. Structure references are value references.
+
+use crate::xml::{
+    causality_name, enumerations_used, flag, integer, join, real, variability_name, write_units,
+    Attrs, Doc, AUTHOR,
+};
+use quick_xml::events::{BytesDecl, Event};
+use quick_xml::Writer;
+use rp_fmu::fmi3::arrays::{of_row, variables3, Variable3, DIMENSION};
+use rp_fmu::fmi3::description::{self as d3, Capabilities};
+use rp_fmu::fmu::{DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
+use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type};
+use std::io;
+
+/// The FMI 3.0 `modelDescription.xml` of `kind`, with `date` as `generationDateAndTime`.
+pub fn model_description(kind: ModelKind, date: &str) -> String {
+    let mut doc = Doc {
+        w: Writer::new_with_indent(Vec::new(), b' ', 2),
+    };
+    write_description(&mut doc, kind, date).expect("writing XML into memory cannot fail");
+    let mut text = String::from_utf8(doc.w.into_inner()).expect("the writer writes UTF-8");
+    text.push('\n');
+    text
+}
+
+/// The known (input or state) variables an unknown of `kind` depends on, as FMI 3.0 value
+/// references with their kind: the union over its elements of the probed pattern
+/// ([`variables::dependencies`]). Inputs enter linearly with fixed coefficients (`fixed`),
+/// states non-linearly (`dependent`), as in the FMI 2.0 description.
+pub fn dependencies(kind: ModelKind, unknown: &Variable3) -> Vec<(u32, &'static str)> {
+    let mut deps: Vec<(u32, &'static str)> = unknown
+        .elements
+        .iter()
+        .flat_map(|e| variables::dependencies(kind, e.vr))
+        .filter_map(|&row| of_row(kind, row))
+        .map(|(v, _)| {
+            let k = if v.first().causality == Causality::Input {
+                "fixed"
+            } else {
+                "dependent"
+            };
+            (v.vr, k)
+        })
+        .collect();
+    deps.sort_unstable();
+    deps.dedup();
+    deps
+}
+
+/// The state-derivative variables of `kind` in the order of the model-exchange state vector
+/// ([`variables::state_indices`]), each with the value reference of its state.
+///
+/// # Panics
+/// If a state has no derivative or state variable: a bug of the variable table.
+pub fn state_derivatives(kind: ModelKind) -> Vec<(&'static Variable3, u32)> {
+    let vars = variables3(kind);
+    let mut out: Vec<(&'static Variable3, u32)> = Vec::new();
+    for i in variables::state_indices(kind) {
+        let der = vars
+            .iter()
+            .find(|v| v.elements.iter().any(|e| e.slot == Slot::Derivative(i)))
+            .unwrap_or_else(|| panic!("{kind:?}: state {i} has no derivative variable"));
+        let state = vars
+            .iter()
+            .find(|v| {
+                v.elements
+                    .iter()
+                    .any(|e| variables::state_index(e.slot) == Some(i))
+            })
+            .unwrap_or_else(|| panic!("{kind:?}: state {i} has no state variable"));
+        if out.last().is_none_or(|(d, _)| d.vr != der.vr) {
+            out.push((der, state.vr));
+        }
+    }
+    out
+}
+
+/// The `<InitialUnknown>` value references of `kind`, ascending: every output and calculated
+/// parameter, the continuous states and their derivatives (all `initial="calculated"`).
+pub fn initial_unknowns(kind: ModelKind) -> Vec<u32> {
+    let mut set: Vec<u32> = variables3(kind)
+        .iter()
+        .filter(|v| {
+            matches!(
+                v.first().causality,
+                Causality::Output | Causality::CalculatedParameter
+            )
+        })
+        .map(|v| v.vr)
+        .collect();
+    for (d, s) in state_derivatives(kind) {
+        set.extend([d.vr, s]);
+    }
+    set.sort_unstable();
+    set.dedup();
+    set
+}
+
+fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
+    doc.w
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    doc.start(
+        "fmiModelDescription",
+        &vec![
+            ("fmiVersion", "3.0".into()),
+            ("modelName", kind.identifier().into()),
+            ("instantiationToken", d3::token(kind)),
+            ("description", kind.description().into()),
+            ("author", AUTHOR.into()),
+            ("version", env!("CARGO_PKG_VERSION").into()),
+            (
+                "generationTool",
+                rp_fmu::fmi2::description::GENERATION_TOOL.into(),
+            ),
+            ("generationDateAndTime", date.into()),
+            ("variableNamingConvention", "structured".into()),
+        ],
+    )?;
+    write_interfaces(doc, kind)?;
+    write_units(doc, kind)?;
+    write_types(doc, kind)?;
+    doc.start("LogCategories", &vec![])?;
+    for (name, text) in d3::LOG_CATEGORIES {
+        doc.empty(
+            "Category",
+            &vec![("name", (*name).into()), ("description", (*text).into())],
+        )?;
+    }
+    doc.end("LogCategories")?;
+    doc.empty(
+        "DefaultExperiment",
+        &vec![
+            ("startTime", real(DEFAULT_START)),
+            ("stopTime", real(DEFAULT_STOP)),
+            ("tolerance", real(DEFAULT_TOLERANCE)),
+            ("stepSize", real(DEFAULT_STEP)),
+        ],
+    )?;
+    write_variables(doc, kind)?;
+    write_structure(doc, kind)?;
+    doc.end("fmiModelDescription")
+}
+
+fn write_interfaces(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    // Destructured without `..` so that a new capability cannot be declared without being
+    // written here.
+    let Capabilities {
+        can_get_and_set_fmu_state,
+        can_serialize_fmu_state,
+        provides_directional_derivatives,
+        provides_adjoint_derivatives,
+        provides_per_element_dependencies,
+        can_handle_variable_communication_step_size,
+        max_output_derivative_order,
+        has_event_mode,
+        provides_intermediate_update,
+        might_return_early_from_do_step,
+        can_return_early_after_intermediate_update,
+        needs_completed_integrator_step,
+    } = d3::CAPABILITIES;
+    let common: Attrs = vec![
+        ("modelIdentifier", kind.identifier().into()),
+        ("canGetAndSetFMUState", flag(can_get_and_set_fmu_state)),
+        ("canSerializeFMUState", flag(can_serialize_fmu_state)),
+        (
+            "providesDirectionalDerivatives",
+            flag(provides_directional_derivatives),
+        ),
+        (
+            "providesAdjointDerivatives",
+            flag(provides_adjoint_derivatives),
+        ),
+        (
+            "providesPerElementDependencies",
+            flag(provides_per_element_dependencies),
+        ),
+    ];
+    let mut me = common.clone();
+    me.push((
+        "needsCompletedIntegratorStep",
+        flag(needs_completed_integrator_step),
+    ));
+    doc.empty("ModelExchange", &me)?;
+    let mut cs = common;
+    cs.extend([
+        (
+            "canHandleVariableCommunicationStepSize",
+            flag(can_handle_variable_communication_step_size),
+        ),
+        (
+            "maxOutputDerivativeOrder",
+            max_output_derivative_order.to_string(),
+        ),
+        ("hasEventMode", flag(has_event_mode)),
+        (
+            "providesIntermediateUpdate",
+            flag(provides_intermediate_update),
+        ),
+        (
+            "mightReturnEarlyFromDoStep",
+            flag(might_return_early_from_do_step),
+        ),
+        (
+            "canReturnEarlyAfterIntermediateUpdate",
+            flag(can_return_early_after_intermediate_update),
+        ),
+    ]);
+    doc.empty("CoSimulation", &cs)
+}
+
+fn write_types(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let types = enumerations_used(kind);
+    if types.is_empty() {
+        return Ok(());
+    }
+    doc.start("TypeDefinitions", &vec![])?;
+    for e in types {
+        doc.start("EnumerationType", &vec![("name", e.name.into())])?;
+        for (name, value, text) in e.items {
+            doc.empty(
+                "Item",
+                &vec![
+                    ("name", (*name).into()),
+                    ("value", value.to_string()),
+                    ("description", (*text).into()),
+                ],
+            )?;
+        }
+        doc.end("EnumerationType")?;
+    }
+    doc.end("TypeDefinitions")
+}
+
+fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let derivatives = state_derivatives(kind);
+    doc.start("ModelVariables", &vec![])?;
+    for v in variables3(kind) {
+        let f = v.first();
+        let mut attrs: Attrs = vec![
+            ("name", v.name.clone()),
+            ("valueReference", v.vr.to_string()),
+            ("description", v.description.clone()),
+            ("causality", causality_name(f.causality).into()),
+            ("variability", variability_name(f.variability).into()),
+        ];
+        let number = |x: f64| match f.ty {
+            Type::Real => real(x),
+            _ => integer(x),
+        };
+        if let Type::Enumeration(name) = f.ty {
+            attrs.push(("declaredType", name.into()));
+        }
+        if f.ty == Type::Real {
+            attrs.extend(f.unit.map(|u| ("unit", u.to_string())));
+            attrs.extend(f.display_unit.map(|u| ("displayUnit", u.to_string())));
+        }
+        attrs.extend(f.min.map(|x| ("min", number(x))));
+        attrs.extend(f.max.map(|x| ("max", number(x))));
+        // Arrays hold outputs, states and calculated parameters only: no start values.
+        attrs.extend(f.start().map(|x| ("start", number(x))));
+        if let Some((_, state)) = derivatives.iter().find(|(d, _)| d.vr == v.vr) {
+            attrs.push(("derivative", state.to_string()));
+        }
+        let element = match f.ty {
+            Type::Real => "Float64",
+            Type::Integer => "Int32",
+            Type::Enumeration(_) => "Enumeration",
+        };
+        if v.array {
+            doc.start(element, &attrs)?;
+            doc.empty("Dimension", &vec![("start", DIMENSION.to_string())])?;
+            doc.end(element)?;
+        } else {
+            doc.empty(element, &attrs)?;
+        }
+    }
+    doc.end("ModelVariables")
+}
+
+/// The attributes of an `<Output>` or `<ContinuousStateDerivative>`; the dependencies are
+/// always written, empty too (absent would mean "depends on every known").
+fn unknown_attrs(kind: ModelKind, v: &Variable3) -> Attrs {
+    let deps = dependencies(kind, v);
+    vec![
+        ("valueReference", v.vr.to_string()),
+        (
+            "dependencies",
+            join(deps.iter().map(|(vr, _)| vr.to_string())),
+        ),
+        (
+            "dependenciesKind",
+            join(deps.iter().map(|(_, k)| k.to_string())),
+        ),
+    ]
+}
+
+fn write_structure(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    doc.start("ModelStructure", &vec![])?;
+    for v in variables3(kind)
+        .iter()
+        .filter(|v| v.first().causality == Causality::Output)
+    {
+        doc.empty("Output", &unknown_attrs(kind, v))?;
+    }
+    for (d, _) in state_derivatives(kind) {
+        doc.empty("ContinuousStateDerivative", &unknown_attrs(kind, d))?;
+    }
+    for vr in initial_unknowns(kind) {
+        doc.empty("InitialUnknown", &vec![("valueReference", vr.to_string())])?;
+    }
+    doc.end("ModelStructure")
+}

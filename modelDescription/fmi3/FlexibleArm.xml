@@ -1,0 +1,98 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{cc096d4d-bc3d-040a-9817-d2f972a92f39}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
+  <CoSimulation modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="0.000001" offset="0"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
+    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logCalls" description="Every FMI call"/>
+    <Category name="logSolver" description="Integrator statistics after each step"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="arm.length" valueReference="40" description="Arm length (paper, table 2-1)" causality="parameter" variability="fixed" unit="m" min="0" start="0.35"/>
+    <Float64 name="arm.width" valueReference="41" description="Arm width (paper, table 2-1)" causality="parameter" variability="fixed" unit="m" min="0" start="0.05"/>
+    <Float64 name="arm.thickness" valueReference="42" description="Arm thickness in the bending direction (paper, table 2-1)" causality="parameter" variability="fixed" unit="m" min="0" start="0.004"/>
+    <Float64 name="arm.rho" valueReference="43" description="Arm density, epoxy board (paper, table 2-1)" causality="parameter" variability="fixed" unit="kg/m3" min="0" start="2030"/>
+    <Float64 name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed" unit="Pa" min="0" start="25240000000"/>
+    <Float64 name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed" min="0" max="1" start="0.01"/>
+    <Int32 name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed" min="1" max="6" start="3"/>
+    <Float64 name="base.v0" valueReference="47" description="Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i&apos; = -Gamma_i v0" causality="parameter" variability="fixed" unit="m/s" start="0"/>
+    <Float64 name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed" unit="kg"/>
+    <Float64 name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed" unit="kg"/>
+    <Float64 name="arm.f" valueReference="62" description="Natural frequencies of the bending modes (0 beyond arm.n_modes)" causality="calculatedParameter" variability="fixed" unit="Hz">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="base.a" valueReference="105" description="Base acceleration (connect RPDrive&apos;s slider.a)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="arm.w_mode" valueReference="221" description="Tip deflection contributed by each mode (0 beyond arm.n_modes)" causality="output" variability="continuous" unit="m" displayUnit="mm">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="arm.q" valueReference="250" description="Modal coordinates [sqrt(kg) m] (continuous states)" causality="local" variability="continuous">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="arm.qd" valueReference="260" description="Modal velocities [sqrt(kg) m/s] (continuous states)" causality="local" variability="continuous">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(arm.q)" valueReference="306" description="Time derivatives of arm.q" causality="local" variability="continuous" derivative="250">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="der(arm.qd)" valueReference="312" description="Time derivatives of arm.qd" causality="local" variability="continuous" derivative="260">
+      <Dimension start="6"/>
+    </Float64>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="230" dependencies="250 260" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="306" dependencies="260" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="312" dependencies="105 250 260" dependenciesKind="fixed dependent dependent"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="220"/>
+    <InitialUnknown valueReference="221"/>
+    <InitialUnknown valueReference="230"/>
+    <InitialUnknown valueReference="250"/>
+    <InitialUnknown valueReference="260"/>
+    <InitialUnknown valueReference="306"/>
+    <InitialUnknown valueReference="312"/>
+  </ModelStructure>
+</fmiModelDescription>

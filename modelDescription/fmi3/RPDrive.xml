@@ -1,0 +1,167 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{b4467789-11b0-efd0-46f9-b6b7c66eda4d}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+  <ModelExchange modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
+  <CoSimulation modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
+  <UnitDefinitions>
+    <Unit name="A/s">
+      <BaseUnit s="-1" A="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.54929658551372" offset="0"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="V">
+      <BaseUnit kg="1" m="2" s="-3" A="-1"/>
+    </Unit>
+    <Unit name="A">
+      <BaseUnit A="1"/>
+    </Unit>
+    <Unit name="Ohm">
+      <BaseUnit kg="1" m="2" s="-3" A="-2"/>
+    </Unit>
+    <Unit name="H">
+      <BaseUnit kg="1" m="2" s="-2" A="-2"/>
+      <DisplayUnit name="mH" factor="1000" offset="0"/>
+    </Unit>
+    <Unit name="Wb">
+      <BaseUnit kg="1" m="2" s="-2" A="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="SupplyMode">
+      <Item name="direct" value="1" description="three-phase sine at supply.f switched on at t = 0"/>
+      <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
+      <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
+      <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi3Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
+    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logCalls" description="Every FMI call"/>
+    <Category name="logSolver" description="Integrator statistics after each step"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Enumeration name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4" causality="parameter" variability="fixed" declaredType="SupplyMode" min="1" max="4" start="1"/>
+    <Float64 name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable" unit="Hz" min="0" start="30"/>
+    <Float64 name="supply.t_ramp" valueReference="3" description="Ramp time of the V/f soft start (mode ramp)" causality="parameter" variability="fixed" unit="s" min="0" start="0.05"/>
+    <Float64 name="supply.k_U" valueReference="4" description="Amplitude rule: phase voltage amplitude U = k_U psi_f 2 pi f (1.2: 20 % above the back EMF)" causality="parameter" variability="tunable" min="0" start="1.2"/>
+    <Int32 name="motor.p" valueReference="10" description="Pole pairs" causality="parameter" variability="fixed" min="1" max="64" start="4"/>
+    <Float64 name="motor.R" valueReference="11" description="Stator phase resistance (estimate)" causality="parameter" variability="fixed" unit="Ohm" min="0" start="1.2"/>
+    <Float64 name="motor.L" valueReference="12" description="Self inductance of a phase (estimate; L - M is the synchronous inductance)" causality="parameter" variability="fixed" unit="H" min="0" start="0.0035"/>
+    <Float64 name="motor.M" valueReference="13" description="Mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed" unit="H" start="-0.0015"/>
+    <Float64 name="motor.psi_f" valueReference="14" description="Permanent-magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed" unit="Wb" min="0" start="0.0589"/>
+    <Float64 name="motor.J" valueReference="15" description="Rotor inertia (paper, table 2-2)" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.000067"/>
+    <Float64 name="motor.R_b" valueReference="16" description="Rotor viscous loss (estimate)" causality="parameter" variability="fixed" unit="N.m.s/rad" min="0" start="0.0001"/>
+    <Float64 name="motor.theta0" valueReference="17" description="Initial rotor angle; the slider starts at theta0 lead / (2 pi) with the screw relaxed" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" start="0"/>
+    <Float64 name="screw.lead" valueReference="20" description="Ball screw lead, travel per revolution (paper, table 2-3)" causality="parameter" variability="fixed" unit="m" min="0" start="0.01"/>
+    <Float64 name="screw.J" valueReference="21" description="Screw inertia (15 mm x 0.4 m steel)" causality="parameter" variability="fixed" unit="kg.m2" min="0" start="0.0000156"/>
+    <Float64 name="screw.K" valueReference="22" description="Equivalent torsional stiffness between rotor angle and nut (estimate)" causality="parameter" variability="fixed" unit="N.m/rad" min="0" start="80"/>
+    <Float64 name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed" unit="kg" min="0" start="1.5"/>
+    <Float64 name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed" unit="N.s/m" min="0" start="20"/>
+    <Float64 name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed" unit="kg" min="0" start="0"/>
+    <Float64 name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
+    <Float64 name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
+    <Float64 name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous" unit="A"/>
+    <Float64 name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous" unit="N.m"/>
+    <Float64 name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
+    <Float64 name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous" unit="m/s2"/>
+    <Float64 name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous" unit="rad"/>
+    <Float64 name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous" unit="A/s" derivative="202"/>
+    <Float64 name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous" unit="A/s" derivative="203"/>
+    <Float64 name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous" unit="rad/s" derivative="240"/>
+    <Float64 name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous" unit="rad/s2" derivative="200"/>
+    <Float64 name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous" unit="m/s" derivative="210"/>
+    <Float64 name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous" unit="m/s2" derivative="211"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
+    <Output valueReference="201" dependencies="210 240" dependenciesKind="dependent dependent"/>
+    <Output valueReference="202" dependencies="202" dependenciesKind="dependent"/>
+    <Output valueReference="203" dependencies="203" dependenciesKind="dependent"/>
+    <Output valueReference="204" dependencies="202 203" dependenciesKind="dependent dependent"/>
+    <Output valueReference="205" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="210" dependencies="210" dependenciesKind="dependent"/>
+    <Output valueReference="211" dependencies="211" dependenciesKind="dependent"/>
+    <Output valueReference="212" dependencies="103 211 240" dependenciesKind="fixed dependent dependent"/>
+    <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 200 202 210 240" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 200 203 210 240" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="303" dependencies="200 202 203 210 240" dependenciesKind="dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="304" dependencies="211" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="305" dependencies="103 211 240" dependenciesKind="fixed dependent dependent"/>
+    <InitialUnknown valueReference="200"/>
+    <InitialUnknown valueReference="201"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="211"/>
+    <InitialUnknown valueReference="212"/>
+    <InitialUnknown valueReference="240"/>
+    <InitialUnknown valueReference="300"/>
+    <InitialUnknown valueReference="301"/>
+    <InitialUnknown valueReference="302"/>
+    <InitialUnknown valueReference="303"/>
+    <InitialUnknown valueReference="304"/>
+    <InitialUnknown valueReference="305"/>
+  </ModelStructure>
+</fmiModelDescription>
