@@ -1278,12 +1278,9 @@ unsafe fn step_with_updates(
             )
         };
         let mut finished = None;
-        let status = call(c, "fmi3DoStep", Function::Dependencies, |inst| {
-            if inst.state() != State::IntermediateUpdateMode {
-                return Err(Fail::error(
-                    "a call in Intermediate Update Mode failed; the step is abandoned",
-                ));
-            }
+        // Refused unless still in Intermediate Update Mode: a failed call of the importer's
+        // from inside the callback has terminated the instance.
+        let status = call(c, "fmi3DoStep", Function::IntermediateReturn, |inst| {
             inst.set_state(State::StepMode);
             let early_requested = requested != fmi3False && early_allowed;
             if early_requested && requested_time > now && requested_time < target {

@@ -66,6 +66,8 @@ pub enum Function {
     UpdateDiscreteStates,
     /// Clocks, EvaluateDiscreteStates, ActivateModelPartition: not declared.
     Undeclared,
+    /// The DoStep loop, back from the importer's intermediate-update callback.
+    IntermediateReturn,
     // Co-simulation only.
     EnterStepMode,
     DoStep,
@@ -97,6 +99,7 @@ fn allowed(f: Function) -> u32 {
         EnterConfigurationMode | Undeclared => ANY,
         // Configuration and Reconfiguration Mode are never entered.
         ExitConfigurationMode => 0,
+        IntermediateReturn => State::IntermediateUpdateMode as u32,
         EnterInitializationMode => I,
         ExitInitializationMode => IM,
         EnterEventMode => SM | CT,
@@ -119,7 +122,10 @@ fn allowed(f: Function) -> u32 {
 fn is_cs_only(f: Function) -> bool {
     matches!(
         f,
-        Function::EnterStepMode | Function::DoStep | Function::OutputDerivatives
+        Function::EnterStepMode
+            | Function::DoStep
+            | Function::OutputDerivatives
+            | Function::IntermediateReturn
     )
 }
 

@@ -181,12 +181,14 @@ impl Simulation {
     }
 
     /// Advances by one internal step of the integrator's own size, or to `t_end` if that is
-    /// nearer (or no step size is known yet); returns the time reached [s]. For importers that
-    /// watch every internal step (FMI 3.0 intermediate update).
+    /// nearer; returns the time reached [s]. Before the first step, when no step size is known
+    /// yet, it advances by a sixteenth of the way (the integrator may take a few steps there).
+    /// For importers that watch every internal step (FMI 3.0 intermediate update).
     pub fn advance_one_step(&mut self, t_end: f64) -> Result<f64, SolverError> {
         let h = self.solver.next_step_size();
+        let h = if h > 0.0 { h } else { (t_end - self.t) / 16.0 };
         // The same 1 % stretch as the integrator's, so no sliver is left before t_end.
-        let target = if h > 0.0 && self.t + 1.01 * h < t_end {
+        let target = if self.t + 1.01 * h < t_end {
             self.t + h
         } else {
             t_end
