@@ -162,3 +162,52 @@ fn the_model_exchange_loop_allocates_nothing() {
         );
     }
 }
+
+#[path = "fmi3/harness.rs"]
+mod harness;
+
+#[test]
+fn fmi3_do_step_and_get_float64_allocate_nothing_after_initialization() {
+    use rp_fmu::fmi3::exports::{fmi3DoStep, fmi3GetFloat64};
+    use rp_fmu::fmi3::types::fmi3OK;
+    for kind in ModelKind::ALL {
+        // Logging off: an importer that logs pays for the messages it asked for.
+        let fmu = harness::Fmu3::cs_with(kind, harness::CsOptions::default());
+        fmu.init();
+        // Every output, arrays whole.
+        let vrs: Vec<u32> = rp_fmu::fmi3::arrays::variables3(kind)
+            .iter()
+            .filter(|v| v.first().causality == rp_fmu::variables::Causality::Output)
+            .map(|v| v.vr)
+            .collect();
+        let n: usize = rp_fmu::fmi3::arrays::variables3(kind)
+            .iter()
+            .filter(|v| vrs.contains(&v.vr))
+            .map(|v| v.elements.len())
+            .sum();
+        let mut values = vec![0.0; n];
+        let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+        let count = allocations(|| {
+            for k in 0..2000 {
+                let st = unsafe {
+                    fmi3DoStep(
+                        fmu.c,
+                        k as f64 * 1e-4,
+                        1e-4,
+                        1,
+                        &mut e,
+                        &mut t,
+                        &mut early,
+                        &mut last,
+                    )
+                };
+                assert_eq!(st, fmi3OK);
+                let st = unsafe {
+                    fmi3GetFloat64(fmu.c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), n)
+                };
+                assert_eq!(st, fmi3OK);
+            }
+        });
+        assert_eq!(count, 0, "{kind:?}: fmi3DoStep + fmi3GetFloat64 allocated");
+    }
+}
