@@ -9,7 +9,10 @@ use super::description;
 use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
 use super::logger::{log_raw, Category, Logger};
 use super::types::*;
-use crate::fmu::ffi::{c_str, c_strings, out, slice, slice_mut, state_id};
+use crate::fmu::ffi::{
+    c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
+    slice_mut,
+};
 use crate::variables::{ModelKind, Type};
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -460,9 +463,7 @@ pub unsafe extern "C" fn fmi2SetString(
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2GetFMUstate", Function::FmuState, |inst| {
         // SAFETY: FMI contract for the out-pointer.
-        let slot = unsafe { out(state, "FMUstate") }?;
-        *slot = inst.get_fmu_state(state_id(*slot))? as fmi2FMUstate;
-        Ok(())
+        unsafe { save_into(state, |id| inst.get_fmu_state(id)) }
     })
 }
 
@@ -471,7 +472,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     call(c, "fmi2SetFMUstate", Function::FmuState, |inst| {
-        inst.set_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?)
+        inst.set_fmu_state(given(state)?)
     })
 }
 
@@ -484,12 +485,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> fmi2Status {
     call(c, "fmi2FreeFMUstate", Function::FmuState, |inst| {
         // SAFETY: FMI contract for the out-pointer.
-        let slot = unsafe { out(state, "FMUstate") }?;
-        if let Some(id) = state_id(*slot) {
-            inst.free_fmu_state(id)?;
-            *slot = ptr::null_mut();
-        }
-        Ok(())
+        unsafe { free_at(state, |id| inst.free_fmu_state(id)) }
     })
 }
 
@@ -506,9 +502,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         "fmi2SerializedFMUstateSize",
         Function::FmuState,
         |inst| {
-            let bytes = inst.serialize_fmu_state(
-                state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?,
-            )?;
+            let bytes = inst.serialize_fmu_state(given(state)?)?;
             // SAFETY: FMI contract for the out-pointer.
             *unsafe { out(size, "size") }? = bytes.len();
             Ok(())
@@ -526,18 +520,9 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     size: usize,
 ) -> fmi2Status {
     call(c, "fmi2SerializeFMUstate", Function::FmuState, |inst| {
-        let data = inst
-            .serialize_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUstate is NULL"))?)?;
-        if data.len() != size {
-            return Err(Fail::error(format!(
-                "buffer of {size} bytes given; the state takes {} (ask fmi2SerializedFMUstateSize)",
-                data.len()
-            )));
-        }
+        let data = inst.serialize_fmu_state(given(state)?)?;
         // SAFETY: FMI contract for the buffer.
-        let buf = unsafe { slice_mut(bytes as *mut u8, size, "serializedState") }?;
-        buf.copy_from_slice(&data);
-        Ok(())
+        unsafe { copy_serialized(&data, bytes, size, "fmi2SerializedFMUstateSize") }
     })
 }
 
@@ -552,14 +537,11 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> fmi2Status {
     call(c, "fmi2DeSerializeFMUstate", Function::FmuState, |inst| {
         // SAFETY: FMI contract for the buffer and the out-pointer.
-        let (data, slot) = unsafe {
-            (
-                slice(bytes as *const u8, size, "serializedState")?,
-                out(state, "FMUstate")?,
-            )
-        };
-        *slot = inst.deserialize_fmu_state(data, state_id(*slot))? as fmi2FMUstate;
-        Ok(())
+        unsafe {
+            restore_from(bytes, size, state, |d, id| {
+                inst.deserialize_fmu_state(d, id)
+            })
+        }
     })
 }
 

@@ -9,9 +9,9 @@ use super::description;
 use super::logger::{Category, Logger};
 use super::types::*;
 use crate::fmu::core::wrong_type;
-use crate::fmu::serial::{self, Interface};
-use crate::fmu::store::Store;
-use crate::fmu::{Core, Phase, Severity};
+use crate::fmu::serial::Interface;
+use crate::fmu::store::{Framing, Snapshot, Store};
+use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{ModelKind, Type, Variable};
 use std::fmt;
@@ -158,13 +158,6 @@ fn is_me_only(f: Function) -> bool {
     )
 }
 
-/// A saved FMU state (fmi2GetFMUstate): the state machine and the core.
-#[derive(Clone, Debug)]
-pub struct Snapshot {
-    state: State,
-    core: Core,
-}
-
 /// An instance of one of the models.
 #[derive(Debug)]
 pub struct Instance {
@@ -173,7 +166,7 @@ pub struct Instance {
     state: State,
     core: Core,
     /// The FMU states this instance handed out.
-    saved: Store<Snapshot>,
+    saved: Store<Snapshot<State>>,
     /// A warning was logged during the current call.
     warned: bool,
 }
@@ -208,29 +201,18 @@ impl Instance {
 
     /// Checks that `f` may be called now, for this kind of instance.
     pub fn check_state(&self, f: Function) -> CallResult {
-        if self.model_exchange && is_cs_only(f) {
-            return Err(Fail::error(
-                "a co-simulation function; this instance was instantiated for model exchange",
-            ));
-        }
-        if !self.model_exchange && is_me_only(f) {
-            return Err(Fail::error(
-                "a model-exchange function; this instance was instantiated for co-simulation",
-            ));
-        }
-        let allowed = if self.model_exchange {
-            me_allowed(f)
-        } else {
-            cs_allowed(f)
+        let site = CallSite {
+            model_exchange: self.model_exchange,
+            cs_only: is_cs_only(f),
+            me_only: is_me_only(f),
+            allowed: if self.model_exchange {
+                me_allowed(f)
+            } else {
+                cs_allowed(f)
+            },
+            state: self.state as u32,
         };
-        if allowed & self.state as u32 != 0 {
-            Ok(())
-        } else {
-            Err(Fail::error(format!(
-                "illegal call sequence: not allowed in state {}",
-                self.state
-            )))
-        }
+        check_call(site, &self.state)
     }
 
     /// Logs a failed call of `function` and moves to the error state on fmi2Error (a Discard
@@ -394,17 +376,12 @@ impl Instance {
     /// fmi2GetFMUstate: a copy of everything that evolves, into the existing state `id` or a new
     /// one; returns its address.
     pub fn get_fmu_state(&mut self, id: Option<usize>) -> CallResult<usize> {
-        let snapshot = Snapshot {
-            state: self.state,
-            core: self.core.clone(),
-        };
-        self.saved.put(snapshot, id)
+        self.saved.save(self.state, &self.core, id)
     }
 
     /// fmi2SetFMUstate.
     pub fn set_fmu_state(&mut self, id: usize) -> CallResult {
-        let s = self.saved.get(id)?;
-        (self.state, self.core) = (s.state, s.core.clone());
+        (self.state, self.core) = self.saved.restore(id)?;
         Ok(())
     }
 
@@ -415,53 +392,41 @@ impl Instance {
 
     /// fmi2SerializedFMUstateSize and fmi2SerializeFMUstate: the bytes of state `id`.
     pub fn serialize_fmu_state(&self, id: usize) -> CallResult<Vec<u8>> {
-        Ok(self.serialize(self.saved.get(id)?))
+        self.saved
+            .serialize(id, &self.framing(&description::guid(self.kind())))
     }
 
     /// fmi2DeSerializeFMUstate into the existing state `id` or a new one; returns its address.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], id: Option<usize>) -> CallResult<usize> {
-        let s = self.deserialize(bytes)?;
-        self.saved.put(s, id)
+        let (kind, guid) = (self.kind(), description::guid(self.kind()));
+        let framing = self.framing(&guid);
+        self.saved.deserialize(kind, bytes, &framing, id)
     }
 
-    fn interface(&self) -> Interface {
-        if self.model_exchange {
-            Interface::Fmi2ModelExchange
-        } else {
-            Interface::Fmi2CoSimulation
+    fn framing<'a>(&self, guid: &'a str) -> Framing<'a, State> {
+        Framing {
+            interface: if self.model_exchange {
+                Interface::Fmi2ModelExchange
+            } else {
+                Interface::Fmi2CoSimulation
+            },
+            token: guid,
+            to_byte: |s| s as u8,
+            from_byte: |b| {
+                [
+                    State::Instantiated,
+                    State::InitializationMode,
+                    State::StepComplete,
+                    State::StepFailed,
+                    State::Terminated,
+                    State::Error,
+                    State::EventMode,
+                    State::ContinuousTimeMode,
+                ]
+                .into_iter()
+                .find(|s| *s as u8 == b)
+            },
         }
-    }
-
-    /// fmi2SerializeFMUstate's bytes for `s`.
-    pub fn serialize(&self, s: &Snapshot) -> Vec<u8> {
-        serial::serialize(self.interface(), &description::guid(self.kind()), &|e| {
-            e.u8(s.state as u8);
-            s.core.encode(e);
-        })
-    }
-
-    /// fmi2DeSerializeFMUstate: checks identity, length and checksum, then every value.
-    pub fn deserialize(&self, bytes: &[u8]) -> CallResult<Snapshot> {
-        let kind = self.kind();
-        let guid = description::guid(kind);
-        serial::deserialize(self.interface(), &guid, kind.identifier(), bytes, &|d| {
-            let state = match d.u8()? {
-                s if s == State::Instantiated as u8 => State::Instantiated,
-                s if s == State::InitializationMode as u8 => State::InitializationMode,
-                s if s == State::StepComplete as u8 => State::StepComplete,
-                s if s == State::StepFailed as u8 => State::StepFailed,
-                s if s == State::Terminated as u8 => State::Terminated,
-                s if s == State::Error as u8 => State::Error,
-                s if s == State::EventMode as u8 => State::EventMode,
-                s if s == State::ContinuousTimeMode as u8 => State::ContinuousTimeMode,
-                s => return Err(format!("bad instance state {s}")),
-            };
-            Ok(Snapshot {
-                state,
-                core: Core::decode(kind, d)?,
-            })
-        })
-        .map_err(|e| Fail::error(format!("the serialized FMU state is not usable: {e}")))
     }
 
     // -- Derivatives ------------------------------------------------------------------------

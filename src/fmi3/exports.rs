@@ -15,7 +15,10 @@ use super::instance::{
 use super::logger::{Category, Logger};
 use super::types::*;
 use crate::fmu::core::wrong_type;
-use crate::fmu::ffi::{c_str, c_strings, out, slice, slice_mut, state_id};
+use crate::fmu::ffi::{
+    c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
+    slice_mut,
+};
 use crate::variables::ModelKind;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -614,9 +617,7 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     call(c, "fmi3GetFMUState", Function::Settable, |inst| {
         // SAFETY: FMI contract for the out-pointer.
-        let slot = unsafe { out(state, "FMUState") }?;
-        *slot = inst.get_fmu_state(state_id(*slot))? as fmi3FMUState;
-        Ok(())
+        unsafe { save_into(state, |id| inst.get_fmu_state(id)) }
     })
 }
 
@@ -626,7 +627,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: fmi3Instance, state: *mut fmi3FMUSta
 pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, state: fmi3FMUState) -> fmi3Status {
     // Allowed in Terminated, also after an error (§2.3.1): the state table says so.
     call(c, "fmi3SetFMUState", Function::Settable, |inst| {
-        inst.set_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUState is NULL"))?)
+        inst.set_fmu_state(given(state)?)
     })
 }
 
@@ -636,12 +637,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: fmi3Instance, state: fmi3FMUState) -
 pub unsafe extern "C" fn fmi3FreeFMUState(c: fmi3Instance, state: *mut fmi3FMUState) -> fmi3Status {
     call(c, "fmi3FreeFMUState", Function::Settable, |inst| {
         // SAFETY: FMI contract for the out-pointer.
-        let slot = unsafe { out(state, "FMUState") }?;
-        if let Some(id) = state_id(*slot) {
-            inst.free_fmu_state(id)?;
-            *slot = ptr::null_mut();
-        }
-        Ok(())
+        unsafe { free_at(state, |id| inst.free_fmu_state(id)) }
     })
 }
 
@@ -658,9 +654,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
         "fmi3SerializedFMUStateSize",
         Function::Settable,
         |inst| {
-            let bytes = inst.serialize_fmu_state(
-                state_id(state).ok_or_else(|| Fail::error("FMUState is NULL"))?,
-            )?;
+            let bytes = inst.serialize_fmu_state(given(state)?)?;
             // SAFETY: FMI contract for the out-pointer.
             *unsafe { out(size, "size") }? = bytes.len();
             Ok(())
@@ -678,17 +672,9 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     size: usize,
 ) -> fmi3Status {
     call(c, "fmi3SerializeFMUState", Function::Settable, |inst| {
-        let data = inst
-            .serialize_fmu_state(state_id(state).ok_or_else(|| Fail::error("FMUState is NULL"))?)?;
-        if data.len() != size {
-            return Err(Fail::error(format!(
-                "buffer of {size} bytes given; the state takes {} (ask fmi3SerializedFMUStateSize)",
-                data.len()
-            )));
-        }
+        let data = inst.serialize_fmu_state(given(state)?)?;
         // SAFETY: FMI contract for the buffer.
-        unsafe { slice_mut(bytes, size, "serializedState") }?.copy_from_slice(&data);
-        Ok(())
+        unsafe { copy_serialized(&data, bytes, size, "fmi3SerializedFMUStateSize") }
     })
 }
 
@@ -703,14 +689,11 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
 ) -> fmi3Status {
     call(c, "fmi3DeserializeFMUState", Function::Settable, |inst| {
         // SAFETY: FMI contract for the buffer and the out-pointer.
-        let (data, slot) = unsafe {
-            (
-                slice(bytes, size, "serializedState")?,
-                out(state, "FMUState")?,
-            )
-        };
-        *slot = inst.deserialize_fmu_state(data, state_id(*slot))? as fmi3FMUState;
-        Ok(())
+        unsafe {
+            restore_from(bytes, size, state, |d, id| {
+                inst.deserialize_fmu_state(d, id)
+            })
+        }
     })
 }
 

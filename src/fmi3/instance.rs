@@ -11,9 +11,9 @@ use super::description::token;
 use super::logger::{Category, Logger};
 use super::types::*;
 use crate::fmu::core::wrong_type;
-use crate::fmu::serial::{self, Interface};
-use crate::fmu::store::Store;
-use crate::fmu::{Core, Phase, Severity};
+use crate::fmu::serial::Interface;
+use crate::fmu::store::{Framing, Snapshot, Store};
+use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{self, Causality, ModelKind, Type, Variable};
 use std::fmt;
@@ -151,13 +151,6 @@ pub enum Type3 {
     Int64,
 }
 
-/// A saved FMU state: the state machine and the core.
-#[derive(Clone, Debug)]
-pub struct Snapshot {
-    state: State,
-    core: Core,
-}
-
 /// How a co-simulation step ended (fmi3DoStep's out-arguments).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepEnd {
@@ -186,7 +179,7 @@ pub struct Instance {
     pub(crate) logger: Logger,
     state: State,
     core: Core,
-    saved: Store<Snapshot>,
+    saved: Store<Snapshot<State>>,
 }
 
 impl Instance {
@@ -238,24 +231,14 @@ impl Instance {
 
     /// Checks that `f` may be called now, for this kind of instance.
     pub fn check_state(&self, f: Function) -> CallResult {
-        if self.model_exchange && is_cs_only(f) {
-            return Err(Fail::error(
-                "a co-simulation function; this instance was instantiated for model exchange",
-            ));
-        }
-        if !self.model_exchange && is_me_only(f) {
-            return Err(Fail::error(
-                "a model-exchange function; this instance was instantiated for co-simulation",
-            ));
-        }
-        if allowed(f) & self.state as u32 != 0 {
-            Ok(())
-        } else {
-            Err(Fail::error(format!(
-                "illegal call sequence: not allowed in {}",
-                self.state
-            )))
-        }
+        let site = CallSite {
+            model_exchange: self.model_exchange,
+            cs_only: is_cs_only(f),
+            me_only: is_me_only(f),
+            allowed: allowed(f),
+            state: self.state as u32,
+        };
+        check_call(site, &self.state)
     }
 
     /// Logs a failed call of `function` (if logging is on) and moves to Terminated on
@@ -594,17 +577,12 @@ impl Instance {
 
     /// fmi3GetFMUState into the existing state `id` or a new one; returns its address.
     pub fn get_fmu_state(&mut self, id: Option<usize>) -> CallResult<usize> {
-        let snapshot = Snapshot {
-            state: self.state,
-            core: self.core.clone(),
-        };
-        self.saved.put(snapshot, id)
+        self.saved.save(self.state, &self.core, id)
     }
 
     /// fmi3SetFMUState.
     pub fn set_fmu_state(&mut self, id: usize) -> CallResult {
-        let s = self.saved.get(id)?;
-        (self.state, self.core) = (s.state, s.core.clone());
+        (self.state, self.core) = self.saved.restore(id)?;
         Ok(())
     }
 
@@ -613,53 +591,41 @@ impl Instance {
         self.saved.free(id)
     }
 
-    fn interface(&self) -> Interface {
-        if self.model_exchange {
-            Interface::Fmi3ModelExchange
-        } else {
-            Interface::Fmi3CoSimulation
-        }
-    }
-
     /// The serialized bytes of state `id`.
     pub fn serialize_fmu_state(&self, id: usize) -> CallResult<Vec<u8>> {
-        let s = self.saved.get(id)?;
-        Ok(serial::serialize(
-            self.interface(),
-            &token(self.kind()),
-            &|e| {
-                e.u8(s.state as u8);
-                s.core.encode(e);
-            },
-        ))
+        self.saved.serialize(id, &self.framing(&token(self.kind())))
     }
 
-    /// fmi3DeserializeFMUState into the existing state `id` or a new one: checks identity,
-    /// length and checksum, then every value.
+    /// fmi3DeserializeFMUState into the existing state `id` or a new one.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], id: Option<usize>) -> CallResult<usize> {
-        let kind = self.kind();
-        let tok = token(kind);
-        let s = serial::deserialize(self.interface(), &tok, kind.identifier(), bytes, &|d| {
-            let state = [
-                State::Instantiated,
-                State::InitializationMode,
-                State::EventMode,
-                State::StepMode,
-                State::ContinuousTimeMode,
-                State::Terminated,
-            ];
-            let b = d.u8()?;
-            let state = *state
-                .iter()
-                .find(|s| **s as u8 == b)
-                .ok_or_else(|| format!("bad instance state {b}"))?;
-            Ok(Snapshot {
-                state,
-                core: Core::decode(kind, d)?,
-            })
-        })
-        .map_err(|e| Fail::error(format!("the serialized FMU state is not usable: {e}")))?;
-        self.saved.put(s, id)
+        let (kind, tok) = (self.kind(), token(self.kind()));
+        let framing = self.framing(&tok);
+        self.saved.deserialize(kind, bytes, &framing, id)
+    }
+
+    fn framing<'a>(&self, token: &'a str) -> Framing<'a, State> {
+        Framing {
+            interface: if self.model_exchange {
+                Interface::Fmi3ModelExchange
+            } else {
+                Interface::Fmi3CoSimulation
+            },
+            token,
+            to_byte: |s| s as u8,
+            // Intermediate Update Mode is never saved: FMU-state calls are refused in it.
+            from_byte: |b| {
+                [
+                    State::Instantiated,
+                    State::InitializationMode,
+                    State::EventMode,
+                    State::StepMode,
+                    State::ContinuousTimeMode,
+                    State::Terminated,
+                ]
+                .into_iter()
+                .find(|s| *s as u8 == b)
+            },
+        }
     }
 }
 

@@ -83,3 +83,85 @@ pub unsafe fn c_strings<'a>(p: *const *const c_char, n: usize) -> CallResult<Vec
 pub fn state_id<T>(state: *mut T) -> Option<usize> {
     (!state.is_null()).then_some(state as usize)
 }
+
+/// Get*FMUState: `save` stores into the state `*slot` names (a new one if NULL) and returns
+/// its address, which goes back into `*slot`.
+///
+/// # Safety
+/// `slot` must be NULL or point to a writable FMU-state pointer.
+pub unsafe fn save_into<T>(
+    slot: *mut *mut T,
+    save: impl FnOnce(Option<usize>) -> CallResult<usize>,
+) -> CallResult {
+    // SAFETY: the caller's contract.
+    let slot = unsafe { out(slot, "FMU state") }?;
+    *slot = save(state_id(*slot))? as *mut T;
+    Ok(())
+}
+
+/// The identity of an FMU-state argument that must not be NULL.
+pub fn given<T>(state: *mut T) -> CallResult<usize> {
+    state_id(state).ok_or_else(|| Fail::error("the FMU state is NULL"))
+}
+
+/// Free*FMUState: frees the state `*slot` names (NULL is a no-op) and sets `*slot` to NULL.
+///
+/// # Safety
+/// `slot` must be NULL or point to a writable FMU-state pointer.
+pub unsafe fn free_at<T>(slot: *mut *mut T, free: impl FnOnce(usize) -> CallResult) -> CallResult {
+    // SAFETY: the caller's contract.
+    let slot = unsafe { out(slot, "FMU state") }?;
+    if let Some(id) = state_id(*slot) {
+        free(id)?;
+        *slot = std::ptr::null_mut();
+    }
+    Ok(())
+}
+
+/// Serialize*FMUState: copies `data` into the importer's buffer of exactly `size` bytes
+/// (`size_function` is the call that tells the size).
+///
+/// # Safety
+/// `bytes` must hold `size` writable bytes; `B` is a byte type.
+pub unsafe fn copy_serialized<B>(
+    data: &[u8],
+    bytes: *mut B,
+    size: usize,
+    size_function: &str,
+) -> CallResult {
+    if data.len() != size || std::mem::size_of::<B>() != 1 {
+        return Err(Fail::error(format!(
+            "buffer of {size} bytes given; the state takes {} (ask {size_function})",
+            data.len()
+        )));
+    }
+    // SAFETY: the caller's contract; B is one byte wide.
+    unsafe { slice_mut(bytes as *mut u8, size, "serializedState") }?.copy_from_slice(data);
+    Ok(())
+}
+
+/// Deserialize*FMUState: the importer's bytes, and the state `*slot` names (a new one if
+/// NULL) written back.
+///
+/// # Safety
+/// `bytes` must hold `size` readable bytes; `slot` must be NULL or writable; `B` is a byte
+/// type.
+pub unsafe fn restore_from<B, T>(
+    bytes: *const B,
+    size: usize,
+    slot: *mut *mut T,
+    load: impl FnOnce(&[u8], Option<usize>) -> CallResult<usize>,
+) -> CallResult {
+    // SAFETY: the caller's contract; B is one byte wide.
+    let data = unsafe {
+        slice(
+            bytes as *const u8,
+            size * std::mem::size_of::<B>(),
+            "serializedState",
+        )
+    }?;
+    // SAFETY: the caller's contract.
+    let slot = unsafe { out(slot, "FMU state") }?;
+    *slot = load(data, state_id(*slot))? as *mut T;
+    Ok(())
+}

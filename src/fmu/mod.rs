@@ -77,3 +77,38 @@ pub fn uuid_of(text: &str) -> String {
         &hex[20..32]
     )
 }
+
+/// Where a call of either standard may be made, as its layer's state table says.
+#[derive(Clone, Copy, Debug)]
+pub struct CallSite {
+    /// The instance was instantiated for model exchange.
+    pub model_exchange: bool,
+    /// The function belongs to co-simulation only, or to model exchange only.
+    pub cs_only: bool,
+    pub me_only: bool,
+    /// The states (bits) the function is allowed in, and the current state's bit.
+    pub allowed: u32,
+    pub state: u32,
+}
+
+/// Refuses a call of the other interface type, or one the state table does not allow now
+/// (`state` names the current state in the message).
+pub fn check_call(site: CallSite, state: &dyn std::fmt::Display) -> CallResult {
+    if site.model_exchange && site.cs_only {
+        return Err(Fail::error(
+            "a co-simulation function; this instance was instantiated for model exchange",
+        ));
+    }
+    if !site.model_exchange && site.me_only {
+        return Err(Fail::error(
+            "a model-exchange function; this instance was instantiated for co-simulation",
+        ));
+    }
+    if site.allowed & site.state != 0 {
+        Ok(())
+    } else {
+        Err(Fail::error(format!(
+            "illegal call sequence: not allowed in {state}"
+        )))
+    }
+}

@@ -3,7 +3,9 @@
 //! foreign pointer is refused, never dereferenced; dropping the store frees what the importer
 //! did not.
 
-use super::{CallResult, Fail};
+use super::serial::{self, Interface};
+use super::{CallResult, Core, Fail};
+use crate::variables::ModelKind;
 
 /// Owned snapshots of type `S`, identified by their addresses.
 #[derive(Debug)]
@@ -67,4 +69,64 @@ fn not_ours(id: usize) -> Fail {
 /// The address of a saved state: its identity as an FMU-state pointer.
 fn address<S>(b: &S) -> usize {
     b as *const S as usize
+}
+
+/// A saved FMU state: the layer's state machine and the core.
+#[derive(Clone, Debug)]
+pub struct Snapshot<S> {
+    pub state: S,
+    pub core: Core,
+}
+
+/// How a layer tells its serialized states apart and writes its state machine: the interface
+/// byte, the model's GUID or token, and the state's byte both ways.
+pub struct Framing<'a, S> {
+    pub interface: Interface,
+    pub token: &'a str,
+    pub to_byte: fn(S) -> u8,
+    pub from_byte: fn(u8) -> Option<S>,
+}
+
+impl<S: Copy> Store<Snapshot<S>> {
+    /// Saves `state` and a copy of `core` into the existing state `id` or a new one.
+    pub fn save(&mut self, state: S, core: &Core, id: Option<usize>) -> CallResult<usize> {
+        let core = core.clone();
+        self.put(Snapshot { state, core }, id)
+    }
+
+    /// The state machine and core saved as `id`.
+    pub fn restore(&self, id: usize) -> CallResult<(S, Core)> {
+        let s = self.get(id)?;
+        Ok((s.state, s.core.clone()))
+    }
+
+    /// The serialized bytes of state `id`.
+    pub fn serialize(&self, id: usize, f: &Framing<S>) -> CallResult<Vec<u8>> {
+        let s = self.get(id)?;
+        Ok(serial::serialize(f.interface, f.token, &|e| {
+            e.u8((f.to_byte)(s.state));
+            s.core.encode(e);
+        }))
+    }
+
+    /// Reads `bytes` into the existing state `id` or a new one: identity, length and checksum
+    /// first, then every value.
+    pub fn deserialize(
+        &mut self,
+        kind: ModelKind,
+        bytes: &[u8],
+        f: &Framing<S>,
+        id: Option<usize>,
+    ) -> CallResult<usize> {
+        let s = serial::deserialize(f.interface, f.token, kind.identifier(), bytes, &|d| {
+            let b = d.u8()?;
+            let state = (f.from_byte)(b).ok_or_else(|| format!("bad instance state {b}"))?;
+            Ok(Snapshot {
+                state,
+                core: Core::decode(kind, d)?,
+            })
+        })
+        .map_err(|e| Fail::error(format!("the serialized FMU state is not usable: {e}")))?;
+        self.put(s, id)
+    }
 }
