@@ -283,6 +283,85 @@ impl Drop for Instance {
     }
 }
 
+/// Row 1 through the FMI 3.0 binary: the same loop with fmi3DoStep and fmi3GetFloat64
+/// (instantiate, supply.f, initialization and free included, as in row 1); the whole run is
+/// recorded into `rec`.
+fn run_fmu3(fmu: &Path, vr_f: u32, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    use rp_fmu::fmi3::types::*;
+    let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}", fmu.display()));
+    let dir = tempfile::Builder::new()
+        .prefix("rp-bench3-")
+        .tempdir()
+        .expect("a temporary folder");
+    zip::ZipArchive::new(file)
+        .expect("a zip archive")
+        .extract(dir.path())
+        .expect("unzipping the FMU");
+    let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml")).expect("XML");
+    let head = &xml[xml.find("<fmiModelDescription").expect("a description")..];
+    let token = CString::new(attribute(head, "instantiationToken").expect("a token")).unwrap();
+    // SAFETY: an FMU binary; loading runs its initialisers, which an importer trusts.
+    let lib = unsafe { Library::new(dir.path().join("binaries/x86_64-linux/RPSystem.so")) }
+        .expect("opening the FMI 3.0 RPSystem.so");
+    macro_rules! sym {
+        ($name:literal) => {
+            // SAFETY: fmi3Functions.h gives the symbol this type; `lib` outlives every use.
+            *unsafe { lib.get($name) }.expect(concat!("the binary exports ", $name))
+        };
+    }
+    let instantiate: fmi3InstantiateCoSimulationTYPE = sym!("fmi3InstantiateCoSimulation");
+    let enter: fmi3EnterInitializationModeTYPE = sym!("fmi3EnterInitializationMode");
+    let exit: fmi3InstanceTYPE = sym!("fmi3ExitInitializationMode");
+    let set: unsafe extern "C" fn(
+        fmi3Instance,
+        *const u32,
+        usize,
+        *const f64,
+        usize,
+    ) -> fmi3Status = sym!("fmi3SetFloat64");
+    let get: fmi3GetFloat64TYPE = sym!("fmi3GetFloat64");
+    let do_step: fmi3DoStepTYPE = sym!("fmi3DoStep");
+    let free: fmi3FreeInstanceTYPE = sym!("fmi3FreeInstance");
+    rec.clear();
+    let vrs = [200u32, 220u32];
+    let t0 = Instant::now();
+    // SAFETY: the FMI 3.0 calling sequence on one live instance; every array holds what its
+    // length says.
+    unsafe {
+        let c = instantiate(
+            c"bench".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!c.is_null(), "fmi3InstantiateCoSimulation");
+        let f = F_SUPPLY;
+        assert_eq!(set(c, &vr_f, 1, &f, 1), fmi3OK);
+        assert_eq!(enter(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
+        assert_eq!(exit(c), fmi3OK);
+        let mut v = [0.0; 2];
+        let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+        assert_eq!(get(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+        rec.push(v);
+        for k in 0..n_steps(h) {
+            let st = do_step(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
+            assert_eq!(st, fmi3OK, "fmi3DoStep");
+            assert_eq!(get(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+            rec.push(v);
+        }
+        free(c);
+    }
+    t0.elapsed()
+}
+
 fn n_steps(h: f64) -> usize {
     (STOP / h).round() as usize
 }
@@ -678,6 +757,27 @@ fn main() {
             s.rhs_evals
         );
         series_json("series", &rec, h, &mut json);
+        json.push('}');
+    }
+    json.push(']');
+
+    // Row 1 through the FMI 3.0 FMU: the same results, bit for bit, and the time.
+    json.push_str(", \"fmi3\": [");
+    let fmu3 = fmu_dir.join("fmi3/RPSystem.fmu");
+    for (i, &h) in STEPS.iter().enumerate() {
+        let (mut rec2, mut rec3) = (Vec::new(), Vec::with_capacity(n_steps(h) + 1));
+        run_fmu(&l, TOL, h, &mut rec2);
+        let t3 = repeat(21, || run_fmu3(&fmu3, l.vr_f, h, &mut rec3));
+        assert!(rec2 == rec3, "FMI 3.0 and FMI 2.0 runs differ at step {h}");
+        println!(
+            "FMI 3.0, step {h:e}: {:.3} ms (same results as row 1)",
+            secs(t3) * 1e3
+        );
+        if i > 0 {
+            json.push_str(", ");
+        }
+        let _ = write!(json, "{{\"h\": {h:?}, \"time\": {:?}, ", secs(t3));
+        series_json("series", &rec3, h, &mut json);
         json.push('}');
     }
     json.push(']');

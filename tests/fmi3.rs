@@ -600,3 +600,122 @@ fn intermediate_update_sees_every_internal_step_and_early_return_is_honoured() {
     assert_eq!(fmu.step(last, 0.02 - last).0, fmi3OK);
     unsafe { SEEN = ptr::null_mut() };
 }
+
+/// One cycle of the memory workload: instantiate (CS, CS with Event Mode and intermediate
+/// update, or ME), run, save, overwrite, serialize, deserialize and restore states, take the
+/// error paths, refused instantiations, free.
+fn workload_cycle(i: usize) {
+    let kind = ModelKind::ALL[i % 3];
+    let fmu = match i % 3 {
+        0 => Fmu3::cs(kind),
+        1 => Fmu3::cs_with(
+            kind,
+            CsOptions {
+                logging_on: i.is_multiple_of(2),
+                event_mode_used: true,
+                early_return_allowed: true,
+                intermediate: Some(count_updates),
+            },
+        ),
+        _ => Fmu3::me(kind, i.is_multiple_of(2)),
+    };
+    let c = fmu.c;
+    fmu.init();
+    unsafe {
+        if i % 3 == 2 {
+            let n = rp_fmu::variables::state_indices(kind).len();
+            let mut x = vec![0.0; n];
+            assert_eq!(fmi3EnterContinuousTimeMode(c), fmi3OK);
+            assert_eq!(fmi3GetContinuousStates(c, x.as_mut_ptr(), n), fmi3OK);
+            assert_eq!(fmi3SetTime(c, 1e-4), fmi3OK);
+            assert_eq!(fmi3SetContinuousStates(c, x.as_ptr(), n), fmi3OK);
+            assert_eq!(
+                fmi3GetContinuousStateDerivatives(c, x.as_mut_ptr(), n),
+                fmi3OK
+            );
+        } else {
+            if i % 3 == 1 {
+                assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+            }
+            assert_eq!(fmu.step(0.0, 1e-4).0, fmi3OK);
+            assert_eq!(fmu.step(1e-4, 1e-4).0, fmi3OK);
+        }
+        let mut s = get_state(&fmu);
+        assert_eq!(fmi3GetFMUState(c, &mut s), fmi3OK);
+        let bytes = serialize(&fmu, s);
+        let mut s2: fmi3FMUState = ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len(), &mut s2),
+            fmi3OK
+        );
+        assert_eq!(
+            fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len(), &mut s2),
+            fmi3OK
+        );
+        assert_eq!(fmi3SetFMUState(c, s2), fmi3OK);
+        let mut none: fmi3FMUState = ptr::null_mut();
+        assert_eq!(
+            fmi3DeserializeFMUState(c, bytes.as_ptr(), bytes.len() / 2, &mut none),
+            fmi3Error
+        );
+        assert!(none.is_null());
+        assert_eq!(fmi3Reset(c), fmi3OK);
+        assert_eq!(fmi3FreeFMUState(c, &mut s), fmi3OK);
+        let mut v = 0.0;
+        assert_eq!(fmi3GetFloat64(c, &99_999, 1, &mut v, 1), fmi3Error);
+        assert_eq!(fmi3Reset(c), fmi3OK);
+        assert_eq!(fmi3ActivateModelPartition(c, 0, 0.0), fmi3Error);
+        assert_eq!(fmi3Reset(c), fmi3OK);
+        // s2 is left to fmi3FreeInstance.
+        let bad = fmi3InstantiateCoSimulation(
+            c"x".as_ptr(),
+            c"{bad}".as_ptr(),
+            ptr::null(),
+            0,
+            1,
+            0,
+            0,
+            ptr::null(),
+            0,
+            ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(bad.is_null());
+    }
+    drop(fmu);
+}
+
+unsafe extern "C" fn count_updates(
+    _env: *mut c_void,
+    _t: f64,
+    _set: u8,
+    _get: u8,
+    _finished: u8,
+    _can_return_early: u8,
+    _requested: *mut u8,
+    _requested_time: *mut f64,
+) {
+}
+
+/// Run by tests/valgrind.sh under memcheck; RP_FMU_VALGRIND_CYCLES sets the count.
+#[test]
+#[ignore = "run under valgrind by tests/valgrind.sh"]
+fn valgrind_workload_fmi3() {
+    let n: usize = std::env::var("RP_FMU_VALGRIND_CYCLES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
+    for i in 0..n {
+        workload_cycle(i);
+    }
+    println!("valgrind workload (FMI 3.0): {n} cycles done");
+}
+
+/// The same workload without valgrind, fewer cycles, so that it always runs.
+#[test]
+fn memory_workload_fmi3() {
+    for i in 0..300 {
+        workload_cycle(i);
+    }
+}

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Memcheck over the C ABI: runs the `valgrind_workload` test of tests/reliability.rs (10 000
-# instantiate/free cycles with steps, FMU state get/set/free, serialize/deserialize and the
-# error paths) under valgrind, and fails on any memcheck error or any byte definitely lost.
+# Memcheck over the C ABI: runs the `valgrind_workload` test of tests/reliability.rs (FMI 2.0)
+# and `valgrind_workload_fmi3` of tests/fmi3.rs (FMI 3.0: CS, CS with Event Mode and
+# intermediate update, ME), each 10 000 instantiate/free cycles with steps, FMU state
+# get/set/free, serialize/deserialize and the error paths, under valgrind, and fails on any
+# memcheck error or any byte definitely lost.
 #
 #   tests/valgrind.sh            # 10 000 cycles
 #   CYCLES=500 tests/valgrind.sh # fewer
@@ -23,47 +25,52 @@ if ! command -v valgrind >/dev/null 2>&1; then
     fi
 fi
 
-# Build the test binary and find it in cargo's JSON messages.
-exe="$(cargo test --release --test reliability --no-run --message-format=json 2>/dev/null \
-    | grep '"reason":"compiler-artifact"' \
-    | grep '"name":"reliability"' \
-    | grep -o '"executable":"[^"]*"' \
-    | tail -n 1 | cut -d'"' -f4)"
-if [ -z "$exe" ] || [ ! -x "$exe" ]; then
-    echo "valgrind.sh: could not build or find the reliability test binary" >&2
-    exit 1
-fi
+# Runs test `$2` of test binary `$1` under memcheck; `$3` is the line the workload prints.
+memcheck() {
+    local test="$1" name="$2" done_line="$3"
+    # Build the test binary and find it in cargo's JSON messages.
+    local exe
+    exe="$(cargo test --release --test "$test" --no-run --message-format=json 2>/dev/null \
+        | grep '"reason":"compiler-artifact"' \
+        | grep "\"name\":\"$test\"" \
+        | grep -o '"executable":"[^"]*"' \
+        | tail -n 1 | cut -d'"' -f4)"
+    if [ -z "$exe" ] || [ ! -x "$exe" ]; then
+        echo "valgrind.sh: could not build or find the $test test binary" >&2
+        exit 1
+    fi
+    local log
+    log="$(mktemp)"
+    echo "valgrind.sh: $cycles cycles of $exe $name under memcheck" >&2
+    local status=0
+    RP_FMU_VALGRIND_CYCLES="$cycles" valgrind \
+        --error-exitcode=1 \
+        --leak-check=full \
+        --errors-for-leak-kinds=definite \
+        --show-leak-kinds=definite \
+        --track-origins=yes \
+        "$exe" --ignored --exact "$name" --test-threads=1 --nocapture \
+        >"$log" 2>&1 || status=$?
+    cat "$log"
+    # Belt and braces: the exit code, the summary lines, and proof that the workload ran.
+    local failed=""
+    if [ "$status" -ne 0 ]; then
+        failed="exit $status"
+    elif ! grep -q "ERROR SUMMARY: 0 errors" "$log"; then
+        failed="memcheck reported errors"
+    elif grep -q "definitely lost: [1-9]" "$log"; then
+        failed="memory definitely lost"
+    elif ! grep -q "$done_line: $cycles cycles done" "$log" \
+        || ! grep -q "test result: ok. 1 passed" "$log"; then
+        failed="the workload did not run to the end"
+    fi
+    rm -f "$log"
+    if [ -n "$failed" ]; then
+        echo "valgrind.sh: FAILED ($name): $failed" >&2
+        exit 1
+    fi
+    echo "valgrind.sh: OK ($name): $cycles cycles, 0 errors, 0 bytes definitely lost"
+}
 
-log="$(mktemp)"
-trap 'rm -f "$log"' EXIT
-echo "valgrind.sh: $cycles cycles of $exe under memcheck" >&2
-status=0
-RP_FMU_VALGRIND_CYCLES="$cycles" valgrind \
-    --error-exitcode=1 \
-    --leak-check=full \
-    --errors-for-leak-kinds=definite \
-    --show-leak-kinds=definite \
-    --track-origins=yes \
-    "$exe" --ignored --exact valgrind_workload --test-threads=1 --nocapture \
-    >"$log" 2>&1 || status=$?
-cat "$log"
-
-# Belt and braces: the exit code, the summary lines, and proof that the workload ran.
-if [ "$status" -ne 0 ]; then
-    echo "valgrind.sh: FAILED (exit $status)" >&2
-    exit 1
-fi
-if ! grep -q "ERROR SUMMARY: 0 errors" "$log"; then
-    echo "valgrind.sh: FAILED: memcheck reported errors" >&2
-    exit 1
-fi
-if grep -q "definitely lost: [1-9]" "$log"; then
-    echo "valgrind.sh: FAILED: memory definitely lost" >&2
-    exit 1
-fi
-if ! grep -q "valgrind workload: $cycles cycles done" "$log" \
-    || ! grep -q "test result: ok. 1 passed" "$log"; then
-    echo "valgrind.sh: FAILED: the workload did not run to the end" >&2
-    exit 1
-fi
-echo "valgrind.sh: OK: $cycles cycles, 0 errors, 0 bytes definitely lost"
+memcheck reliability valgrind_workload "valgrind workload"
+memcheck fmi3 valgrind_workload_fmi3 "valgrind workload (FMI 3.0)"
