@@ -99,16 +99,7 @@ fn compute_guid(kind: ModelKind) -> String {
         MODEL_EXCHANGE,
         LOG_CATEGORIES
     );
-    let _ = write!(
-        text,
-        "{DEFAULT_START}|{DEFAULT_STOP}|{DEFAULT_STEP}|{DEFAULT_TOLERANCE}|"
-    );
-    for u in variables::UNITS {
-        let _ = write!(text, "{}{:?}{:?}|", u.name, u.exponents, u.display);
-    }
-    for e in variables::ENUMERATIONS {
-        let _ = write!(text, "{}{:?}|", e.name, e.items);
-    }
+    crate::fmu::describe_shared(&mut text);
     for v in variables::variables(kind) {
         let _ = write!(text, "{v:?}{:?}|", v.start());
     }

@@ -4,7 +4,7 @@
 //! default experiment and version are the FMI 2.0 FMUs' ([`crate::fmu`]).
 
 use super::arrays::variables3;
-use crate::variables::{self, ModelKind};
+use crate::variables::ModelKind;
 use std::fmt::Write;
 
 /// Capability flags of `<CoSimulation>` and `<ModelExchange>`. Each `true` is implemented.
@@ -74,16 +74,7 @@ fn compute_token(kind: ModelKind) -> String {
         kind.identifier(),
         env!("CARGO_PKG_VERSION"),
     );
-    let _ = write!(
-        text,
-        "{DEFAULT_START}|{DEFAULT_STOP}|{DEFAULT_STEP}|{DEFAULT_TOLERANCE}|"
-    );
-    for u in variables::UNITS {
-        let _ = write!(text, "{}{:?}{:?}|", u.name, u.exponents, u.display);
-    }
-    for e in variables::ENUMERATIONS {
-        let _ = write!(text, "{}{:?}|", e.name, e.items);
-    }
+    crate::fmu::describe_shared(&mut text);
     for v in variables3(kind) {
         let _ = write!(text, "{}|{}|{}|", v.vr, v.name, v.array);
         for e in &v.elements {

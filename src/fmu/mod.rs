@@ -59,6 +59,22 @@ impl Fail {
 /// Result of the safe instance methods.
 pub type CallResult<T = ()> = Result<T, Fail>;
 
+/// Appends to an identity text what both standards' descriptions state alike: the default
+/// experiment, the units and the enumeration types.
+pub fn describe_shared(text: &mut String) {
+    use std::fmt::Write;
+    let _ = write!(
+        text,
+        "{DEFAULT_START}|{DEFAULT_STOP}|{DEFAULT_STEP}|{DEFAULT_TOLERANCE}|"
+    );
+    for u in crate::variables::UNITS {
+        let _ = write!(text, "{}{:?}{:?}|", u.name, u.exponents, u.display);
+    }
+    for e in crate::variables::ENUMERATIONS {
+        let _ = write!(text, "{}{:?}|", e.name, e.items);
+    }
+}
+
 /// A GUID-formatted 128-bit FNV-1a hash of `text`: the identity of a model description, which
 /// changes whenever anything it declares changes.
 pub fn uuid_of(text: &str) -> String {
