@@ -114,7 +114,7 @@ def main():
         rows.append(("1", "FMU CS, native loop over the C ABI", r["h"], r["time"], e, note))
     for r in nat.get("fmi3", []):
         e = errors(ref, r["h"], r["series"]["speed"], r["series"]["w_tip"])
-        rows.append(("1\"", "FMU CS, FMI 3.0, native loop (fmi3DoStep)", r["h"], r["time"], e, "same results as row 1"))
+        rows.append(("1\"", "FMU CS, FMI 3.0 (fmi3DoStep), native", r["h"], r["time"], e, "same results as row 1"))
     for r in nat["tighter"]:
         e = errors(ref, r["h"], r["series"]["speed"], r["series"]["w_tip"])
         name = f"  the same at tolerance {r['tol']:g}"
