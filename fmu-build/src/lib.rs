@@ -17,11 +17,12 @@ pub mod modes;
 pub mod package;
 pub mod pipeline;
 pub mod plot;
-pub mod servo_study;
 pub mod portable;
+pub mod servo_study;
 pub mod ssp;
 pub mod sweep;
 pub mod symbols;
 pub mod xml;
+pub mod xml3;
 
 pub use pipeline::build;

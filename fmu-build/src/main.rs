@@ -197,11 +197,15 @@ enum Cmd {
         #[arg(long, value_name = "FILE")]
         out: PathBuf,
     },
-    /// Check that a shared object exports exactly the 44 FMI 2.0 functions, needs at most
-    /// GLIBC_2.17 and no library beyond libc, libm, libpthread, libdl, libgcc_s and the loader
+    /// Check that a shared object exports exactly the 44 FMI 2.0 functions (or, with --fmi3,
+    /// the 75 FMI 3.0 functions), needs at most GLIBC_2.17 and no library beyond libc, libm,
+    /// libpthread, libdl, libgcc_s and the loader
     Check {
         /// The .so file
         so: PathBuf,
+        /// Check against FMI 3.0
+        #[arg(long)]
+        fmi3: bool,
     },
     /// Write an SSP 1.0 package of RPDrive + FlexibleArm (SystemStructure.ssd and the FMUs)
     Ssp {
@@ -312,13 +316,15 @@ fn run(cli: Cli) -> Result<()> {
             };
             let built = pipeline::build_with(&out, &opts)?;
             println!("library: {} ({:?} link)", built.so.display(), built.linking);
+            println!("FMI 3.0 library: {}", built.so3.display());
             if let Ok(deps) = &built.dependencies {
                 println!("dependencies: {}", deps.summary());
             }
-            if let Ok(report) = &built.symbols {
+            if let (Ok(report), Ok(report3)) = (&built.symbols, &built.symbols3) {
                 println!(
-                    "exports: the {} FMI 2.0 functions{}",
-                    report.exports.fmi2_functions.len(),
+                    "exports: the {} FMI 2.0 functions, the {} FMI 3.0 functions{}",
+                    report.exports.functions.len(),
+                    report3.exports.functions.len(),
                     if report.exports.toolchain.is_empty() {
                         String::new()
                     } else {
@@ -329,7 +335,12 @@ fn run(cli: Cli) -> Result<()> {
                     }
                 );
             }
-            for p in built.descriptions.iter().chain(&built.fmus) {
+            for p in built
+                .descriptions
+                .iter()
+                .chain(&built.fmus)
+                .chain(&built.fmus3)
+            {
                 println!("wrote {}", p.display());
             }
         }
@@ -507,18 +518,24 @@ fn run(cli: Cli) -> Result<()> {
             );
             println!("wrote {}", out.display());
         }
-        Cmd::Check { so } => {
+        Cmd::Check { so, fmi3 } => {
+            let standard = if fmi3 {
+                symbols::Standard::Fmi3
+            } else {
+                symbols::Standard::Fmi2
+            };
             // Both checks run and report before either fails the command.
             let deps = dependencies::check(&so);
-            let exports = symbols::check(&so);
+            let exports = symbols::check(&so, standard);
             if let Ok(d) = &deps {
                 println!("{}: {}", so.display(), d.summary());
             }
             if let Ok(report) = &exports {
                 println!(
-                    "{}: exports exactly the {} FMI 2.0 functions",
+                    "{}: exports exactly the {} {} functions",
                     so.display(),
-                    report.exports.fmi2_functions.len()
+                    report.exports.functions.len(),
+                    standard.name()
                 );
                 if !report.exports.toolchain.is_empty() {
                     println!(

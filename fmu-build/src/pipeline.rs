@@ -1,8 +1,9 @@
-//! The whole build: compile the cdylib, check its exports, write the model descriptions into
-//! the workspace and pack the three FMUs.
+//! The whole build: compile the cdylib once per standard, check its exports and dependencies,
+//! write the model descriptions into the workspace and pack the three FMUs of each standard.
 
 use crate::portable::{self, Linking};
-use crate::{dependencies, package, symbols, xml};
+use crate::symbols::Standard;
+use crate::{dependencies, package, symbols, xml, xml3};
 use anyhow::{bail, ensure, Context, Result};
 use rp_fmu::variables::ModelKind;
 use std::fs::File;
@@ -22,10 +23,18 @@ pub struct BuildOutput {
     pub dependencies: Result<dependencies::Dependencies, String>,
     /// How it was linked.
     pub linking: Linking,
-    /// `<workspace>/modelDescription/<Identifier>.xml`.
+    /// The compiled FMI 3.0 shared object.
+    pub so3: PathBuf,
+    /// Its export check.
+    pub symbols3: Result<symbols::Report, String>,
+    /// Its glibc versions and libraries (checked like the FMI 2.0 one's).
+    pub dependencies3: Result<dependencies::Dependencies, String>,
+    /// `<workspace>/modelDescription/<Identifier>.xml` and `.../fmi3/<Identifier>.xml`.
     pub descriptions: Vec<PathBuf>,
-    /// `<out_dir>/<Identifier>.fmu`.
+    /// `<out_dir>/<Identifier>.fmu` (FMI 2.0).
     pub fmus: Vec<PathBuf>,
+    /// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0).
+    pub fmus3: Vec<PathBuf>,
 }
 
 /// Options of [`build_with`].
@@ -105,7 +114,10 @@ pub fn target_dir() -> Result<PathBuf> {
 pub struct CompileOptions {
     /// Portable (the default, see [`portable`]) or native link.
     pub linking: Linking,
-    /// Cargo features of rp-fmu to turn on.
+    /// The standard whose exports the library has (its cargo feature, alone: the default
+    /// features, both standards, are off), so that each binary exports exactly its API.
+    pub standard: Standard,
+    /// Further cargo features of rp-fmu to turn on (tests only).
     pub features: Vec<String>,
 }
 
@@ -113,6 +125,7 @@ impl Default for CompileOptions {
     fn default() -> Self {
         CompileOptions {
             linking: Linking::from_env(),
+            standard: Standard::Fmi2,
             features: Vec::new(),
         }
     }
@@ -120,18 +133,21 @@ impl Default for CompileOptions {
 
 /// The one place the library is built: `cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`
 /// (installing the tools on first use) or `cargo build` for a native link, in release mode with
-/// `opts.features`. Returns a private copy of the cdylib, found from Cargo's JSON messages (so
-/// a custom target directory is honoured) and copied to
-/// `<target>/fmu-build/<linking>[-<features>]/librp_fmu.so` while a lock is held, since another
-/// build may start right after this one. A build with features has its own Cargo target
-/// directory below that folder.
+/// the standard's feature and `opts.features`. Returns a private copy of the cdylib, found from
+/// Cargo's JSON messages and copied to
+/// `<target>/fmu-build/<linking>-<standard>[-<features>]/librp_fmu.so` while a lock is held,
+/// since another build may start right after this one. Each feature set has its own Cargo
+/// target directory below that folder.
 pub fn compile(opts: &CompileOptions) -> Result<PathBuf> {
     let target = target_dir()?;
     let mut name = match opts.linking {
         Linking::Portable => "portable".to_string(),
         Linking::Native => "native".to_string(),
     };
-    for f in &opts.features {
+    let features: Vec<&str> = std::iter::once(opts.standard.prefix())
+        .chain(opts.features.iter().map(String::as_str))
+        .collect();
+    for f in &features {
         name += "-";
         name += f;
     }
@@ -162,15 +178,14 @@ pub fn compile(opts: &CompileOptions) -> Result<PathBuf> {
         "rp-fmu",
         "--lib",
         "--message-format=json-render-diagnostics",
+        "--no-default-features",
     ]);
-    if !opts.features.is_empty() {
-        // A target directory of its own: Cargo writes every feature set of a cdylib to the same
-        // file, so sharing one would relink at every switch between feature sets.
-        cmd.arg("--features")
-            .arg(opts.features.join(","))
-            .arg("--target-dir")
-            .arg(dir.join("cargo-target"));
-    }
+    // A target directory of its own: Cargo writes every feature set of a cdylib to the same
+    // file, so sharing one would relink at every switch between feature sets.
+    cmd.arg("--features")
+        .arg(features.join(","))
+        .arg("--target-dir")
+        .arg(dir.join("cargo-target"));
     let what = format!("{cmd:?}");
     let built = run_cargo(cmd.arg("--manifest-path").arg(workspace_manifest()), &what)?;
     let copy = dir.join("librp_fmu.so");
@@ -224,13 +239,19 @@ fn run_cargo(cmd: &mut Command, what: &str) -> Result<PathBuf> {
     }
 }
 
-/// Writes `<workspace>/modelDescription/<Identifier>.xml` for every model with `date`.
+/// Writes `<workspace>/modelDescription/<Identifier>.xml` (FMI 2.0) and
+/// `<workspace>/modelDescription/fmi3/<Identifier>.xml` (FMI 3.0) for every model with `date`.
 pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> {
-    let dir = workspace.join("modelDescription");
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    ModelKind::ALL
-        .into_iter()
-        .map(|kind| {
+    let mut written = Vec::new();
+    type Writer = fn(ModelKind, &str) -> String;
+    let writers: [(&str, Writer); 2] = [
+        ("", xml::model_description),
+        ("fmi3", xml3::model_description),
+    ];
+    for (sub, write) in writers {
+        let dir = workspace.join("modelDescription").join(sub);
+        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+        for kind in ModelKind::ALL {
             let path = dir.join(format!("{}.xml", kind.identifier()));
             // Renamed into place: the drift test may read the file while a build rewrites it.
             let partial = dir.join(format!(
@@ -238,53 +259,73 @@ pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> 
                 kind.identifier(),
                 std::process::id()
             ));
-            std::fs::write(&partial, xml::model_description(kind, date))
+            std::fs::write(&partial, write(kind, date))
                 .and_then(|()| std::fs::rename(&partial, &path))
                 .with_context(|| format!("writing {}", path.display()))?;
-            Ok(path)
-        })
-        .collect()
+            written.push(path);
+        }
+    }
+    Ok(written)
 }
 
-/// Compiles the library, checks its exports, writes the model descriptions into the workspace
-/// and packs `<out_dir>/<Identifier>.fmu` for every model.
+/// Compiles the library for each standard, checks its exports and dependencies, writes the
+/// model descriptions into the workspace and packs `<out_dir>/<Identifier>.fmu` (FMI 2.0) and
+/// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0) for every model.
 pub fn build(out_dir: &Path) -> Result<BuildOutput> {
     build_with(out_dir, &BuildOptions::default())
 }
 
 /// [`build`] with options.
 pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
-    let so = compile(&CompileOptions {
-        linking: opts.linking,
-        features: Vec::new(),
-    })?;
+    let compile_for = |standard| {
+        compile(&CompileOptions {
+            linking: opts.linking,
+            standard,
+            features: Vec::new(),
+        })
+    };
+    let so = compile_for(Standard::Fmi2)?;
+    let so3 = compile_for(Standard::Fmi3)?;
     let workspace = workspace_root()?;
     let date = xml::generation_date();
     let descriptions = write_descriptions(&workspace, &date)?;
-    let symbols = symbols::check(&so).map_err(|e| format!("{e:#}"));
-    if let Err(e) = &symbols {
-        if opts.check_symbols {
-            bail!("{e}");
+    let check = |so: &Path, standard| -> Result<_> {
+        let symbols = symbols::check(so, standard).map_err(|e| format!("{e:#}"));
+        if let Err(e) = &symbols {
+            if opts.check_symbols {
+                bail!("{e}");
+            }
+            eprintln!("warning: {e}");
         }
-        eprintln!("warning: {e}");
-    }
-    let dependencies = dependencies::check(&so).map_err(|e| format!("{e:#}"));
-    if let Err(e) = &dependencies {
-        if opts.linking == Linking::Portable {
-            bail!("{e}");
+        let dependencies = dependencies::check(so).map_err(|e| format!("{e:#}"));
+        if let Err(e) = &dependencies {
+            if opts.linking == Linking::Portable {
+                bail!("{e}");
+            }
+            eprintln!("warning (native link): {e}");
         }
-        eprintln!("warning (native link): {e}");
-    }
+        Ok((symbols, dependencies))
+    };
+    let (symbols, dependencies) = check(&so, Standard::Fmi2)?;
+    let (symbols3, dependencies3) = check(&so3, Standard::Fmi3)?;
     let fmus = ModelKind::ALL
         .into_iter()
         .map(|kind| package::package_with_date(kind, &so, out_dir, &date))
+        .collect::<Result<Vec<_>>>()?;
+    let fmus3 = ModelKind::ALL
+        .into_iter()
+        .map(|kind| package::package3(kind, &so3, &out_dir.join("fmi3"), &date))
         .collect::<Result<Vec<_>>>()?;
     Ok(BuildOutput {
         so,
         symbols,
         dependencies,
         linking: opts.linking,
+        so3,
+        symbols3,
+        dependencies3,
         descriptions,
         fmus,
+        fmus3,
     })
 }

@@ -7,6 +7,7 @@
 use fmu_build::importer::{FmiError, Fmu, Status};
 use fmu_build::pipeline::{self, CompileOptions};
 use fmu_build::portable::Linking;
+use fmu_build::symbols::Standard;
 use fmu_build::{dependencies, package};
 use rp_fmu::variables::ModelKind;
 
@@ -14,6 +15,7 @@ use rp_fmu::variables::ModelKind;
 fn a_panic_inside_an_export_of_the_portable_build_returns_fmi2error() {
     let so = pipeline::compile(&CompileOptions {
         linking: Linking::Portable,
+        standard: Standard::Fmi2,
         features: vec!["panic-probe".into()],
     })
     .unwrap_or_else(|e| panic!("{e:#}"));

@@ -3,9 +3,8 @@
 //! [`crate::variables`] and [`crate::model::Simulation`].
 
 pub mod description;
+#[cfg(feature = "fmi2")]
 pub mod exports;
 pub mod instance;
-pub mod library;
 pub mod logger;
-pub mod serial;
 pub mod types;
