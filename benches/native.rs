@@ -403,7 +403,7 @@ fn marginal_rhs_cost() -> f64 {
                 .expect("the run succeeds");
         }
         black_box((t, x));
-        (t0.elapsed(), solver.stats.rhs_evals)
+        (t0.elapsed(), solver.stats().rhs_evals)
     };
     let once = repeat(21, || run(false).0);
     let twice = repeat(21, || run(true).0);

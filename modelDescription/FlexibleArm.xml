@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{4317ee84-b4e9-2e1e-d27b-4620d7e1015b}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{c9c198e7-62f8-36af-cf44-2191a66de946}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexibleArm" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -34,6 +34,14 @@
       <DisplayUnit name="MPa" factor="0.000001" offset="0"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
+        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
@@ -82,197 +90,200 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 10 -->
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- index 11 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 12 -->
     <ScalarVariable name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 13 -->
     <ScalarVariable name="arm.f[1]" valueReference="62" description="Natural frequency of bending mode 1 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 14 -->
     <ScalarVariable name="arm.f[2]" valueReference="63" description="Natural frequency of bending mode 2 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 15 -->
     <ScalarVariable name="arm.f[3]" valueReference="64" description="Natural frequency of bending mode 3 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 16 -->
     <ScalarVariable name="arm.f[4]" valueReference="65" description="Natural frequency of bending mode 4 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 17 -->
     <ScalarVariable name="arm.f[5]" valueReference="66" description="Natural frequency of bending mode 5 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 18 -->
     <ScalarVariable name="arm.f[6]" valueReference="67" description="Natural frequency of bending mode 6 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 19 -->
     <ScalarVariable name="base.a" valueReference="105" description="Base acceleration (connect RPDrive&apos;s slider.a)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 20 -->
     <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 21 -->
     <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
     <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 23 -->
     <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 24 -->
     <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 25 -->
     <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 26 -->
     <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 27 -->
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 39 -->
-    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
-      <Real derivative="27"/>
-    </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
       <Real derivative="28"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
       <Real derivative="29"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
       <Real derivative="30"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
       <Real derivative="31"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
       <Real derivative="32"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
       <Real derivative="33"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
       <Real derivative="34"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
       <Real derivative="35"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
       <Real derivative="36"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
       <Real derivative="37"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
       <Real derivative="38"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="39"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="19" dependencies="27 28 29 30 31 32" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="20" dependencies="27" dependenciesKind="dependent"/>
+      <Unknown index="20" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="21" dependencies="28" dependenciesKind="dependent"/>
       <Unknown index="22" dependencies="29" dependenciesKind="dependent"/>
       <Unknown index="23" dependencies="30" dependenciesKind="dependent"/>
       <Unknown index="24" dependencies="31" dependenciesKind="dependent"/>
       <Unknown index="25" dependencies="32" dependenciesKind="dependent"/>
-      <Unknown index="26" dependencies="27 28 29 30 31 32 33 34 35 36 37 38" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="26" dependencies="33" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="28 29 30 31 32 33 34 35 36 37 38 39" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="39" dependencies="33" dependenciesKind="dependent"/>
       <Unknown index="40" dependencies="34" dependenciesKind="dependent"/>
       <Unknown index="41" dependencies="35" dependenciesKind="dependent"/>
       <Unknown index="42" dependencies="36" dependenciesKind="dependent"/>
       <Unknown index="43" dependencies="37" dependenciesKind="dependent"/>
       <Unknown index="44" dependencies="38" dependenciesKind="dependent"/>
-      <Unknown index="45" dependencies="18 27 33" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="46" dependencies="18 28 34" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="47" dependencies="18 29 35" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="48" dependencies="18 30 36" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="49" dependencies="18 31 37" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="50" dependencies="18 32 38" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="45" dependencies="39" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="19 28 34" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="47" dependencies="19 29 35" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="48" dependencies="19 30 36" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="49" dependencies="19 31 37" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="50" dependencies="19 32 38" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="51" dependencies="19 33 39" dependenciesKind="fixed dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
@@ -280,7 +291,7 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
-      <Unknown index="19"/>
+      <Unknown index="18"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
@@ -312,6 +323,7 @@
       <Unknown index="48"/>
       <Unknown index="49"/>
       <Unknown index="50"/>
+      <Unknown index="51"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{3901eee3-1ce1-78bc-3a52-c9fb61dffe03}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{692c5b29-7fdb-c224-087d-900b2c471732}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -79,6 +79,12 @@
         <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
         <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
         <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
+        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -170,108 +176,111 @@
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- index 21 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 22 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 23 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 24 -->
     <ScalarVariable name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 25 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 26 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 27 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 34 -->
-    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="26"/>
-    </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
       <Real unit="A/s" derivative="27"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="33"/>
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="28"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="24"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="34"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="30"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="25"/>
     </ScalarVariable>
     <!-- index 39 -->
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="31"/>
+    </ScalarVariable>
+    <!-- index 40 -->
     <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="31"/>
+      <Real unit="m/s2" derivative="32"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies="24" dependenciesKind="dependent"/>
-      <Unknown index="25" dependencies="30 33" dependenciesKind="dependent dependent"/>
-      <Unknown index="26" dependencies="26" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="25" dependenciesKind="dependent"/>
+      <Unknown index="26" dependencies="31 34" dependenciesKind="dependent dependent"/>
       <Unknown index="27" dependencies="27" dependenciesKind="dependent"/>
-      <Unknown index="28" dependencies="26 27" dependenciesKind="dependent dependent"/>
-      <Unknown index="29" dependencies="26 27 30 33" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="30" dependencies="30" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="28" dependenciesKind="dependent"/>
+      <Unknown index="29" dependencies="27 28" dependenciesKind="dependent dependent"/>
+      <Unknown index="30" dependencies="27 28 31 34" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="31" dependencies="31" dependenciesKind="dependent"/>
-      <Unknown index="32" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="32" dependencies="32" dependenciesKind="dependent"/>
+      <Unknown index="33" dependencies="24 32 34" dependenciesKind="fixed dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="34" dependencies="20 21 22 24 26 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="35" dependencies="20 21 22 24 27 30 33" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="36" dependencies="24 31" dependenciesKind="dependent dependent"/>
-      <Unknown index="37" dependencies="24 26 27 30 33" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="38" dependencies="31" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="23 31 33" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="35" dependencies="21 22 23 25 27 31 34" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="36" dependencies="21 22 23 25 28 31 34" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="37" dependencies="25 32" dependenciesKind="dependent dependent"/>
+      <Unknown index="38" dependencies="25 27 28 31 34" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="39" dependencies="32" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="24 32 34" dependenciesKind="fixed dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -287,6 +296,7 @@
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
+      <Unknown index="40"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{8215e376-8b1b-10df-afea-d8de8335b799}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{051f16b5-b89b-2845-4bfa-1ca190f7d3c4}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -86,6 +86,12 @@
         <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
         <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
         <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SolverMethod">
+      <Enumeration>
+        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
+        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -201,288 +207,291 @@
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
     <!-- index 26 -->
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    </ScalarVariable>
+    <!-- index 27 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 28 -->
     <ScalarVariable name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 29 -->
     <ScalarVariable name="arm.f[1]" valueReference="62" description="Natural frequency of bending mode 1 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="arm.f[2]" valueReference="63" description="Natural frequency of bending mode 2 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="arm.f[3]" valueReference="64" description="Natural frequency of bending mode 3 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="arm.f[4]" valueReference="65" description="Natural frequency of bending mode 4 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="arm.f[5]" valueReference="66" description="Natural frequency of bending mode 5 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="arm.f[6]" valueReference="67" description="Natural frequency of bending mode 6 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="slider.F_ext" valueReference="104" description="External force on the slider in the direction of travel" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="40"/>
-    </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
       <Real unit="A/s" derivative="41"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="55"/>
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="42"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="38"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="56"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="44"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="39"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="45"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="45"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
-      <Real derivative="56"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="46"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[1])" valueReference="306" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
       <Real derivative="57"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[2])" valueReference="307" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
       <Real derivative="58"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[3])" valueReference="308" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
       <Real derivative="59"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[4])" valueReference="309" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
       <Real derivative="60"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[5])" valueReference="310" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
       <Real derivative="61"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[6])" valueReference="311" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
       <Real derivative="62"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[1])" valueReference="312" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
       <Real derivative="63"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[2])" valueReference="313" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
       <Real derivative="64"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[3])" valueReference="314" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
       <Real derivative="65"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[4])" valueReference="315" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
       <Real derivative="66"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[5])" valueReference="316" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
       <Real derivative="67"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="317" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="68"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies="38" dependenciesKind="dependent"/>
-      <Unknown index="39" dependencies="44 55" dependenciesKind="dependent dependent"/>
-      <Unknown index="40" dependencies="40" dependenciesKind="dependent"/>
+      <Unknown index="39" dependencies="39" dependenciesKind="dependent"/>
+      <Unknown index="40" dependencies="45 56" dependenciesKind="dependent dependent"/>
       <Unknown index="41" dependencies="41" dependenciesKind="dependent"/>
-      <Unknown index="42" dependencies="40 41" dependenciesKind="dependent dependent"/>
-      <Unknown index="43" dependencies="40 41 44 55" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="44" dependenciesKind="dependent"/>
+      <Unknown index="42" dependencies="42" dependenciesKind="dependent"/>
+      <Unknown index="43" dependencies="41 42" dependenciesKind="dependent dependent"/>
+      <Unknown index="44" dependencies="41 42 45 56" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="45" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="46" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="47" dependencies="56 57 58 59 60 61" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="48" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="46" dependencies="46" dependenciesKind="dependent"/>
+      <Unknown index="47" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="57 58 59 60 61 62" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="49" dependencies="57" dependenciesKind="dependent"/>
       <Unknown index="50" dependencies="58" dependenciesKind="dependent"/>
       <Unknown index="51" dependencies="59" dependenciesKind="dependent"/>
       <Unknown index="52" dependencies="60" dependenciesKind="dependent"/>
       <Unknown index="53" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="54" dependencies="56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="54" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="55" dependencies="57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="68" dependencies="34 35 36 38 40 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="34 35 36 38 41 44 55" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="38 45" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="38 40 41 44 55" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="45" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="35 36 37 39 41 45 56" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="35 36 37 39 42 45 56" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="39 46" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="39 41 42 45 56" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="46" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="75" dependencies="63" dependenciesKind="dependent"/>
       <Unknown index="76" dependencies="64" dependenciesKind="dependent"/>
       <Unknown index="77" dependencies="65" dependenciesKind="dependent"/>
       <Unknown index="78" dependencies="66" dependenciesKind="dependent"/>
       <Unknown index="79" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="37 45 55 56 57 58 59 60 61 62 63 64 65 66 67" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="68" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="38 46 56 57 58 59 60 61 62 63 64 65 66 67 68" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
@@ -490,7 +499,7 @@
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
-      <Unknown index="38"/>
+      <Unknown index="34"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
@@ -538,6 +547,7 @@
       <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
+      <Unknown index="86"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

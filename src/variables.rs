@@ -6,6 +6,7 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::arm::MAX_MODES;
+use crate::model::solver::Method;
 use crate::model::system::{ix, NX};
 use crate::model::{Inputs, Outputs, Params, Simulation, SupplyMode, Variant};
 use std::sync::OnceLock;
@@ -120,31 +121,40 @@ pub struct Enumeration {
 }
 
 /// The enumeration types the variables use.
-pub const ENUMERATIONS: &[Enumeration] = &[Enumeration {
-    name: "SupplyMode",
-    items: &[
-        (
-            "direct",
-            1,
-            "three-phase sine at supply.f switched on at t = 0",
-        ),
-        (
-            "ramp",
-            2,
-            "V/f soft start: frequency and amplitude ramp up over supply.t_ramp",
-        ),
-        (
-            "ideal",
-            3,
-            "motor bypassed: the base moves at f lead / p from t = 0",
-        ),
-        (
-            "external",
-            4,
-            "phase voltages from the inputs supply.u_a, u_b, u_c",
-        ),
-    ],
-}];
+pub const ENUMERATIONS: &[Enumeration] = &[
+    Enumeration {
+        name: "SupplyMode",
+        items: &[
+            (
+                "direct",
+                1,
+                "three-phase sine at supply.f switched on at t = 0",
+            ),
+            (
+                "ramp",
+                2,
+                "V/f soft start: frequency and amplitude ramp up over supply.t_ramp",
+            ),
+            (
+                "ideal",
+                3,
+                "motor bypassed: the base moves at f lead / p from t = 0",
+            ),
+            (
+                "external",
+                4,
+                "phase voltages from the inputs supply.u_a, u_b, u_c",
+            ),
+        ],
+    },
+    Enumeration {
+        name: "SolverMethod",
+        items: &[
+            ("dopri5", 1, "Dormand-Prince 5(4), 4th-order dense output"),
+            ("dop853", 2, "Dormand-Prince 8(5,3), 7th-order dense output"),
+        ],
+    },
+];
 
 /// A unit: name, SI base-unit exponents (kg, m, s, A, rad) and display units
 /// (name, factor, offset: display = factor * value + offset).
@@ -303,6 +313,7 @@ pub enum Slot {
     ArmZeta,
     ArmNModes,
     BaseV0,
+    SolverMethod,
     ArmMass,
     ArmResidualMass,
     ArmFrequency(usize),
@@ -538,6 +549,11 @@ const SPECS: &[Spec] = &[
     },
     param(47, "base.v0", "m/s", NONE, ARM, Slot::BaseV0,
         "Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i' = -Gamma_i v0"),
+    Spec {
+        vr: 50, name: "solver.method", ty: Type::Enumeration("SolverMethod"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(2.0)), models: DRIVE | ARM | SYSTEM, slot: Slot::SolverMethod,
+        description: "Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)",
+    },
     real(60, "arm.m", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmMass, "Arm mass rho A L"),
     real(61, "arm.m_residual", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmResidualMass,
         "Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base"),
@@ -788,6 +804,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmZeta => p.arm.zeta,
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
+        Slot::SolverMethod => p.method as i32 as f64,
         _ => return None,
     })
 }
@@ -920,6 +937,10 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
             p.arm.n_modes = n as usize
         }
         Slot::BaseV0 => p.arm.v0 = v,
+        Slot::SolverMethod => {
+            p.method = Method::from_i32(integral(v, "solver.method")? as i32)
+                .ok_or_else(|| format!("solver.method must be 1 (dopri5) or 2 (dop853), got {v}"))?
+        }
         _ => return Err("not a parameter".to_string()),
     }
     p.validate().map_err(|e| e.to_string())?;

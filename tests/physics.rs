@@ -492,7 +492,7 @@ fn integrator_reports_non_finite_states_and_budget() {
         Err(SolverError::NonFinite { t: 0.0, index: 0 })
     );
     let mut s = Dopri5::<1>::new();
-    s.max_steps = 5;
+    s.set_step_budget(5);
     let osc = |t: f64, _x: &[f64; 1], dx: &mut [f64; 1]| dx[0] = (1000.0 * t).sin();
     let mut x = [0.0];
     let mut t = 0.0;

@@ -579,7 +579,7 @@ impl Instance {
                 )));
             }
         }
-        self.core.sim.t = t;
+        // t is sim.t up to rounding; keeping sim.t lets an unchanged importer continue the integrator.
         let result = self.core.sim.advance_to(t_end);
         self.debug(Category::Solver, || {
             format!("t = {}: {:?}", self.core.sim.t, self.core.sim.stats())

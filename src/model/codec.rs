@@ -2,6 +2,7 @@
 //! its bits (so a restored run continues bit-identically), every read checked.
 
 use super::params::{Arm, Motor, Params, Screw, Slider, Supply, SupplyMode};
+use super::solver::Method;
 
 /// Appends values to a byte buffer.
 #[derive(Default)]
@@ -80,6 +81,7 @@ pub fn put_params(e: &mut Enc, p: &Params) {
     e.f64s(&[a.length, a.width, a.thickness, a.rho, a.e, a.zeta]);
     e.u64(a.n_modes as u64);
     e.f64(a.v0);
+    e.u8(p.method as u8);
 }
 
 /// Reads what [`put_params`] wrote and validates it.
@@ -95,6 +97,9 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
     let [length, width, thickness, rho, e, zeta] = d.f64s()?;
     let n_modes = usize::try_from(d.u64()?).map_err(|_| "bad mode count")?;
     let v0 = d.f64()?;
+    let method = d.u8()?;
+    let method =
+        Method::from_i32(i32::from(method)).ok_or_else(|| format!("bad solver method {method}"))?;
     let p = Params {
         supply: Supply {
             mode,
@@ -132,6 +137,7 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
             n_modes,
             v0,
         },
+        method,
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)

@@ -2,6 +2,7 @@
 
 pub mod arm;
 pub mod codec;
+pub mod dop853;
 pub mod params;
 pub mod pmsm;
 pub mod scalar;

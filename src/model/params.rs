@@ -5,6 +5,7 @@
 //! "estimate" marks an engineering estimate where the paper is silent (see
 //! `../shared/reference/physics.md` for the ranges). The README's parameter table repeats this.
 
+use super::solver::Method;
 use std::fmt;
 
 /// How the stator is supplied.
@@ -120,6 +121,8 @@ pub struct Params {
     pub screw: Screw,
     pub slider: Slider,
     pub arm: Arm,
+    /// Integrator of the co-simulation steps (`solver.method`); a choice, not physics.
+    pub method: Method,
 }
 
 impl Default for Params {
@@ -161,6 +164,7 @@ impl Default for Params {
                 n_modes: 3,
                 v0: 0.0,
             },
+            method: Method::Dop853,
         }
     }
 }

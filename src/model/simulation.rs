@@ -4,7 +4,7 @@
 use super::codec::{get_params, put_params, Dec, Enc};
 use super::params::{ParamError, Params};
 use super::scalar::Dual;
-use super::solver::{Dopri5, Memory, SolverError, Stats, Tolerance};
+use super::solver::{first_non_finite, Dop853, Dopri5, Method, SolverError, Stats, Tolerance};
 use super::system::{pack, unpack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
 
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration.
@@ -30,7 +30,103 @@ fn input<T: Copy>(inputs: &Inputs<T>, i: usize) -> T {
     }
 }
 
+/// The integrator a simulation runs: plain data, one of the two methods.
+// An instance holds one; boxing would put an indirection on every step for a few kB saved.
+#[allow(clippy::large_enum_variant)]
+#[derive(Clone, Debug)]
+enum Integrator {
+    Dopri5(Dopri5<NX>),
+    Dop853(Dop853<NX>),
+}
+
+/// `$body` with `$s` bound to the integrator inside `$integrator`, whichever method it is.
+macro_rules! with {
+    ($integrator:expr, $s:ident => $body:expr) => {
+        match $integrator {
+            Integrator::Dopri5($s) => $body,
+            Integrator::Dop853($s) => $body,
+        }
+    };
+}
+
+impl Integrator {
+    fn new(method: Method, active: std::ops::Range<usize>) -> Integrator {
+        match method {
+            Method::Dopri5 => {
+                let mut s = Dopri5::new();
+                s.set_active(active);
+                Integrator::Dopri5(s)
+            }
+            Method::Dop853 => {
+                let mut s = Dop853::new();
+                s.set_active(active);
+                Integrator::Dop853(s)
+            }
+        }
+    }
+
+    fn time(&self) -> f64 {
+        with!(self, s => s.time())
+    }
+
+    /// Steps from its own time until it has passed or reached `t_end`, landing on every
+    /// breakpoint of `model` on the way and, if `land`, on `t_end` itself; prepares the dense
+    /// output when it went past `t_end`.
+    fn cover<F>(
+        &mut self,
+        f: &mut F,
+        model: &Model,
+        t_end: f64,
+        land: bool,
+        tol: &Tolerance<NX>,
+    ) -> Result<(), SolverError>
+    where
+        F: FnMut(f64, &State, &mut State),
+    {
+        let mut steps = 0;
+        with!(self, s => {
+            while s.time() < t_end {
+                let breakpoint = model.next_breakpoint(s.time());
+                let mut limit = if land { t_end } else { f64::INFINITY };
+                if let Some(b) = breakpoint {
+                    limit = limit.min(b);
+                }
+                s.step(f, limit, tol, &mut steps)?;
+                if Some(s.time()) == breakpoint {
+                    // The right-hand side may jump there: the next step starts from its value
+                    // after the breakpoint.
+                    s.forget_first_stage();
+                }
+            }
+            if s.time() > t_end {
+                s.dense_output(f);
+            }
+            Ok(())
+        })
+    }
+
+    /// The integrator's state at `t` (packed order): its own if it stands there, else from the
+    /// last step's dense output.
+    fn state_at(&self, t: f64) -> State {
+        with!(self, s => {
+            if s.time() == t {
+                *s.state()
+            } else {
+                let mut x = [0.0; NX];
+                s.interpolate(t, &mut x);
+                x
+            }
+        })
+    }
+}
+
 /// A running model. Plain data: cloning it saves everything needed to continue bit-identically.
+///
+/// Co-simulation steps ([`Simulation::advance_to`]) span communication points: the integrator
+/// keeps its own time and state, usually ahead of `t`, and values at a communication point come
+/// from its dense output. Whenever something the right-hand side depends on changed between two
+/// calls (the state, the time, an input, a tunable parameter, input derivatives), it restarts
+/// from (`t`, `x`), so that the change takes effect exactly at `t`.
 #[derive(Clone, Debug)]
 pub struct Simulation {
     /// The model with its parameters.
@@ -46,17 +142,17 @@ pub struct Simulation {
     input_derivatives: [[f64; MAX_INPUT_ORDER]; N_INPUTS],
     /// Tolerances in the packed state order the integrator works in.
     tol: Tolerance<NX>,
-    solver: Dopri5<NX>,
-    /// Where the last `advance_to` ended, if the integrator's first stage for the next call,
-    /// f(t, x), is still valid: it is when nothing below has changed since.
-    fsal: Option<FsalKey>,
+    integrator: Integrator,
+    /// What the last `advance_to` left: while it still matches, the integrator's time, state
+    /// and first stage continue the same trajectory and the next call resumes from them.
+    ahead: Option<Continuation>,
 }
 
 /// Everything the right-hand side depends on: time, state, inputs and the parameters that can
 /// change on a running model (the others are fixed once the [`Model`] is made, and replacing
 /// the model goes through [`Simulation::new`]).
 #[derive(Clone, Debug)]
-struct FsalKey {
+struct Continuation {
     t: f64,
     x: State,
     inputs: Inputs,
@@ -65,10 +161,10 @@ struct FsalKey {
     phase_offset: f64,
 }
 
-impl FsalKey {
-    fn of(sim: &Simulation) -> FsalKey {
+impl Continuation {
+    fn of(sim: &Simulation) -> Continuation {
         let s = &sim.model.params().supply;
-        FsalKey {
+        Continuation {
             t: sim.t,
             x: sim.x,
             inputs: sim.inputs,
@@ -93,12 +189,12 @@ impl FsalKey {
 
 impl Simulation {
     /// A simulation of `variant` starting at `t0` [s] from the model's initial state, with
-    /// relative tolerance `rtol` (absolute tolerances rtol times the states' nominals).
+    /// relative tolerance `rtol` (absolute tolerances rtol times the states' nominals) and the
+    /// integrator `params.method`.
     pub fn new(variant: Variant, params: Params, t0: f64, rtol: f64) -> Result<Self, ParamError> {
         let model = Model::new(variant, params)?;
         let x = model.initial_state();
-        let mut solver = Dopri5::new();
-        solver.set_active(model.packed_active());
+        let integrator = Integrator::new(model.params().method, model.packed_active());
         Ok(Simulation {
             model,
             x,
@@ -106,8 +202,8 @@ impl Simulation {
             inputs: Inputs::default(),
             input_derivatives: [[0.0; MAX_INPUT_ORDER]; N_INPUTS],
             tol: Tolerance::from_nominals(rtol, &pack(&NOMINALS)),
-            solver,
-            fsal: None,
+            integrator,
+            ahead: None,
         })
     }
 
@@ -130,52 +226,73 @@ impl Simulation {
         self.input_derivatives.iter().flatten().any(|d| *d != 0.0)
     }
 
-    /// Integrates to exactly `t_end` [s]. On error the simulation holds the last accepted step.
+    /// Whether the next [`Simulation::advance_to`] continues the integrator's trajectory
+    /// (nothing changed since the last one) rather than restarting at (`t`, `x`).
+    pub fn continues(&self) -> bool {
+        !self.has_input_derivatives() && self.ahead.as_ref().is_some_and(|k| k.matches(self))
+    }
+
+    /// The integrator's own time [s]: `t` or ahead of it.
+    pub fn integrator_time(&self) -> f64 {
+        self.integrator.time()
+    }
+
+    /// Brings the simulation to `t_end` [s]. On error the simulation holds the integrator's
+    /// last accepted step.
+    ///
+    /// When nothing changed since the last call ([`Simulation::continues`]), the integrator
+    /// goes on with its natural step size from where it stands, possibly past `t_end`, and
+    /// x(t_end) comes from its dense output. Otherwise it restarts from (`t`, `x`) and lands
+    /// exactly on `t_end` (an importer that changes something every step gets exactly that
+    /// step integrated). Steps land on every breakpoint of the model (the end of the V/f ramp)
+    /// and never span one. With input derivatives the inputs follow their Taylor polynomial
+    /// from `t`, so every call restarts and lands.
     ///
     /// The integrator works on the states in use only, in the packed order (see
-    /// [`super::system`]); `x` keeps the public order. When time, state, inputs and tunable
-    /// parameters are exactly where the previous call left them, its last stage is this call's
-    /// first (one right-hand side evaluation fewer per call).
+    /// [`super::system`]); `x` keeps the public order.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
         let t0 = self.t;
         let derivatives = self.has_input_derivatives();
-        let reuse = !derivatives && self.fsal.as_ref().is_some_and(|k| k.matches(self));
-        let kept = self.fsal.take().filter(|_| reuse);
+        let resume = self.continues();
+        if t_end <= t0 {
+            return match first_non_finite(&self.x) {
+                Some(index) => Err(SolverError::NonFinite { t: t0, index }),
+                None => Ok(()),
+            };
+        }
+        if !resume {
+            with!(&mut self.integrator, s => s.restart(t0, &pack(&self.x)));
+        }
         let model = &self.model;
-        let mut x = pack(&self.x);
         let result = if derivatives {
             let (base, d) = (self.inputs, self.input_derivatives);
-            self.solver.advance(
-                |t, x, dx| model.rhs_packed(t, x, &extrapolate(&base, &d, t - t0).0, dx),
-                &mut self.t,
-                &mut x,
-                t_end,
-                &self.tol,
-            )
+            let mut f = |t, x: &State, dx: &mut State| {
+                model.rhs_packed(t, x, &extrapolate(&base, &d, t - t0).0, dx)
+            };
+            self.integrator.cover(&mut f, model, t_end, true, &self.tol)
         } else {
             let inputs = &self.inputs;
-            self.solver.advance_with(
-                |t, x, dx| model.rhs_packed(t, x, inputs, dx),
-                &mut self.t,
-                &mut x,
-                t_end,
-                &self.tol,
-                reuse,
-            )
+            let mut f = |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, dx);
+            self.integrator
+                .cover(&mut f, model, t_end, !resume, &self.tol)
         };
-        self.x = unpack(&x);
+        self.ahead = None;
+        match result {
+            Ok(()) => {
+                self.x = unpack(&self.integrator.state_at(t_end));
+                self.t = t_end;
+            }
+            Err(_) => {
+                self.t = self.integrator.time();
+                self.x = unpack(&self.integrator.state_at(self.t));
+            }
+        }
         if derivatives {
             // Re-base the input polynomials at the time reached.
             (self.inputs, self.input_derivatives) =
                 extrapolate(&self.inputs, &self.input_derivatives, self.t - t0);
         } else if result.is_ok() {
-            // An advance over nothing (t_end <= t) computed no stage: the first stage is valid
-            // only if it was before.
-            self.fsal = if t_end > t0 {
-                Some(FsalKey::of(self))
-            } else {
-                kept
-            };
+            self.ahead = Some(Continuation::of(self));
         }
         result
     }
@@ -221,20 +338,20 @@ impl Simulation {
 
     /// Retunes the supply frequency [Hz] at the current time (see [`Model::set_supply_frequency`]).
     pub fn set_supply_frequency(&mut self, f: f64) {
-        self.fsal = None;
+        self.ahead = None;
         self.model.set_supply_frequency(self.t, &mut self.x, f);
         // A speed step in the ideal mode is a discontinuity: start the step size afresh.
-        self.solver.reset_step_size();
+        with!(&mut self.integrator, s => s.reset_step_size());
     }
 
     /// Integrator counters.
     pub fn stats(&self) -> Stats {
-        self.solver.stats
+        with!(&self.integrator, s => s.stats())
     }
 
     /// Sets the most internal steps one `advance_to` may take.
     pub fn set_step_budget(&mut self, steps: u64) {
-        self.solver.max_steps = steps;
+        with!(&mut self.integrator, s => s.set_step_budget(steps));
     }
 
     /// Appends the whole simulation to `e` (see [`Simulation::decode`]).
@@ -248,12 +365,8 @@ impl Simulation {
             e.f64s(&self.input_derivatives[i]);
         }
         e.f64(self.tol.rtol);
-        let m = self.solver.memory();
-        e.f64s(&[m.h, m.fac_old, m.h_max]);
-        e.u64(m.max_steps);
-        e.u64(m.stats.accepted);
-        e.u64(m.stats.rejected);
-        e.u64(m.stats.rhs_evals);
+        with!(&self.integrator, s => s.save(e));
+        e.u8(u8::from(self.continues()));
     }
 
     /// Reads a simulation of `variant` that [`Simulation::encode`] wrote, checking every value.
@@ -269,27 +382,16 @@ impl Simulation {
             *deriv = d.f64s()?;
         }
         let rtol = d.f64()?;
-        let [h, fac_old, h_max] = d.f64s()?;
-        let max_steps = d.u64()?;
-        let stats = Stats {
-            accepted: d.u64()?,
-            rejected: d.u64()?,
-            rhs_evals: d.u64()?,
-        };
         let finite = x
             .iter()
             .chain(input_derivatives.iter().flatten())
-            .chain(&[t, phase_offset, h, fac_old])
+            .chain(&[t, phase_offset])
             .all(|v| v.is_finite())
             && (0..N_INPUTS).all(|i| input(&inputs, i).is_finite());
         if !finite {
             return Err("non-finite value in the saved state".to_string());
         }
-        if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0)
-            || h < 0.0
-            || h_max.is_nan()
-            || h_max <= 0.0
-        {
+        if !(rtol.is_finite() && rtol > 0.0 && rtol < 1.0) {
             return Err("integrator settings out of range in the saved state".to_string());
         }
         let mut sim = Simulation::new(variant, params, t, rtol).map_err(|e| e.to_string())?;
@@ -297,13 +399,21 @@ impl Simulation {
         sim.x = x;
         sim.inputs = inputs;
         sim.input_derivatives = input_derivatives;
-        sim.solver.set_memory(&Memory {
-            h,
-            fac_old,
-            h_max,
-            max_steps,
-            stats,
-        });
+        with!(&mut sim.integrator, s => s.load(d))?;
+        let continues = match d.u8()? {
+            0 => false,
+            1 => true,
+            v => return Err(format!("bad continuation flag {v}")),
+        };
+        if continues {
+            // The integrator must stand at t or ahead of it with the dense output covering t.
+            let ahead = sim.integrator.time();
+            let covered = with!(&sim.integrator, s => s.covers(t));
+            if !(ahead == t || (ahead > t && covered)) {
+                return Err("the saved integrator does not continue from the saved time".into());
+            }
+            sim.ahead = Some(Continuation::of(&sim));
+        }
         Ok(sim)
     }
 }

@@ -1,17 +1,49 @@
-//! Dormand–Prince 5(4) with PI step-size control (Hairer, Nørsett & Wanner, "Solving ODEs I",
-//! the DOPRI5 code), on fixed-size arrays: no heap allocation, and its whole state is plain data
-//! that can be copied for save/restore.
+//! Explicit Runge–Kutta pairs with step-size control and dense output (Hairer, Nørsett &
+//! Wanner, "Solving ODEs I", the DOPRI5 and DOP853 codes), on fixed-size arrays: no heap
+//! allocation, and their whole memory is plain data that can be copied or encoded for
+//! save/restore.
 //!
-//! Why not a crate: the stepping API an FMU needs — advance to exactly t_end, keep the step-size
-//! controller between calls, stop with a reason on non-finite values or an exhausted step budget,
-//! save and restore bit-exactly — is not offered allocation-free by the Rust ODE crates seen
-//! (`ode_solvers` stores every step in a `Vec`; `diffsol` is built around its own matrix and
-//! problem types). The method fits in this file.
+//! Both integrators keep their own time and state ([`Dopri5::time`], [`Dopri5::state`]) and
+//! move it one accepted step at a time ([`Dopri5::step`]): a step takes its natural size
+//! unless that would pass a limit the caller names (a communication point it must land on, a
+//! discontinuity of the right-hand side), and values inside the last step come from its
+//! continuous extension ([`Dopri5::interpolate`]). [`Dopri5::advance`] lands exactly on an
+//! end time, for callers that want nothing more.
+//!
+//! Why not a crate: the stepping API an FMU needs — natural steps with dense output, landing
+//! exactly on a requested time, stopping with a reason on non-finite values or an exhausted
+//! step budget, saving and restoring bit-exactly — is not offered allocation-free by the Rust
+//! ODE crates seen (`ode_solvers` stores every step in a `Vec`; `diffsol` is built around its
+//! own matrix and problem types). The methods fit in this file and [`super::dop853`].
 
 // Index loops over several arrays at once read like the method's formulas.
 #![allow(clippy::needless_range_loop)]
 
+use super::codec::{Dec, Enc};
 use std::fmt;
+
+pub use super::dop853::Dop853;
+
+/// Which integrator a simulation uses (the FMUs' `solver.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Dormand–Prince 5(4), 4th-order dense output: 6 right-hand sides a step.
+    Dopri5 = 1,
+    /// Dormand–Prince 8(5,3), 7th-order dense output: 12 right-hand sides a step, 3 more
+    /// when the step's interior is asked for.
+    Dop853 = 2,
+}
+
+impl Method {
+    /// The method with FMI enumeration value `v`, if any.
+    pub fn from_i32(v: i32) -> Option<Self> {
+        match v {
+            1 => Some(Self::Dopri5),
+            2 => Some(Self::Dop853),
+            _ => None,
+        }
+    }
+}
 
 /// Why the integrator stopped before the requested end time.
 #[derive(Clone, Debug, PartialEq)]
@@ -48,7 +80,7 @@ impl fmt::Display for SolverError {
 
 impl std::error::Error for SolverError {}
 
-/// Counters since the integrator was created or reset.
+/// Counters since the integrator was created.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {
     /// Accepted steps.
@@ -78,6 +110,354 @@ impl<const N: usize> Tolerance<N> {
         Tolerance { rtol, atol }
     }
 }
+
+/// A step-size controller's constants (Hairer's SAFE, BETA, FAC1, FAC2 and the error
+/// exponent of the method's embedded order).
+pub(crate) struct Control {
+    pub safety: f64,
+    pub beta: f64,
+    /// 1/q - 0.75 beta (DOPRI5) or 1/q - 0.2 beta (DOP853), q the order of the estimate + 1.
+    pub expo1: f64,
+    /// The step shrinks at most by 1 / fac_min.
+    pub fac_min: f64,
+    /// And grows at most by fac_max.
+    pub fac_max: f64,
+    /// Order used by the starting-step heuristic.
+    pub order: f64,
+}
+
+impl Control {
+    /// The step-size divisor after an accepted step with error norm `err`, the previous
+    /// accepted one having had `err_old` (Gustafsson's PI control: err^expo1 / err_old^beta).
+    fn accepted(&self, err: f64, err_old: f64) -> f64 {
+        let pi = if self.beta == 0.0 {
+            err.powf(self.expo1)
+        } else {
+            err.powf(self.expo1) / err_old.powf(self.beta)
+        };
+        (pi / self.safety).clamp(1.0 / self.fac_max, 1.0 / self.fac_min)
+    }
+
+    /// The next step size after a rejected step of size `h` with error norm `err`.
+    fn rejected(&self, err: f64, h: f64) -> f64 {
+        if err.is_finite() {
+            h / (err.powf(self.expo1) / self.safety).min(1.0 / self.fac_min)
+        } else {
+            h * 0.1
+        }
+    }
+}
+
+/// Where an integrator stands and what its controller remembers: everything but the stage
+/// and dense-output vectors, shared by both methods.
+#[derive(Clone, Debug)]
+pub(crate) struct Track<const N: usize> {
+    /// Time reached [s].
+    pub t: f64,
+    /// State at `t`.
+    pub x: [f64; N],
+    /// Start of the last accepted step [s] and its size (0 before the first step).
+    pub t_old: f64,
+    pub h_old: f64,
+    /// Next step size to try [s]; 0 means choose one.
+    pub h: f64,
+    pub fac_old: f64,
+    /// Largest internal step [s].
+    pub h_max: f64,
+    /// Most internal steps (accepted or rejected) one `advance` call may take.
+    pub max_steps: u64,
+    pub stats: Stats,
+    /// The active components are `lo..hi`.
+    pub lo: usize,
+    pub hi: usize,
+    /// The integrator's last stage slot holds f(t, x).
+    pub first_stage: bool,
+    /// The continuous extension of the last step is computed.
+    pub dense_ready: bool,
+}
+
+/// One planned step: its size, its end time and whether it lands on the limit.
+pub(crate) struct Plan {
+    pub h: f64,
+    pub t_new: f64,
+    pub landing: bool,
+    pub h_natural: f64,
+}
+
+impl<const N: usize> Track<N> {
+    pub fn new() -> Self {
+        Track {
+            t: 0.0,
+            x: [0.0; N],
+            t_old: 0.0,
+            h_old: 0.0,
+            h: 0.0,
+            fac_old: 1e-4,
+            h_max: f64::INFINITY,
+            max_steps: 1_000_000,
+            stats: Stats::default(),
+            lo: 0,
+            hi: N,
+            first_stage: false,
+            dense_ready: false,
+        }
+    }
+
+    pub fn set_active(&mut self, active: std::ops::Range<usize>) {
+        assert!(
+            active.start < active.end && active.end <= N,
+            "active range {active:?} not within 0..{N}"
+        );
+        self.lo = active.start;
+        self.hi = active.end;
+    }
+
+    pub fn restart(&mut self, t: f64, x: &[f64; N]) {
+        self.t = t;
+        self.x = *x;
+        self.first_stage = false;
+        self.dense_ready = false;
+    }
+
+    /// Counts one try against `steps` and plans a step toward `limit`: the natural size, or
+    /// the rest up to the limit when that is at most 1 % longer (rather than leave a sliver).
+    pub fn plan(&self, limit: f64, steps: &mut u64) -> Result<Plan, SolverError> {
+        if *steps >= self.max_steps {
+            return Err(SolverError::StepBudget {
+                t: self.t,
+                steps: *steps,
+            });
+        }
+        *steps += 1;
+        let h_natural = self.h.min(self.h_max);
+        let remaining = limit - self.t;
+        let landing = h_natural * 1.01 >= remaining;
+        let h = if landing { remaining } else { h_natural };
+        if h <= f64::EPSILON * self.t.abs().max(1e-3) {
+            return Err(SolverError::StepTooSmall { t: self.t, h });
+        }
+        // A landing step ends on the limit itself, not on t + (limit - t) rounded.
+        let t_new = if landing { limit } else { self.t + h };
+        Ok(Plan {
+            h,
+            t_new,
+            landing,
+            h_natural,
+        })
+    }
+
+    /// Takes over an accepted step: `x_new` at `p.t_new`, error norm `err`; `rejected` says
+    /// whether a try of this step was rejected (then the step may not grow).
+    pub fn accept(&mut self, ctrl: &Control, p: &Plan, x_new: &[f64; N], err: f64, rejected: bool) {
+        let err_old = self.fac_old;
+        self.fac_old = err.max(1e-4);
+        self.stats.accepted += 1;
+        self.t_old = self.t;
+        self.h_old = p.h;
+        self.t = p.t_new;
+        // A whole-array copy (the inactive components of x_new are x's): a fixed-size move,
+        // cheaper than copying a range of run-time length.
+        self.x = *x_new;
+        self.first_stage = true;
+        self.dense_ready = false;
+        // A step cut short to land on the limit says little about the natural step size (and
+        // then the controller's powers need not be computed at all).
+        if !p.landing || p.h >= p.h_natural {
+            self.h = p.h / ctrl.accepted(err, err_old);
+        }
+        if rejected {
+            self.h = self.h.min(p.h);
+        }
+    }
+
+    pub fn reject(&mut self, ctrl: &Control, p: &Plan, err: f64) {
+        self.stats.rejected += 1;
+        self.h = ctrl.rejected(err, p.h);
+    }
+
+    /// Checks the first stage `k0` = f(t, x) and x itself.
+    pub fn check_start(&self, k0: &[f64; N]) -> Result<(), SolverError> {
+        if let Some(index) = first_non_finite(&self.x) {
+            return Err(SolverError::NonFinite { t: self.t, index });
+        }
+        self.check_active(k0)
+    }
+
+    /// Fails if an active component of `v` is not finite.
+    pub fn check_active(&self, v: &[f64; N]) -> Result<(), SolverError> {
+        match first_non_finite(&v[self.lo..self.hi]) {
+            None => Ok(()),
+            Some(index) => Err(SolverError::NonFinite {
+                t: self.t,
+                index: self.lo + index,
+            }),
+        }
+    }
+
+    /// The fraction of the last step at which time `t` lies.
+    pub fn theta(&self, t: f64) -> f64 {
+        (t - self.t_old) / self.h_old
+    }
+
+    pub fn save(&self, e: &mut Enc) {
+        e.f64(self.t);
+        e.f64s(&self.x);
+        e.f64s(&[self.t_old, self.h_old, self.h, self.fac_old, self.h_max]);
+        e.u64(self.max_steps);
+        e.u64(self.stats.accepted);
+        e.u64(self.stats.rejected);
+        e.u64(self.stats.rhs_evals);
+        e.u8(u8::from(self.first_stage));
+        e.u8(u8::from(self.dense_ready));
+    }
+
+    pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
+        let t = d.f64()?;
+        let x: [f64; N] = d.f64s()?;
+        let [t_old, h_old, h, fac_old, h_max] = d.f64s()?;
+        let max_steps = d.u64()?;
+        let stats = Stats {
+            accepted: d.u64()?,
+            rejected: d.u64()?,
+            rhs_evals: d.u64()?,
+        };
+        let flag = |v: u8| match v {
+            0 => Ok(false),
+            1 => Ok(true),
+            _ => Err(format!("bad integrator flag {v}")),
+        };
+        let first_stage = flag(d.u8()?)?;
+        let dense_ready = flag(d.u8()?)?;
+        let finite = x
+            .iter()
+            .chain(&[t, t_old, h_old, h, fac_old])
+            .all(|v| v.is_finite());
+        if !finite {
+            return Err("non-finite value in the saved integrator".to_string());
+        }
+        if h < 0.0 || h_old < 0.0 || h_max.is_nan() || h_max <= 0.0 || fac_old <= 0.0 {
+            return Err("integrator settings out of range in the saved state".to_string());
+        }
+        if dense_ready && !(h_old > 0.0 && t_old < t) {
+            return Err("dense output without a step in the saved state".to_string());
+        }
+        *self = Track {
+            t,
+            x,
+            t_old,
+            h_old,
+            h,
+            fac_old,
+            h_max,
+            max_steps,
+            stats,
+            lo: self.lo,
+            hi: self.hi,
+            first_stage,
+            dense_ready,
+        };
+        Ok(())
+    }
+}
+
+/// Writes `v` to `e`; reads it back checking every component is finite.
+pub(crate) fn save_vectors<const N: usize>(e: &mut Enc, v: &[[f64; N]]) {
+    for row in v {
+        e.f64s(row);
+    }
+}
+
+pub(crate) fn load_vectors<const N: usize>(d: &mut Dec, v: &mut [[f64; N]]) -> Result<(), String> {
+    for row in v.iter_mut() {
+        *row = d.f64s()?;
+        if row.iter().any(|x| !x.is_finite()) {
+            return Err("non-finite stage in the saved integrator".to_string());
+        }
+    }
+    Ok(())
+}
+
+/// Starting step from the size of x, x' and x'' (Hairer's HINIT) for a method of order
+/// `order`; `k0` = f(t, x); `scratch` and `k1` are work space. Returns h and counts one rhs.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn initial_step<const N: usize, F>(
+    f: &mut F,
+    track: &mut Track<N>,
+    k0: &[f64; N],
+    k1: &mut [f64; N],
+    scratch: &mut [f64; N],
+    tol: &Tolerance<N>,
+    order: f64,
+) -> f64
+where
+    F: FnMut(f64, &[f64; N], &mut [f64; N]),
+{
+    let (lo, hi, t) = (track.lo, track.hi, track.t);
+    let x = &track.x;
+    let scaled_norm = |v: &[f64; N]| {
+        let mut s = 0.0;
+        for i in lo..hi {
+            let r = v[i] / (tol.atol[i] + tol.rtol * x[i].abs());
+            s += r * r;
+        }
+        (s / (hi - lo) as f64).sqrt()
+    };
+    let d0 = scaled_norm(x);
+    let d1 = scaled_norm(k0);
+    let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    };
+    *scratch = *x;
+    for i in lo..hi {
+        scratch[i] = x[i] + h0 * k0[i];
+    }
+    f(t + h0, scratch, k1);
+    let mut diff = [0.0; N];
+    for i in lo..hi {
+        diff[i] = (k1[i] - k0[i]) / h0;
+    }
+    let d2 = scaled_norm(&diff);
+    track.stats.rhs_evals += 1;
+    let d = d1.max(d2);
+    let h1 = if d <= 1e-15 {
+        (h0 * 1e-3).max(1e-6)
+    } else {
+        (0.01 / d).powf(1.0 / order)
+    };
+    (100.0 * h0).min(h1).min(track.h_max)
+}
+
+/// Index of the first NaN or infinity in `v`. The common case, none, is decided without a
+/// branch per component.
+pub(crate) fn first_non_finite(v: &[f64]) -> Option<usize> {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let any = v.iter().fold(0u64, |acc, x| {
+        acc | u64::from(x.to_bits() & EXPONENT == EXPONENT)
+    });
+    if any == 0 {
+        None
+    } else {
+        v.iter().position(|x| !x.is_finite())
+    }
+}
+
+/// `first + h * sum_j a_j k[j]` over the active components, written into `out`; `k` holds
+/// the stage vectors cut to the active range. The terms are listed (no zero coefficient is
+/// multiplied), so each stage costs what the method's table says.
+macro_rules! combine {
+    ($out:expr, $x:expr, $h:expr, $k:expr, $n:expr;
+     $j0:literal * $a0:expr $(, $j:literal * $a:expr)* $(,)?) => {{
+        let k = $k;
+        let x = $x;
+        let out = $out;
+        for i in 0..$n {
+            out[i] = x[i] + $h * ($a0 * k[$j0][i] $(+ $a * k[$j][i])*);
+        }
+    }};
+}
+pub(crate) use combine;
 
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
@@ -109,30 +489,25 @@ const E4: f64 = 71.0 / 1920.0;
 const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
+// The continuous extension of order 4 (Hairer's DOPRI5, coefficients D1..D7).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
 
-// Step-size controller constants of DOPRI5 (PI control with beta = 0.04).
-const SAFETY: f64 = 0.9;
-const BETA: f64 = 0.04;
-const EXPO1: f64 = 0.2 - BETA * 0.75;
-const FAC_MIN: f64 = 0.2; // the step shrinks at most 5 x
-const FAC_MAX: f64 = 10.0; // and grows at most 10 x
+/// DOPRI5's step-size controller (PI control with beta = 0.04).
+const CONTROL5: Control = Control {
+    safety: 0.9,
+    beta: 0.04,
+    expo1: 0.2 - 0.04 * 0.75,
+    fac_min: 0.2,
+    fac_max: 10.0,
+    order: 5.0,
+};
 
-/// The integrator's memory between calls.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Memory {
-    /// Next step size to try [s].
-    pub h: f64,
-    /// Previous error norm of the PI controller.
-    pub fac_old: f64,
-    /// Largest internal step [s].
-    pub h_max: f64,
-    /// Step budget per call.
-    pub max_steps: u64,
-    /// Counters.
-    pub stats: Stats,
-}
-
-/// The integrator: step-size memory, stage storage and counters. Copying it copies everything
+/// Dormand–Prince 5(4) with its 4th-order continuous extension. Copying it copies everything
 /// needed to continue bit-identically.
 ///
 /// It integrates the components in its active range (all `N` unless [`Dopri5::set_active`]
@@ -141,21 +516,13 @@ pub struct Memory {
 /// norm (an RMS over the active components).
 #[derive(Clone, Debug)]
 pub struct Dopri5<const N: usize> {
-    /// Next step size to try [s]; 0 means choose one.
-    h: f64,
-    fac_old: f64,
-    /// Largest internal step [s].
-    pub h_max: f64,
-    /// Most internal steps (accepted or rejected) one `advance` call may take.
-    pub max_steps: u64,
-    /// Counters.
-    pub stats: Stats,
-    /// The active components are `lo..hi`.
-    lo: usize,
-    hi: usize,
+    track: Track<N>,
+    /// Stages; k[6] = f(t, x) at the end of an accepted step (first same as last).
     k: [[f64; N]; 7],
     x_stage: [f64; N],
     x_new: [f64; N],
+    /// The last step's continuous extension: x at its start, then four coefficient vectors.
+    dense: [[f64; N]; 5],
 }
 
 impl<const N: usize> Default for Dopri5<N> {
@@ -165,19 +532,14 @@ impl<const N: usize> Default for Dopri5<N> {
 }
 
 impl<const N: usize> Dopri5<N> {
-    /// An integrator with no step history.
+    /// An integrator with no step history, at t = 0, x = 0.
     pub fn new() -> Self {
         Dopri5 {
-            h: 0.0,
-            fac_old: 1e-4,
-            h_max: f64::INFINITY,
-            max_steps: 1_000_000,
-            stats: Stats::default(),
-            lo: 0,
-            hi: N,
+            track: Track::new(),
             k: [[0.0; N]; 7],
             x_stage: [0.0; N],
             x_new: [0.0; N],
+            dense: [[0.0; N]; 5],
         }
     }
 
@@ -187,160 +549,190 @@ impl<const N: usize> Dopri5<N> {
     /// # Panics
     /// If the range is empty or reaches past N.
     pub fn set_active(&mut self, active: std::ops::Range<usize>) {
-        assert!(
-            active.start < active.end && active.end <= N,
-            "active range {active:?} not within 0..{N}"
-        );
-        self.lo = active.start;
-        self.hi = active.end;
+        self.track.set_active(active);
     }
 
     /// The components being integrated.
     pub fn active(&self) -> std::ops::Range<usize> {
-        self.lo..self.hi
+        self.track.lo..self.track.hi
     }
 
     /// Forgets the step-size history (after a discontinuity of the state).
     pub fn reset_step_size(&mut self) {
-        self.h = 0.0;
-        self.fac_old = 1e-4;
+        self.track.h = 0.0;
+        self.track.fac_old = 1e-4;
     }
 
     /// The step size the next step will try [s] (0 before the first step).
     pub fn next_step_size(&self) -> f64 {
-        self.h
+        self.track.h
     }
 
-    /// What carries over from one `advance` call to the next (the stage storage does not):
-    /// saving and restoring this continues bit-identically.
-    pub fn memory(&self) -> Memory {
-        Memory {
-            h: self.h,
-            fac_old: self.fac_old,
-            h_max: self.h_max,
-            max_steps: self.max_steps,
-            stats: self.stats,
+    /// Largest internal step [s].
+    pub fn set_max_step(&mut self, h_max: f64) {
+        self.track.h_max = h_max;
+    }
+
+    /// Most internal steps (accepted or rejected) one [`Dopri5::advance`] may take.
+    pub fn set_step_budget(&mut self, steps: u64) {
+        self.track.max_steps = steps;
+    }
+
+    /// Most internal steps one call may take.
+    pub fn step_budget(&self) -> u64 {
+        self.track.max_steps
+    }
+
+    /// Counters.
+    pub fn stats(&self) -> Stats {
+        self.track.stats
+    }
+
+    /// Time reached [s].
+    pub fn time(&self) -> f64 {
+        self.track.t
+    }
+
+    /// State at [`Dopri5::time`].
+    pub fn state(&self) -> &[f64; N] {
+        &self.track.x
+    }
+
+    /// Moves to (`t` [s], `x`), keeping the step-size memory: the next step evaluates f there
+    /// afresh (the inputs or the state may have changed).
+    pub fn restart(&mut self, t: f64, x: &[f64; N]) {
+        self.track.restart(t, x);
+    }
+
+    /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
+    pub fn forget_first_stage(&mut self) {
+        self.track.first_stage = false;
+    }
+
+    /// Takes one accepted step from [`Dopri5::time`] of the controller's size, or shorter to
+    /// land exactly on `limit` [s] (which must lie ahead); rejected tries are repeated. Every
+    /// try counts against `steps`, which may not pass the step budget. On error the
+    /// integrator stays where it was.
+    pub fn step<F>(
+        &mut self,
+        f: &mut F,
+        limit: f64,
+        tol: &Tolerance<N>,
+        steps: &mut u64,
+    ) -> Result<(), SolverError>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]),
+    {
+        if !self.track.first_stage {
+            f(self.track.t, &self.track.x, &mut self.k[6]);
+            self.track.stats.rhs_evals += 1;
+            self.track.check_start(&self.k[6])?;
+            self.track.first_stage = true;
+        }
+        self.k[0] = self.k[6];
+        if self.track.h <= 0.0 {
+            let (k0, rest) = self.k.split_first_mut().expect("seven stages");
+            self.track.h = initial_step(
+                f,
+                &mut self.track,
+                k0,
+                &mut rest[0],
+                &mut self.x_stage,
+                tol,
+                CONTROL5.order,
+            );
+        }
+        // Components outside the active range keep their values in every stage.
+        self.x_stage = self.track.x;
+        self.x_new = self.track.x;
+        let mut rejected = false;
+        loop {
+            let p = self.track.plan(limit, steps)?;
+            self.stages(f, p.h, p.t_new);
+            let err = self.error_norm(p.h, tol);
+            if err <= 1.0 {
+                self.track.check_active(&self.x_new)?;
+                self.dense[0] = self.track.x;
+                self.track.accept(&CONTROL5, &p, &self.x_new, err, rejected);
+                return Ok(());
+            }
+            self.track.reject(&CONTROL5, &p, err);
+            rejected = true;
         }
     }
 
-    /// Restores what [`Dopri5::memory`] saved.
-    pub fn set_memory(&mut self, m: &Memory) {
-        self.h = m.h;
-        self.fac_old = m.fac_old;
-        self.h_max = m.h_max;
-        self.max_steps = m.max_steps;
-        self.stats = m.stats;
+    /// Prepares [`Dopri5::interpolate`] for the last step (DOPRI5's extension needs no further
+    /// evaluation of f; the argument keeps the two methods' calls alike).
+    pub fn dense_output<F>(&mut self, _f: &mut F)
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]),
+    {
+        if self.track.dense_ready {
+            return;
+        }
+        let (lo, hi) = (self.track.lo, self.track.hi);
+        let h = self.track.h_old;
+        let k = &self.k;
+        let x = &self.track.x;
+        let [x0, r1, r2, r3, r4] = &mut self.dense;
+        for i in lo..hi {
+            let dy = x[i] - x0[i];
+            let bspl = h * k[0][i] - dy;
+            r1[i] = dy;
+            r2[i] = bspl;
+            r3[i] = dy - h * k[6][i] - bspl;
+            r4[i] = h
+                * (D1 * k[0][i]
+                    + D3 * k[2][i]
+                    + D4 * k[3][i]
+                    + D5 * k[4][i]
+                    + D6 * k[5][i]
+                    + D7 * k[6][i]);
+        }
+        self.track.dense_ready = true;
+    }
+
+    /// The state at `t` inside the last step (after [`Dopri5::dense_output`]), into `out`.
+    pub fn interpolate(&self, t: f64, out: &mut [f64; N]) {
+        let (lo, hi) = (self.track.lo, self.track.hi);
+        let s = self.track.theta(t);
+        let s1 = 1.0 - s;
+        let [x0, r1, r2, r3, r4] = &self.dense;
+        *out = self.track.x;
+        for i in lo..hi {
+            out[i] = x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * r4[i])));
+        }
+    }
+
+    /// Whether [`Dopri5::interpolate`] can give the state at `t` [s]: inside the last step,
+    /// with its dense output prepared.
+    pub fn covers(&self, t: f64) -> bool {
+        self.track.dense_ready && self.track.t_old <= t && t <= self.track.t
     }
 
     /// Integrates `x' = f(t, x)` from `*t` to exactly `t_end`, updating `t` and `x` step by step.
     /// On error, `t` and `x` hold the last accepted step.
     pub fn advance<F>(
         &mut self,
-        f: F,
-        t: &mut f64,
-        x: &mut [f64; N],
-        t_end: f64,
-        tol: &Tolerance<N>,
-    ) -> Result<(), SolverError>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        self.advance_with(f, t, x, t_end, tol, false)
-    }
-
-    /// [`Dopri5::advance`], taking the first stage over from the previous call when
-    /// `reuse_first_stage` is set (first same as last, across calls). The caller promises that
-    /// the previous call returned `Ok` after integrating to the `t` and `x` passed now, and that
-    /// `f` is the same function as then (same inputs, same parameters): the last stage of that
-    /// call, f(t, x), is then exactly the first stage of this one.
-    pub fn advance_with<F>(
-        &mut self,
         mut f: F,
         t: &mut f64,
         x: &mut [f64; N],
         t_end: f64,
         tol: &Tolerance<N>,
-        reuse_first_stage: bool,
     ) -> Result<(), SolverError>
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
-        let (lo, hi) = (self.lo, self.hi);
-        if let Some(index) = first_non_finite(x) {
-            return Err(SolverError::NonFinite { t: *t, index });
+        self.restart(*t, x);
+        let mut steps = 0;
+        let mut result = first_non_finite(x)
+            .map_or(Ok(()), |index| Err(SolverError::NonFinite { t: *t, index }));
+        while result.is_ok() && self.track.t < t_end {
+            result = self.step(&mut f, t_end, tol, &mut steps);
         }
-        if t_end <= *t {
-            return Ok(());
-        }
-        // Components outside the active range keep their values in every stage.
-        self.x_stage = *x;
-        self.x_new = *x;
-        if !reuse_first_stage {
-            // The inputs or parameters may have changed since the last call, so the first
-            // stage cannot be taken over from the previous step.
-            f(*t, x, &mut self.k[0]);
-            self.stats.rhs_evals += 1;
-        }
-        if let Some(index) = first_non_finite(&self.k[0][lo..hi]) {
-            return Err(SolverError::NonFinite {
-                t: *t,
-                index: lo + index,
-            });
-        }
-        if self.h <= 0.0 {
-            self.h = self.initial_step(&mut f, *t, x, tol).min(self.h_max);
-        }
-        let mut steps = 0u64;
-        loop {
-            if steps >= self.max_steps {
-                return Err(SolverError::StepBudget { t: *t, steps });
-            }
-            steps += 1;
-            let remaining = t_end - *t;
-            let h_natural = self.h.min(self.h_max);
-            // Stretch a step by up to 1 % rather than leave a sliver for the next one.
-            let last = h_natural * 1.01 >= remaining;
-            let h = if last { remaining } else { h_natural };
-            if h <= f64::EPSILON * t.abs().max(1e-3) {
-                return Err(SolverError::StepTooSmall { t: *t, h });
-            }
-            // The last step's end is t_end itself, not t + (t_end - t) rounded.
-            let t_new = if last { t_end } else { *t + h };
-            self.stage_step(&mut f, *t, x, h, t_new);
-            let err = self.error_norm(x, h, tol);
-            if err <= 1.0 {
-                if let Some(index) = first_non_finite(&self.x_new[lo..hi]) {
-                    return Err(SolverError::NonFinite {
-                        t: *t,
-                        index: lo + index,
-                    });
-                }
-                let err_old = self.fac_old;
-                self.fac_old = err.max(1e-4);
-                self.stats.accepted += 1;
-                // Whole-array copies (the inactive components of x_new are x's): fixed-size
-                // moves, cheaper than copying a range of run-time length.
-                *x = self.x_new;
-                self.k[0] = self.k[6];
-                *t = t_new;
-                if last {
-                    // A step cut short to land on t_end says little about the natural step
-                    // size (and then the controller's powers need not be computed at all).
-                    if h >= h_natural {
-                        self.h = h / accepted_factor(err, err_old);
-                    }
-                    return Ok(());
-                }
-                self.h = h / accepted_factor(err, err_old);
-            } else {
-                self.stats.rejected += 1;
-                self.h = if err.is_finite() {
-                    h / (err.powf(EXPO1) / SAFETY).min(1.0 / FAC_MIN)
-                } else {
-                    h * 0.1
-                };
-            }
-        }
+        *t = self.track.t;
+        *x = self.track.x;
+        result
     }
 
     /// One Dormand–Prince step of size `h` without error control (for convergence tests).
@@ -348,71 +740,56 @@ impl<const N: usize> Dopri5<N> {
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
+        self.track.x = *x;
         self.x_stage = *x;
         self.x_new = *x;
         f(t, x, &mut self.k[0]);
-        self.stage_step(&mut f, t, x, h, t + h);
+        self.track.t = t;
+        self.stages(&mut f, h, t + h);
         *x = self.x_new;
     }
 
     /// Stages 2..7 from `self.k[0]` = f(t, x); leaves the 5th-order solution in `x_new`. The
-    /// last two stages are evaluated at `t_end` (t + h, or the requested end time itself).
-    /// Only the active components of the stage vector are written (the others hold x).
-    fn stage_step<F>(&mut self, f: &mut F, t: f64, x: &[f64; N], h: f64, t_end: f64)
+    /// last two stages are evaluated at `t_new` (t + h, or the limit itself). Only the active
+    /// components of the stage vector are written (the others hold x).
+    fn stages<F>(&mut self, f: &mut F, h: f64, t_new: f64)
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
-        let (lo, hi) = (self.lo, self.hi);
-        let x = &x[lo..hi];
+        let (lo, hi, t) = (self.track.lo, self.track.hi, self.track.t);
+        let x = &self.track.x[lo..hi];
         let n = x.len();
-        macro_rules! stage {
-            ($out:expr, |$i:ident, $k:ident| $combo:expr) => {{
-                let $k = &self.k;
-                let out = &mut $out[lo..hi][..n];
-                for $i in 0..n {
-                    out[$i] = x[$i] + h * $combo;
-                }
+        // k[j][lo..hi][..n] per stage keeps the loops free of bounds checks.
+        macro_rules! ks {
+            () => {{
+                let k = &self.k;
+                let s = |j: usize| &k[j][lo..hi][..n];
+                [s(0), s(1), s(2), s(3), s(4), s(5), s(6)]
             }};
         }
-        // k[j][lo + i] through a sub-slice per stage keeps the loops free of bounds checks.
-        macro_rules! k {
-            ($k:ident, $j:literal, $i:ident) => {
-                $k[$j][lo..hi][..n][$i]
-            };
-        }
-        stage!(self.x_stage, |i, k| A21 * k!(k, 0, i));
+        combine!(&mut self.x_stage[lo..hi][..n], x, h, ks!(), n; 0 * A21);
         f(t + C2 * h, &self.x_stage, &mut self.k[1]);
-        stage!(self.x_stage, |i, k| A31 * k!(k, 0, i) + A32 * k!(k, 1, i));
+        combine!(&mut self.x_stage[lo..hi][..n], x, h, ks!(), n; 0 * A31, 1 * A32);
         f(t + C3 * h, &self.x_stage, &mut self.k[2]);
-        stage!(self.x_stage, |i, k| A41 * k!(k, 0, i)
-            + A42 * k!(k, 1, i)
-            + A43 * k!(k, 2, i));
+        combine!(&mut self.x_stage[lo..hi][..n], x, h, ks!(), n; 0 * A41, 1 * A42, 2 * A43);
         f(t + C4 * h, &self.x_stage, &mut self.k[3]);
-        stage!(self.x_stage, |i, k| A51 * k!(k, 0, i)
-            + A52 * k!(k, 1, i)
-            + A53 * k!(k, 2, i)
-            + A54 * k!(k, 3, i));
+        combine!(&mut self.x_stage[lo..hi][..n], x, h, ks!(), n;
+            0 * A51, 1 * A52, 2 * A53, 3 * A54);
         f(t + C5 * h, &self.x_stage, &mut self.k[4]);
-        stage!(self.x_stage, |i, k| A61 * k!(k, 0, i)
-            + A62 * k!(k, 1, i)
-            + A63 * k!(k, 2, i)
-            + A64 * k!(k, 3, i)
-            + A65 * k!(k, 4, i));
-        f(t_end, &self.x_stage, &mut self.k[5]);
-        stage!(self.x_new, |i, k| A71 * k!(k, 0, i)
-            + A73 * k!(k, 2, i)
-            + A74 * k!(k, 3, i)
-            + A75 * k!(k, 4, i)
-            + A76 * k!(k, 5, i));
-        f(t_end, &self.x_new, &mut self.k[6]);
-        self.stats.rhs_evals += 6;
+        combine!(&mut self.x_stage[lo..hi][..n], x, h, ks!(), n;
+            0 * A61, 1 * A62, 2 * A63, 3 * A64, 4 * A65);
+        f(t_new, &self.x_stage, &mut self.k[5]);
+        combine!(&mut self.x_new[lo..hi][..n], x, h, ks!(), n;
+            0 * A71, 2 * A73, 3 * A74, 4 * A75, 5 * A76);
+        f(t_new, &self.x_new, &mut self.k[6]);
+        self.track.stats.rhs_evals += 6;
     }
 
     /// RMS over the active components of the embedded error estimate, each component weighed
     /// by its tolerance.
-    fn error_norm(&self, x: &[f64; N], h: f64, tol: &Tolerance<N>) -> f64 {
-        let (lo, hi) = (self.lo, self.hi);
-        let x = &x[lo..hi];
+    fn error_norm(&self, h: f64, tol: &Tolerance<N>) -> f64 {
+        let (lo, hi) = (self.track.lo, self.track.hi);
+        let x = &self.track.x[lo..hi];
         let n = x.len();
         let xn = &self.x_new[lo..hi][..n];
         let atol = &tol.atol[lo..hi][..n];
@@ -429,63 +806,19 @@ impl<const N: usize> Dopri5<N> {
         (sum / n as f64).sqrt()
     }
 
-    /// Starting step from the size of x, x' and x'' (Hairer's HINIT).
-    fn initial_step<F>(&mut self, f: &mut F, t: f64, x: &[f64; N], tol: &Tolerance<N>) -> f64
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        let (lo, hi) = (self.lo, self.hi);
-        let scaled_norm = |v: &[f64; N]| {
-            let mut s = 0.0;
-            for i in lo..hi {
-                let r = v[i] / (tol.atol[i] + tol.rtol * x[i].abs());
-                s += r * r;
-            }
-            (s / (hi - lo) as f64).sqrt()
-        };
-        let d0 = scaled_norm(x);
-        let d1 = scaled_norm(&self.k[0]);
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        };
-        for i in lo..hi {
-            self.x_stage[i] = x[i] + h0 * self.k[0][i];
-        }
-        f(t + h0, &self.x_stage, &mut self.k[1]);
-        self.stats.rhs_evals += 1;
-        let mut diff = [0.0; N];
-        for i in lo..hi {
-            diff[i] = (self.k[1][i] - self.k[0][i]) / h0;
-        }
-        let d2 = scaled_norm(&diff);
-        let d = d1.max(d2);
-        let h1 = if d <= 1e-15 {
-            (h0 * 1e-3).max(1e-6)
-        } else {
-            (0.01 / d).powf(0.2)
-        };
-        (100.0 * h0).min(h1)
+    /// Appends everything that carries over from one step to the next (see
+    /// [`Dopri5::load`]): position, controller, counters, the first stage and the last step's
+    /// continuous extension.
+    pub fn save(&self, e: &mut Enc) {
+        self.track.save(e);
+        e.f64s(&self.k[6]);
+        save_vectors(e, &self.dense);
     }
-}
 
-/// Index of the first NaN or infinity in `v`. The common case, none, is decided without a
-/// branch per component.
-fn first_non_finite(v: &[f64]) -> Option<usize> {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let any = v.iter().fold(0u64, |acc, x| {
-        acc | u64::from(x.to_bits() & EXPONENT == EXPONENT)
-    });
-    if any == 0 {
-        None
-    } else {
-        v.iter().position(|x| !x.is_finite())
+    /// Reads what [`Dopri5::save`] wrote, checking every value (the active range stays).
+    pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
+        self.track.load(d)?;
+        load_vectors(d, std::slice::from_mut(&mut self.k[6]))?;
+        load_vectors(d, &mut self.dense)
     }
-}
-
-/// The PI controller's step-size divisor after an accepted step with error norm `err`, the
-/// previous accepted one having had `err_old` (Gustafsson: err^expo1 / err_old^beta).
-fn accepted_factor(err: f64, err_old: f64) -> f64 {
-    (err.powf(EXPO1) / err_old.powf(BETA) / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN)
 }

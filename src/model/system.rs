@@ -302,6 +302,14 @@ impl Model {
         self.params.supply.k_u = k_u;
     }
 
+    /// The first time after `t` [s] where the right-hand side is not smooth (the end of the V/f
+    /// ramp, where the supply frequency has a kink), if any: integrator steps land on it
+    /// instead of stepping across it.
+    pub fn next_breakpoint(&self, t: f64) -> Option<f64> {
+        let s = &self.params.supply;
+        (self.has_drive() && s.mode == SupplyMode::Ramp && t < s.t_ramp).then_some(s.t_ramp)
+    }
+
     /// The states the integrator works on, in the packed order ([`Packed`]).
     pub(crate) fn packed_active(&self) -> std::ops::Range<usize> {
         let modes = ix::Q..ix::Q + 2 * self.modal.n;
