@@ -52,6 +52,60 @@ fn restored_state_continues_bit_identically() {
 }
 
 #[test]
+fn a_state_saved_inside_a_spanning_step_continues_bit_identically() {
+    // At a 1e-4 s communication step the integrator's natural steps span several
+    // communication points (tests/integrator.rs shows it ahead of t at most of them), so the
+    // state is saved with the integrator part-way through a step: its own time, state, first
+    // stage and dense output must travel with it, through fmi2SetFMUstate and serialization.
+    let h = 1e-4;
+    let run = |fmu: &Fmu, from: usize, to: usize| -> Vec<Vec<f64>> {
+        (from..to)
+            .map(|k| {
+                assert_eq!(fmu.step(k as f64 * h, h), fmi2OK, "{:?}", fmu.log.take());
+                outputs(fmu)
+            })
+            .collect()
+    };
+    for kind in [ModelKind::RpSystem, ModelKind::RpDrive] {
+        for method in [1, 2] {
+            let straight = Fmu::new(kind);
+            assert_eq!(straight.set_int("solver.method", method), fmi2OK);
+            straight.init();
+            let reference = run(&straight, 0, 600);
+            let fmu = Fmu::new(kind);
+            assert_eq!(fmu.set_int("solver.method", method), fmi2OK);
+            fmu.init();
+            run(&fmu, 0, 123);
+            let saved = get_state(&fmu);
+            let bytes = serialize(&fmu, saved);
+            let first = run(&fmu, 123, 600);
+            assert_eq!(
+                first,
+                reference[123..],
+                "{kind:?}/{method}: saving changed the run"
+            );
+            assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
+            let again = run(&fmu, 123, 600);
+            assert_eq!(
+                first, again,
+                "{kind:?}/{method}: outputs after restore differ"
+            );
+            let fresh = Fmu::new(kind);
+            assert_eq!(fresh.set_int("solver.method", method), fmi2OK);
+            fresh.init();
+            let (status, state) = deserialize(&fresh, &bytes);
+            assert_eq!(status, fmi2OK);
+            assert_eq!(unsafe { fmi2SetFMUstate(fresh.c, state) }, fmi2OK);
+            let resumed = run(&fresh, 123, 600);
+            assert_eq!(
+                first, resumed,
+                "{kind:?}/{method}: deserialized run differs"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_master_rolls_back_a_step_and_redoes_it_smaller() {
     let fmu = Fmu::new(ModelKind::RpSystem);
     fmu.init();

@@ -317,17 +317,23 @@ impl<const N: usize> Dop853<N> {
         result
     }
 
-    /// One step of size `h` without error control (for convergence tests).
+    /// One step of size `h` from (`t`, `x`) without error control (for convergence tests); its
+    /// dense output can be asked for afterwards.
     pub fn fixed_step<F>(&mut self, mut f: F, t: f64, x: &mut [f64; N], h: f64)
     where
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
     {
-        self.track.x = *x;
+        self.track.restart(t, x);
         self.x_stage = *x;
         self.x_new = *x;
         f(t, x, &mut self.k[0]);
-        self.track.t = t;
         self.stages(&mut f, h, t + h);
+        // Taken over like an accepted step, so that its dense output can be asked for.
+        self.dense[0] = *x;
+        self.track.t_old = t;
+        self.track.h_old = h;
+        self.track.t = t + h;
+        self.track.x = self.x_new;
         *x = self.x_new;
     }
 

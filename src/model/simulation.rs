@@ -232,6 +232,12 @@ impl Simulation {
         !self.has_input_derivatives() && self.ahead.as_ref().is_some_and(|k| k.matches(self))
     }
 
+    /// Makes the next [`Simulation::advance_to`] restart from (`t`, `x`) and land exactly on its
+    /// end, as if something had changed.
+    pub fn restart(&mut self) {
+        self.ahead = None;
+    }
+
     /// The integrator's own time [s]: `t` or ahead of it.
     pub fn integrator_time(&self) -> f64 {
         self.integrator.time()
