@@ -171,6 +171,8 @@ impl<const N: usize> Dop853<N> {
             self.track.first_stage = true;
         }
         self.k[0] = self.k[LAST];
+        // Every try overwrites the slot; an accepted step refills it.
+        self.track.first_stage = false;
         if self.track.h <= 0.0 {
             let (k0, rest) = self.k.split_first_mut().expect("sixteen stages");
             self.track.h = initial_step(
@@ -430,7 +432,8 @@ impl<const N: usize> Dop853<N> {
     /// Reads what [`Dop853::save`] wrote, checking every value (the active range stays).
     pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
         self.track.load(d)?;
-        load_vectors(d, std::slice::from_mut(&mut self.k[LAST]))?;
-        load_vectors(d, &mut self.dense)
+        let (first, dense) = (self.track.first_stage, self.track.dense_ready);
+        load_vectors(d, std::slice::from_mut(&mut self.k[LAST]), first)?;
+        load_vectors(d, &mut self.dense, dense)
     }
 }

@@ -360,17 +360,23 @@ impl<const N: usize> Track<N> {
     }
 }
 
-/// Writes `v` to `e`; reads it back checking every component is finite.
+/// Writes `v` to `e` ([`load_vectors`] reads it back).
 pub(crate) fn save_vectors<const N: usize>(e: &mut Enc, v: &[[f64; N]]) {
     for row in v {
         e.f64s(row);
     }
 }
 
-pub(crate) fn load_vectors<const N: usize>(d: &mut Dec, v: &mut [[f64; N]]) -> Result<(), String> {
+/// `valid`: the vectors are in use (a first stage or a dense output marked ready), so they must
+/// be finite; unused ones may hold what a failed step left and are read back as they were.
+pub(crate) fn load_vectors<const N: usize>(
+    d: &mut Dec,
+    v: &mut [[f64; N]],
+    valid: bool,
+) -> Result<(), String> {
     for row in v.iter_mut() {
         *row = d.f64s()?;
-        if row.iter().any(|x| !x.is_finite()) {
+        if valid && row.iter().any(|x| !x.is_finite()) {
             return Err("non-finite stage in the saved integrator".to_string());
         }
     }
@@ -630,6 +636,8 @@ impl<const N: usize> Dopri5<N> {
             self.track.first_stage = true;
         }
         self.k[0] = self.k[6];
+        // Every try overwrites the slot; an accepted step refills it.
+        self.track.first_stage = false;
         if self.track.h <= 0.0 {
             let (k0, rest) = self.k.split_first_mut().expect("seven stages");
             self.track.h = initial_step(
@@ -824,7 +832,8 @@ impl<const N: usize> Dopri5<N> {
     /// Reads what [`Dopri5::save`] wrote, checking every value (the active range stays).
     pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
         self.track.load(d)?;
-        load_vectors(d, std::slice::from_mut(&mut self.k[6]))?;
-        load_vectors(d, &mut self.dense)
+        let (first, dense) = (self.track.first_stage, self.track.dense_ready);
+        load_vectors(d, std::slice::from_mut(&mut self.k[6]), first)?;
+        load_vectors(d, &mut self.dense, dense)
     }
 }

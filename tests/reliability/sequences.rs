@@ -541,6 +541,7 @@ impl Run<'_> {
                                 Slot::MotorP => (1..=64).contains(v),
                                 Slot::ArmNModes => (1..=MAX_MODES as i32).contains(v),
                                 Slot::SupplyMode => (1..=4).contains(v),
+                                Slot::SolverMethod => (1..=2).contains(v),
                                 _ => false,
                             }
                     });
