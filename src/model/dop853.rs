@@ -146,6 +146,14 @@ impl<const N: usize> Dop853<N> {
     /// Moves to (`t` [s], `x`), keeping the step-size memory; the next step evaluates f there.
     pub fn restart(&mut self, t: f64, x: &[f64; N]) {
         self.track.restart(t, x);
+        self.hold_inactive();
+    }
+
+    /// Components outside the active range keep their values in every stage: set once here,
+    /// since the steps write only the active ones.
+    fn hold_inactive(&mut self) {
+        self.x_stage = self.track.x;
+        self.x_new = self.track.x;
     }
 
     /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
@@ -185,8 +193,6 @@ impl<const N: usize> Dop853<N> {
                 CONTROL8.order,
             );
         }
-        self.x_stage = self.track.x;
-        self.x_new = self.track.x;
         let mut rejected = false;
         loop {
             let p = self.track.plan(limit, steps)?;
@@ -280,9 +286,11 @@ impl<const N: usize> Dop853<N> {
         let (lo, hi) = (self.track.lo, self.track.hi);
         let s = self.track.theta(t);
         let s1 = 1.0 - s;
-        let [x0, r1, r2, r3, r4, r5, r6, r7] = &self.dense;
         *out = self.track.x;
-        for i in lo..hi {
+        let n = hi - lo;
+        let [x0, r1, r2, r3, r4, r5, r6, r7] = self.dense.each_ref().map(|r| &r[lo..hi][..n]);
+        let out = &mut out[lo..hi][..n];
+        for i in 0..n {
             let inner = r4[i] + s * (r5[i] + s1 * (r6[i] + s * r7[i]));
             out[i] = x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * inner)));
         }
@@ -432,6 +440,7 @@ impl<const N: usize> Dop853<N> {
     /// Reads what [`Dop853::save`] wrote, checking every value (the active range stays).
     pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
         self.track.load(d)?;
+        self.hold_inactive();
         let (first, dense) = (self.track.first_stage, self.track.dense_ready);
         load_vectors(d, std::slice::from_mut(&mut self.k[LAST]), first)?;
         load_vectors(d, &mut self.dense, dense)

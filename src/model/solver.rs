@@ -131,9 +131,9 @@ impl Control {
     /// accepted one having had `err_old` (Gustafsson's PI control: err^expo1 / err_old^beta).
     fn accepted(&self, err: f64, err_old: f64) -> f64 {
         let pi = if self.beta == 0.0 {
-            err.powf(self.expo1)
+            self.power(err)
         } else {
-            err.powf(self.expo1) / err_old.powf(self.beta)
+            self.power(err) / err_old.powf(self.beta)
         };
         (pi / self.safety).clamp(1.0 / self.fac_max, 1.0 / self.fac_min)
     }
@@ -141,9 +141,18 @@ impl Control {
     /// The next step size after a rejected step of size `h` with error norm `err`.
     fn rejected(&self, err: f64, h: f64) -> f64 {
         if err.is_finite() {
-            h / (err.powf(self.expo1) / self.safety).min(1.0 / self.fac_min)
+            h / (self.power(err) / self.safety).min(1.0 / self.fac_min)
         } else {
             h * 0.1
+        }
+    }
+
+    /// err^expo1; DOP853's 1/8 as three square roots, a fraction of the cost of powf.
+    fn power(&self, err: f64) -> f64 {
+        if self.expo1 == 0.125 {
+            err.sqrt().sqrt().sqrt()
+        } else {
+            err.powf(self.expo1)
         }
     }
 }
@@ -608,6 +617,14 @@ impl<const N: usize> Dopri5<N> {
     /// afresh (the inputs or the state may have changed).
     pub fn restart(&mut self, t: f64, x: &[f64; N]) {
         self.track.restart(t, x);
+        self.hold_inactive();
+    }
+
+    /// Components outside the active range keep their values in every stage: set once here,
+    /// since the steps write only the active ones.
+    fn hold_inactive(&mut self) {
+        self.x_stage = self.track.x;
+        self.x_new = self.track.x;
     }
 
     /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
@@ -650,9 +667,6 @@ impl<const N: usize> Dopri5<N> {
                 CONTROL5.order,
             );
         }
-        // Components outside the active range keep their values in every stage.
-        self.x_stage = self.track.x;
-        self.x_new = self.track.x;
         let mut rejected = false;
         loop {
             let p = self.track.plan(limit, steps)?;
@@ -705,9 +719,11 @@ impl<const N: usize> Dopri5<N> {
         let (lo, hi) = (self.track.lo, self.track.hi);
         let s = self.track.theta(t);
         let s1 = 1.0 - s;
-        let [x0, r1, r2, r3, r4] = &self.dense;
         *out = self.track.x;
-        for i in lo..hi {
+        let n = hi - lo;
+        let [x0, r1, r2, r3, r4] = self.dense.each_ref().map(|r| &r[lo..hi][..n]);
+        let out = &mut out[lo..hi][..n];
+        for i in 0..n {
             out[i] = x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * r4[i])));
         }
     }
@@ -832,6 +848,7 @@ impl<const N: usize> Dopri5<N> {
     /// Reads what [`Dopri5::save`] wrote, checking every value (the active range stays).
     pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
         self.track.load(d)?;
+        self.hold_inactive();
         let (first, dense) = (self.track.first_stage, self.track.dense_ready);
         load_vectors(d, std::slice::from_mut(&mut self.k[6]), first)?;
         load_vectors(d, &mut self.dense, dense)
