@@ -115,7 +115,11 @@ def main():
     for r in nat["tighter"]:
         e = errors(ref, r["h"], r["series"]["speed"], r["series"]["w_tip"])
         name = f"  the same at tolerance {r['tol']:g}"
-        rows.append(("1'", name, r["h"], r["time"], e, ""))
+        rows.append(("1'", name, r["h"], r["time"], e, f"{r['rhs_evals']} rhs"))
+    for r in nat.get("dopri5", []):
+        e = errors(ref, r["h"], r["series"]["speed"], r["series"]["w_tip"])
+        note = f"{r['rhs_evals']} rhs, {r['accepted']}+{r['rejected']} steps"
+        rows.append(("1d", "  the same with solver.method = dopri5", r["h"], r["time"], e, note))
 
     tmp = tempfile.mkdtemp(prefix="rp-bench-py-")
     try:
@@ -163,7 +167,7 @@ def main():
         f"(above ~0.2 other work shares the cores)."
     )
     print(
-        "Errors against the native FMU at tolerance 1e-12, step 1e-4, on each row's own output grid: "
+        f"Errors against the native FMU at tolerance 1e-12, step {ref['h']:g}, on each row's own output grid: "
         "speed RMS = RMS(speed - ref) / RMS(ref); final = final speed; peak = peak |arm.w_tip|."
     )
     print()
@@ -196,11 +200,11 @@ def main():
         f"previous result, as the integrator's stages are (cross-check: one more evaluation per "
         f"stage inside the integrator costs {1e9 * nat['rhs_time_marginal']:.1f} ns); "
         f"independent evaluations overlap in the processor and take {1e9 * nat['rhs_time_independent']:.1f} ns "
-        f"(with that figure {indep[0]:.0f} / {indep[1]:.0f} % of row 1 would be outside)"
+        f"(with that figure {' / '.join(f'{v:.0f}' for v in indep)} % of row 1 would be outside)"
     )
     print("-" * len(head))
     print(
-        f"reference: the native FMU at tolerance 1e-12, step 1e-4; the same at 1e-11 differs from it by "
+        f"reference: the native FMU at tolerance 1e-12, step {ref['h']:g}; the same at 1e-11 differs from it by "
         f"speed RMS {ref_check['rms']:.1e}, peak tip {ref_check['peak']:.1e}"
     )
     print(
@@ -226,7 +230,7 @@ def main():
     as_good = lambda a, b: a["rms"] <= b["rms"] and a["peak"] <= b["peak"]  # noqa: E731
     for h in row1:
         native = sorted((r for r in rows if r[0] in ("1", "1'") and r[2] == h), key=lambda r: r[3])
-        for num, want in (("4", 100.0), ("3", 20.0)):
+        for num, want in (("4", 100.0), ("3", 30.0)):
             for other in (r for r in rows if r[0] == num and r[2] == h):
                 r1 = next(r for r in rows if r[0] == "1" and r[2] == h)
                 match = next((r for r in native if as_good(r[4], other[4])), None)
@@ -245,6 +249,21 @@ def main():
                     f"  {verdict} step {h:.0e}: row 1 {ratio:6.1f} x faster than {other[1]} "
                     f"(want >= {want:g} x), {how}"
                 )
+    # Right-hand-side evaluations: the native run that is as accurate as SciPy's DOP853 (the
+    # cheapest such among row 1 and its tighter tolerances) against SciPy's count.
+    for h in row1:
+        other = next(r for r in rows if r[0] == "4" and r[2] == h and r[1].endswith("DOP853"))
+        native = [r for r in rows if r[0] in ("1", "1'") and r[2] == h and as_good(r[4], other[4])]
+        nfev = int(other[5].split()[0])
+        if not native:
+            print(f"  {ok(False)} step {h:.0e}: no native run is as accurate as SciPy DOP853")
+            continue
+        best = min(native, key=lambda r: int(r[5].split()[0]))
+        n = int(best[5].split()[0])
+        print(
+            f"  {ok(n <= nfev)} step {h:.0e}: {n} rhs evaluations in {best[1].strip()} against "
+            f"{nfev} of SciPy DOP853 at equal or better accuracy (want at most as many)"
+        )
     for r in nat["rows"]:
         outside = 1 - r["rhs_evals"] * rhs_t / r["time"]
         print(f"  {ok(outside < 0.2)} step {r['h']:.0e}: {100 * outside:.1f} % of row 1 outside the rhs (want < 20 %)")
@@ -258,14 +277,10 @@ def main():
         f"control, a pure arithmetic loop: {nat['machine_scaling']:.2f} x)"
     )
     d = nat["do_step_overhead"]
-    r4 = nat["rows"][1]
-    per = r4["rhs_evals"] / r4["accepted"]
     print(
-        f"  {ok(d['over_bare_step'] < 1e-6 and d['over_7_rhs'] < 1e-6)} step 1e-4 (one internal "
-        f"step per DoStep): DoStep {1e9 * d['do_step']:.0f} ns = bare solver step "
-        f"{1e9 * d['bare_step']:.0f} ns + {1e9 * d['over_bare_step']:.0f} ns (want < 1000); "
-        f"DoStep - 7 rhs = {1e9 * d['over_7_rhs']:.0f} ns; DoStep - its {per:.2f} rhs = "
-        f"{1e9 * (d['do_step'] - per * rhs_t):.0f} ns"
+        f"  {ok(d['over_bare_step'] < 1e-6)} step 1e-4: fmi2DoStep {1e9 * d['do_step']:.0f} ns = "
+        f"Simulation::advance_to in process {1e9 * d['bare_step']:.0f} ns + "
+        f"{1e9 * d['over_bare_step']:.0f} ns of C ABI and instance (want < 1000)"
     )
 
 

@@ -1,8 +1,8 @@
 //! `cargo bench --bench native [-- --json PATH]`: the native side of the side-by-side benchmark
 //! (`bash benches/run.sh` runs it, then `benches/compare.py`, which prints the table).
 //!
-//! Workload: RPSystem, direct start at 50 Hz, 1 s, tolerance 1e-6, communication step 1e-3 s and
-//! 1e-4 s. Everything here goes through the packaged FMU's binary: `target/fmus/RPSystem.fmu`
+//! Workload: RPSystem, direct start at 50 Hz, 1 s, tolerance 1e-6, communication steps 1e-3,
+//! 1e-4 and 1e-5 s. Everything here goes through the packaged FMU's binary: `target/fmus/RPSystem.fmu`
 //! (or `$RP_FMU_DIR/RPSystem.fmu`) is unzipped and `binaries/linux64/RPSystem.so` opened with
 //! libloading, and a lean loop calls the C ABI: instantiate, setup, `supply.f` = 50, init, then
 //! per communication step one fmi2DoStep and one fmi2GetReal of motor.speed and arm.w_tip into a
@@ -10,7 +10,8 @@
 //! free.
 //!
 //! Besides row 1 it measures
-//! - the reference run (same loop, tolerance 1e-12, step 1e-4) that every row is compared with;
+//! - the reference run (same loop, tolerance 1e-12, step 1e-5) that every row is compared with;
+//! - row 1 at tighter tolerances and with the other integrator (`solver.method` = dopri5);
 //! - the same workload on `rp_fmu::model::Simulation` in this process (no C ABI): the integrator's
 //!   counters (the FMU computes the same numbers — checked bit for bit) and the bare solver time;
 //! - one right-hand-side evaluation, timed over states taken along the run;
@@ -63,7 +64,12 @@ const STOP: f64 = 1.0;
 const TOL: f64 = 1e-6;
 const REF_TOL: f64 = 1e-12;
 const F_SUPPLY: f64 = 50.0;
-const STEPS: [f64; 2] = [1e-3, 1e-4];
+const STEPS: [f64; 3] = [1e-3, 1e-4, 1e-5];
+/// The reference's communication step: the finest of STEPS, so that every row's grid is a
+/// subset of it.
+const REF_STEP: f64 = 1e-5;
+/// `solver.method` of the rows that run the other integrator (DOPRI5; the default is DOP853).
+const DOPRI5: i32 = 1;
 /// Row 1 is also run at these tolerances, for comparisons at equal accuracy.
 const TIGHTER: [f64; 2] = [1e-7, 1e-8];
 
@@ -81,6 +87,7 @@ struct Api {
     terminate: fmi2ComponentTYPE,
     get_real: fmi2GetRealTYPE,
     set_real: fmi2SetRealTYPE,
+    set_integer: fmi2SetIntegerTYPE,
     do_step: fmi2DoStepTYPE,
 }
 
@@ -93,6 +100,7 @@ struct Loaded {
     vr_speed: u32,
     vr_tip: u32,
     vr_f: u32,
+    vr_method: u32,
     so: PathBuf,
     _dir: tempfile::TempDir,
 }
@@ -155,6 +163,7 @@ fn load(fmu: &Path) -> Loaded {
         terminate: sym!("fmi2Terminate"),
         get_real: sym!("fmi2GetReal"),
         set_real: sym!("fmi2SetReal"),
+        set_integer: sym!("fmi2SetInteger"),
         do_step: sym!("fmi2DoStep"),
     };
     let resources = format!("file://{}/resources", dir.path().display());
@@ -166,6 +175,7 @@ fn load(fmu: &Path) -> Loaded {
         vr_speed: value_reference(&xml, "motor.speed"),
         vr_tip: value_reference(&xml, "arm.w_tip"),
         vr_f: value_reference(&xml, "supply.f"),
+        vr_method: value_reference(&xml, "solver.method"),
         so,
         _dir: dir,
     }
@@ -237,7 +247,8 @@ fn ok(status: fmi2Status, what: &str) {
 }
 
 impl Instance {
-    fn new(l: &Loaded, tol: f64) -> Instance {
+    /// `method`: the `solver.method` to set, if not the FMU's default.
+    fn new(l: &Loaded, tol: f64, method: Option<i32>) -> Instance {
         let api = l.api;
         let cb = Box::new(callbacks());
         // SAFETY: valid strings and callbacks that outlive the instance.
@@ -260,6 +271,9 @@ impl Instance {
                 "fmi2SetupExperiment",
             );
             ok((api.set_real)(c, &l.vr_f, 1, &F_SUPPLY), "fmi2SetReal");
+            if let Some(m) = method {
+                ok((api.set_integer)(c, &l.vr_method, 1, &m), "fmi2SetInteger");
+            }
             ok(
                 (api.enter_initialization_mode)(c),
                 "fmi2EnterInitializationMode",
@@ -290,11 +304,22 @@ fn n_steps(h: f64) -> usize {
 /// The whole user loop: instantiate, initialize, then DoStep + GetReal(speed, tip) per step
 /// into `rec` (cleared first; it should have its capacity already), free. Returns the time.
 fn run_fmu(l: &Loaded, tol: f64, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    run_fmu_with(l, None, tol, h, rec)
+}
+
+/// [`run_fmu`] with `solver.method` = `method` where given.
+fn run_fmu_with(
+    l: &Loaded,
+    method: Option<i32>,
+    tol: f64,
+    h: f64,
+    rec: &mut Vec<[f64; 2]>,
+) -> Duration {
     rec.clear();
     let vrs = [l.vr_speed, l.vr_tip];
     let t0 = Instant::now();
     {
-        let inst = Instance::new(l, tol);
+        let inst = Instance::new(l, tol, method);
         let (api, c) = (inst.api, inst.c);
         let mut v = [0.0; 2];
         // SAFETY: c is live; vrs and v hold two elements.
@@ -319,7 +344,7 @@ fn run_fmu(l: &Loaded, tol: f64, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
 
 /// fmi2DoStep alone (after instantiate and init, which are not timed), h = `h`.
 fn run_do_steps(l: &Loaded, h: f64) -> Duration {
-    let inst = Instance::new(l, TOL);
+    let inst = Instance::new(l, TOL, None);
     let t0 = Instant::now();
     for k in 0..n_steps(h) {
         // SAFETY: c is live.
@@ -340,26 +365,32 @@ fn params() -> Params {
     p
 }
 
-/// What fmi2DoStep does, without the C ABI: t set to the communication point, then advance.
+/// What fmi2DoStep does, without the C ABI: advance to the next communication point.
 /// Returns the time, the final simulation and (if `states`) every 10th state with its time.
 fn run_sim(h: f64, states: Option<&mut Vec<(f64, State)>>) -> (Duration, Simulation) {
-    let mut sim = Simulation::new(Variant::System, params(), 0.0, TOL).expect("defaults");
+    run_sim_with(params(), TOL, h, states)
+}
+
+/// [`run_sim`] with parameters `p` and tolerance `tol`.
+fn run_sim_with(
+    p: Params,
+    tol: f64,
+    h: f64,
+    states: Option<&mut Vec<(f64, State)>>,
+) -> (Duration, Simulation) {
+    let mut sim = Simulation::new(Variant::System, p, 0.0, tol).expect("defaults");
     let n = n_steps(h);
     match states {
         None => {
             let t0 = Instant::now();
             for k in 0..n {
-                let t = k as f64 * h;
-                sim.t = t;
-                sim.advance_to(t + h).expect("the run succeeds");
+                sim.advance_to(k as f64 * h + h).expect("the run succeeds");
             }
             (t0.elapsed(), sim)
         }
         Some(states) => {
             for k in 0..n {
-                let t = k as f64 * h;
-                sim.t = t;
-                sim.advance_to(t + h).expect("the run succeeds");
+                sim.advance_to(k as f64 * h + h).expect("the run succeeds");
                 if k % 10 == 0 {
                     states.push((sim.t, sim.x));
                 }
@@ -548,15 +579,15 @@ fn main() {
     println!("row 1 drives {} (from {})", l.so.display(), fmu.display());
 
     // Reference run.
-    let mut reference = Vec::with_capacity(n_steps(1e-4) + 1);
-    let t_ref = run_fmu(&l, REF_TOL, 1e-4, &mut reference);
+    let mut reference = Vec::with_capacity(n_steps(REF_STEP) + 1);
+    let t_ref = run_fmu(&l, REF_TOL, REF_STEP, &mut reference);
     println!(
-        "reference: tolerance {REF_TOL:e}, step 1e-4: {:.1} ms",
+        "reference: tolerance {REF_TOL:e}, step {REF_STEP:e}: {:.1} ms",
         secs(t_ref) * 1e3
     );
     // How good the reference is: the same at a 10 x looser tolerance.
-    let mut looser = Vec::with_capacity(n_steps(1e-4) + 1);
-    run_fmu(&l, 10.0 * REF_TOL, 1e-4, &mut looser);
+    let mut looser = Vec::with_capacity(n_steps(REF_STEP) + 1);
+    run_fmu(&l, 10.0 * REF_TOL, REF_STEP, &mut looser);
 
     // Row 1 and the in-process counterpart, per communication step.
     let mut json = String::from("{");
@@ -567,9 +598,9 @@ fn main() {
         l.so.display().to_string(),
         std::thread::available_parallelism().map_or(0, |n| n.get())
     );
-    series_json("reference", &reference, 1e-4, &mut json);
+    series_json("reference", &reference, REF_STEP, &mut json);
     json.push_str(", ");
-    series_json("reference_looser", &looser, 1e-4, &mut json);
+    series_json("reference_looser", &looser, REF_STEP, &mut json);
     let _ = write!(json, ", \"reference_time\": {:?}, \"rows\": [", secs(t_ref));
 
     // One rhs evaluation, over states along the 1e-4 run.
@@ -648,7 +679,6 @@ fn main() {
         if h == 1e-4 {
             bare_1e4 = t_sim;
             do_step_1e4 = t_do;
-            assert_eq!(s.accepted, n as u64, "one internal step per DoStep at 1e-4");
         }
         let rhs_time = s.rhs_evals as f64 * secs(rhs);
         println!(
@@ -689,9 +719,11 @@ fn main() {
         for &h in &STEPS {
             let mut rec = Vec::with_capacity(n_steps(h) + 1);
             let t_row = repeat(11, || run_fmu(&l, tol, h, &mut rec));
+            let s = run_sim_with(params(), tol, h, None).1.stats();
             println!(
-                "row 1 at tolerance {tol:e}, step {h:e}: {:.3} ms",
-                secs(t_row) * 1e3
+                "row 1 at tolerance {tol:e}, step {h:e}: {:.3} ms, {} rhs",
+                secs(t_row) * 1e3,
+                s.rhs_evals
             );
             if !first {
                 json.push_str(", ");
@@ -699,12 +731,44 @@ fn main() {
             first = false;
             let _ = write!(
                 json,
-                "{{\"h\": {h:?}, \"tol\": {tol:?}, \"time\": {:?}, ",
-                secs(t_row)
+                "{{\"h\": {h:?}, \"tol\": {tol:?}, \"time\": {:?}, \"rhs_evals\": {}, ",
+                secs(t_row),
+                s.rhs_evals
             );
             series_json("series", &rec, h, &mut json);
             json.push('}');
         }
+    }
+    json.push(']');
+
+    // Row 1 with the other integrator (solver.method = dopri5), at the same tolerance.
+    json.push_str(", \"dopri5\": [");
+    for (i, &h) in STEPS.iter().enumerate() {
+        let mut rec = Vec::with_capacity(n_steps(h) + 1);
+        let t_row = repeat(11, || run_fmu_with(&l, Some(DOPRI5), TOL, h, &mut rec));
+        let mut p = params();
+        p.method = rp_fmu::model::solver::Method::Dopri5;
+        let s = run_sim_with(p, TOL, h, None).1.stats();
+        println!(
+            "row 1 with DOPRI5, step {h:e}: {:.3} ms, {} rhs, {}+{} steps",
+            secs(t_row) * 1e3,
+            s.rhs_evals,
+            s.accepted,
+            s.rejected
+        );
+        if i > 0 {
+            json.push_str(", ");
+        }
+        let _ = write!(
+            json,
+            "{{\"h\": {h:?}, \"time\": {:?}, \"accepted\": {}, \"rejected\": {}, \"rhs_evals\": {}, ",
+            secs(t_row),
+            s.accepted,
+            s.rejected,
+            s.rhs_evals
+        );
+        series_json("series", &rec, h, &mut json);
+        json.push('}');
     }
     json.push(']');
 
