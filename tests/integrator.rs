@@ -194,11 +194,17 @@ fn the_integrator_runs_ahead_while_nothing_changes() {
     sim.inputs.force = 1.0;
     assert!(!sim.continues(), "an input set must restart the integrator");
     sim.advance_to(t + 1e-4).unwrap();
-    assert_eq!(
-        sim.integrator_time(),
-        sim.t,
-        "the step after a change lands exactly"
+    assert!(
+        sim.integrator_time() > sim.t,
+        "one change: natural steps from t"
     );
+    // Changes in two calls in a row: the importer changes something every step, and gets
+    // exactly its steps integrated.
+    for k in 2..5 {
+        sim.inputs.force = k as f64;
+        sim.advance_to(t + k as f64 * 1e-4).unwrap();
+        assert_eq!(sim.integrator_time(), sim.t, "a change every step: landing");
+    }
 }
 
 #[test]

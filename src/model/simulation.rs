@@ -146,6 +146,9 @@ pub struct Simulation {
     /// What the last `advance_to` left: while it still matches, the integrator's time, state
     /// and first stage continue the same trajectory and the next call resumes from them.
     ahead: Option<Continuation>,
+    /// The last `advance_to` restarted: a change in two calls in a row says the importer
+    /// changes something every step, so the next restart lands exactly on its end.
+    restarted: bool,
 }
 
 /// Everything the right-hand side depends on: time, state, inputs and the parameters that can
@@ -204,6 +207,10 @@ impl Simulation {
             tol: Tolerance::from_nominals(rtol, &pack(&NOMINALS)),
             integrator,
             ahead: None,
+            // The first call lands on its end: a cold start's first step, bounded by the
+            // communication step, costs fewer evaluations than the starting-step guess
+            // (measured: 25727 against 26123 rhs at 1e-4 s).
+            restarted: true,
         })
     }
 
@@ -232,8 +239,8 @@ impl Simulation {
         !self.has_input_derivatives() && self.ahead.as_ref().is_some_and(|k| k.matches(self))
     }
 
-    /// Makes the next [`Simulation::advance_to`] restart from (`t`, `x`) and land exactly on its
-    /// end, as if something had changed.
+    /// Makes the next [`Simulation::advance_to`] restart from (`t`, `x`), as if something had
+    /// changed (it lands exactly on its end when the call before restarted too).
     pub fn restart(&mut self) {
         self.ahead = None;
     }
@@ -248,11 +255,13 @@ impl Simulation {
     ///
     /// When nothing changed since the last call ([`Simulation::continues`]), the integrator
     /// goes on with its natural step size from where it stands, possibly past `t_end`, and
-    /// x(t_end) comes from its dense output. Otherwise it restarts from (`t`, `x`) and lands
-    /// exactly on `t_end` (an importer that changes something every step gets exactly that
-    /// step integrated). Steps land on every breakpoint of the model (the end of the V/f ramp)
-    /// and never span one. With input derivatives the inputs follow their Taylor polynomial
-    /// from `t`, so every call restarts and lands.
+    /// x(t_end) comes from its dense output. Otherwise it restarts from (`t`, `x`); if the
+    /// previous call restarted too (the importer changes something every step), it lands
+    /// exactly on `t_end`, so that such an importer gets exactly its steps integrated, and
+    /// else it takes natural steps from `t` (the first call, a change once in a while). Steps
+    /// land on every breakpoint of the model (the end of the V/f ramp) and never span one.
+    /// With input derivatives the inputs follow their Taylor polynomial from `t`, so every
+    /// call restarts and lands.
     ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.
@@ -280,9 +289,10 @@ impl Simulation {
             let inputs = &self.inputs;
             let mut f = |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, dx);
             self.integrator
-                .cover(&mut f, model, t_end, !resume, &self.tol)
+                .cover(&mut f, model, t_end, !resume && self.restarted, &self.tol)
         };
         self.ahead = None;
+        self.restarted = !resume;
         match result {
             Ok(()) => {
                 self.x = unpack(&self.integrator.state_at(t_end));
@@ -373,6 +383,7 @@ impl Simulation {
         e.f64(self.tol.rtol);
         with!(&self.integrator, s => s.save(e));
         e.u8(u8::from(self.continues()));
+        e.u8(u8::from(self.restarted));
     }
 
     /// Reads a simulation of `variant` that [`Simulation::encode`] wrote, checking every value.
@@ -420,6 +431,11 @@ impl Simulation {
             }
             sim.ahead = Some(Continuation::of(&sim));
         }
+        sim.restarted = match d.u8()? {
+            0 => false,
+            1 => true,
+            v => return Err(format!("bad restart flag {v}")),
+        };
         Ok(sim)
     }
 }
