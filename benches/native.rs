@@ -70,8 +70,9 @@ const STEPS: [f64; 3] = [1e-3, 1e-4, 1e-5];
 const REF_STEP: f64 = 1e-5;
 /// `solver.method` of the rows that run the other integrator (DOPRI5; the default is DOP853).
 const DOPRI5: i32 = 1;
-/// Row 1 is also run at these tolerances, for comparisons at equal accuracy.
-const TIGHTER: [f64; 2] = [1e-7, 1e-8];
+/// Row 1 is also run at these tolerances, for comparisons at equal accuracy (steps finer than
+/// a decade near 1e-6: at 1e-6 the FMU and SciPy run the same method to within rounding).
+const TIGHTER: [f64; 4] = [7e-7, 5e-7, 1e-7, 1e-8];
 
 // ---------------------------------------------------------------------------------------------
 // The FMU's binary
