@@ -6,6 +6,7 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::arm::MAX_MODES;
+use crate::model::solver::Method;
 use crate::model::system::{ix, NX};
 use crate::model::{
     Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, Simulation, SupplyMode, Variant,
@@ -199,6 +200,13 @@ pub const ENUMERATIONS: &[Enumeration] = &[
                 3,
                 "zero vibration and derivative: three impulses over one damped period",
             ),
+        ],
+    },
+    Enumeration {
+        name: "SolverMethod",
+        items: &[
+            ("dopri5", 1, "Dormand-Prince 5(4), 4th-order dense output"),
+            ("dop853", 2, "Dormand-Prince 8(5,3), 7th-order dense output"),
         ],
     },
 ];
@@ -408,6 +416,7 @@ pub enum Slot {
     /// A gain the servo computed: 0 K_p and 1 K_i of the current loops, 2 K_p and 3 K_i of the
     /// speed loop, 4 K_p of the position loop, 5 the shaper frequency.
     ServoGain(usize),
+    SolverMethod,
     ArmMass,
     ArmResidualMass,
     ArmFrequency(usize),
@@ -723,6 +732,11 @@ const SPECS: &[Spec] = &[
         "Position-loop gain 2 pi f_position (rotor angle error to speed reference)"),
     real(95, "servo.f_shaper", C::CalculatedParameter, V::Fixed, Some("Hz"), None, NONE, MOTOR, Slot::ServoGain(5),
         "Frequency the shaper is tuned to"),
+    Spec {
+        vr: 50, name: "solver.method", ty: Type::Enumeration("SolverMethod"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(2.0)), models: DRIVE | ARM | SYSTEM, slot: Slot::SolverMethod,
+        description: "Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)",
+    },
     real(60, "arm.m", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmMass, "Arm mass rho A L"),
     real(61, "arm.m_residual", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmResidualMass,
         "Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base"),
@@ -1028,6 +1042,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ServoTStart => p.servo.t_start,
         Slot::ServoShaper => p.servo.shaper as i32 as f64,
         Slot::ServoShaperF => p.servo.shaper_f,
+        Slot::SolverMethod => p.method as i32 as f64,
         _ => return None,
     })
 }
@@ -1221,6 +1236,10 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
                 })?
         }
         Slot::ServoShaperF => p.servo.shaper_f = v,
+        Slot::SolverMethod => {
+            p.method = Method::from_i32(integral(v, "solver.method")? as i32)
+                .ok_or_else(|| format!("solver.method must be 1 (dopri5) or 2 (dop853), got {v}"))?
+        }
         _ => return Err("not a parameter".to_string()),
     }
     p.validate().map_err(|e| e.to_string())?;

@@ -227,6 +227,10 @@ fn fmi3_serialized_state_resumes_in_a_fresh_process() {
     assert_eq!(theirs.lines().collect::<Vec<_>>(), mine);
 }
 
+/// RPSystem's continuous states: the drive's six, the servo's three integral terms, the arm's
+/// 2 x 6 (arrays of the maximum size).
+const NX_SYSTEM: usize = 21;
+
 /// ME RPSystem in Continuous-Time Mode at a generic state, supply external.
 fn me_at_generic_point() -> (Fmu3, Vec<f64>) {
     let fmu = Fmu3::me(ModelKind::RpSystem, true);
@@ -236,10 +240,15 @@ fn me_at_generic_point() -> (Fmu3, Vec<f64>) {
     }
     fmu.init();
     unsafe { assert_eq!(fmi3EnterContinuousTimeMode(fmu.c), fmi3OK) };
-    let x: Vec<f64> = (0..18)
+    let x: Vec<f64> = (0..NX_SYSTEM)
         .map(|i| 0.01 * (1.0 + i as f64) * if i % 2 == 0 { 1.0 } else { -0.7 })
         .collect();
-    unsafe { assert_eq!(fmi3SetContinuousStates(fmu.c, x.as_ptr(), 18), fmi3OK) };
+    unsafe {
+        assert_eq!(
+            fmi3SetContinuousStates(fmu.c, x.as_ptr(), NX_SYSTEM),
+            fmi3OK
+        )
+    };
     for (n, v) in [
         ("supply.u_a", 3.0),
         ("supply.u_b", -1.0),
@@ -252,10 +261,10 @@ fn me_at_generic_point() -> (Fmu3, Vec<f64>) {
 }
 
 fn derivatives(fmu: &Fmu3) -> Vec<f64> {
-    let mut dx = vec![0.0; 18];
+    let mut dx = vec![0.0; NX_SYSTEM];
     unsafe {
         assert_eq!(
-            fmi3GetContinuousStateDerivatives(fmu.c, dx.as_mut_ptr(), 18),
+            fmi3GetContinuousStateDerivatives(fmu.c, dx.as_mut_ptr(), NX_SYSTEM),
             fmi3OK
         )
     };
@@ -273,6 +282,9 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
         "motor.speed",
         "slider.x",
         "slider.v",
+        "servo.z_d",
+        "servo.z_q",
+        "servo.z_w",
         "arm.q",
         "arm.qd",
     ]
@@ -286,6 +298,9 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
         "der(motor.speed)",
         "der(slider.x)",
         "der(slider.v)",
+        "der(servo.z_d)",
+        "der(servo.z_q)",
+        "der(servo.z_w)",
         "der(arm.q)",
         "der(arm.qd)",
     ]
@@ -293,11 +308,11 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
     .map(|n| fmu.vr(n))
     .collect();
     // Column j of the Jacobian, three ways.
-    let mut jac = vec![vec![0.0; 18]; 18];
-    for j in 0..18 {
-        let mut seed = [0.0; 18];
+    let mut jac = vec![vec![0.0; NX_SYSTEM]; NX_SYSTEM];
+    for j in 0..NX_SYSTEM {
+        let mut seed = [0.0; NX_SYSTEM];
         seed[j] = 1.0;
-        let mut col = vec![0.0; 18];
+        let mut col = vec![0.0; NX_SYSTEM];
         let st = unsafe {
             fmi3GetDirectionalDerivative(
                 fmu.c,
@@ -306,22 +321,22 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
                 knowns.as_ptr(),
                 knowns.len(),
                 seed.as_ptr(),
-                18,
+                NX_SYSTEM,
                 col.as_mut_ptr(),
-                18,
+                NX_SYSTEM,
             )
         };
         assert_eq!(st, fmi3OK, "{:?}", fmu.log.take());
         let h = 1e-5 * x[j].abs().max(1e-2);
         let mut xp = x.clone();
         xp[j] += h;
-        unsafe { fmi3SetContinuousStates(fmu.c, xp.as_ptr(), 18) };
+        unsafe { fmi3SetContinuousStates(fmu.c, xp.as_ptr(), NX_SYSTEM) };
         let dp = derivatives(&fmu);
         xp[j] -= 2.0 * h;
-        unsafe { fmi3SetContinuousStates(fmu.c, xp.as_ptr(), 18) };
+        unsafe { fmi3SetContinuousStates(fmu.c, xp.as_ptr(), NX_SYSTEM) };
         let dm = derivatives(&fmu);
-        unsafe { fmi3SetContinuousStates(fmu.c, x.as_ptr(), 18) };
-        for i in 0..18 {
+        unsafe { fmi3SetContinuousStates(fmu.c, x.as_ptr(), NX_SYSTEM) };
+        for i in 0..NX_SYSTEM {
             let fd = (dp[i] - dm[i]) / (2.0 * h);
             // Truncation (h²) and rounding (eps |f| / h) errors of the central difference.
             let rounding = 1e3 * f64::EPSILON * (dp[i].abs() + dm[i].abs()) / h;
@@ -335,8 +350,8 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
         }
     }
     // Adjoint: row combination seedᵀ J equals the transposed product of the exact Jacobian.
-    let w: Vec<f64> = (0..18).map(|i| 0.3 + 0.1 * i as f64).collect();
-    let mut sens = vec![0.0; 18];
+    let w: Vec<f64> = (0..NX_SYSTEM).map(|i| 0.3 + 0.1 * i as f64).collect();
+    let mut sens = vec![0.0; NX_SYSTEM];
     let st = unsafe {
         fmi3GetAdjointDerivative(
             fmu.c,
@@ -345,14 +360,14 @@ fn directional_and_adjoint_derivatives_agree_with_central_differences() {
             knowns.as_ptr(),
             knowns.len(),
             w.as_ptr(),
-            18,
+            NX_SYSTEM,
             sens.as_mut_ptr(),
-            18,
+            NX_SYSTEM,
         )
     };
     assert_eq!(st, fmi3OK);
-    for j in 0..18 {
-        let want: f64 = (0..18).map(|i| w[i] * jac[i][j]).sum();
+    for j in 0..NX_SYSTEM {
+        let want: f64 = (0..NX_SYSTEM).map(|i| w[i] * jac[i][j]).sum();
         assert!(
             (sens[j] - want).abs() <= 1e-12 * want.abs().max(1.0),
             "adjoint {j}: {} vs {want}",
@@ -521,7 +536,7 @@ fn model_exchange_has_the_ramp_end_as_time_event() {
     let mut n = 0;
     unsafe {
         assert_eq!(fmi3GetNumberOfContinuousStates(fmu.c, &mut n), fmi3OK);
-        assert_eq!(n, 18);
+        assert_eq!(n, NX_SYSTEM);
         assert_eq!(fmi3EnterContinuousTimeMode(fmu.c), fmi3OK);
         assert_eq!(fmi3SetTime(fmu.c, 0.0105), fmi3OK);
         assert_eq!(fmi3EnterEventMode(fmu.c), fmi3OK);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{d2886c4b-8611-9049-185d-d8ad2e8a7e3e}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{45409443-a99e-d3be-626f-93338d37a197}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -113,6 +113,10 @@
       <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
       <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
     </EnumerationType>
+    <EnumerationType name="SolverMethod">
+      <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
+      <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning"/>
@@ -144,6 +148,7 @@
     <Float64 name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed" unit="kg" min="0" start="1.5"/>
     <Float64 name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed" unit="N.s/m" min="0" start="20"/>
     <Float64 name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed" unit="kg" min="0" start="0"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
     <Float64 name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed" unit="V" min="0" start="300"/>
     <Float64 name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed" unit="A" min="0" start="10"/>
     <Float64 name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed" unit="Hz" min="0" start="1000"/>

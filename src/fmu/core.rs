@@ -274,7 +274,8 @@ impl Core {
                 )));
             }
         }
-        self.sim.t = t;
+        // t is sim.t up to rounding: keeping sim.t lets the integrator of an importer that
+        // changed nothing go on across the communication point (see Simulation::advance_to).
         Ok(t_end)
     }
 

@@ -5,6 +5,7 @@ use super::params::{
     Arm, Motor, MoveProfile, Params, Screw, Servo, ServoControl, ShaperKind, Slider, Supply,
     SupplyMode,
 };
+use super::solver::Method;
 
 /// Appends values to a byte buffer.
 #[derive(Default)]
@@ -97,6 +98,7 @@ pub fn put_params(e: &mut Enc, p: &Params) {
     e.f64s(&[s.distance, s.v_max, s.a_max, s.j_max, s.t_start]);
     e.u8(s.shaper as u8);
     e.f64(s.shaper_f);
+    e.u8(p.method as u8);
 }
 
 /// Reads what [`put_params`] wrote and validates it.
@@ -124,6 +126,9 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
     let shaper =
         ShaperKind::from_i32(i32::from(shaper)).ok_or_else(|| format!("bad shaper {shaper}"))?;
     let shaper_f = d.f64()?;
+    let method = d.u8()?;
+    let method =
+        Method::from_i32(i32::from(method)).ok_or_else(|| format!("bad solver method {method}"))?;
     let p = Params {
         supply: Supply {
             mode,
@@ -178,6 +183,7 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
             shaper,
             shaper_f,
         },
+        method,
     };
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)

@@ -5,6 +5,7 @@
 //! "estimate" marks an engineering estimate where the paper is silent (see
 //! `../shared/reference/physics.md` for the ranges). The README's parameter table repeats this.
 
+use super::solver::Method;
 use std::fmt;
 
 /// How the stator is supplied.
@@ -214,6 +215,8 @@ pub struct Params {
     pub slider: Slider,
     pub arm: Arm,
     pub servo: Servo,
+    /// Integrator of the co-simulation steps (`solver.method`); a choice, not physics.
+    pub method: Method,
 }
 
 impl Default for Params {
@@ -272,6 +275,7 @@ impl Default for Params {
                 shaper: ShaperKind::None,
                 shaper_f: 0.0,
             },
+            method: Method::Dop853,
         }
     }
 }

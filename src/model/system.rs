@@ -300,7 +300,7 @@ impl Model {
 
     /// The first time after `t` [s] where the equations change in time without warning in the
     /// state: the end of the V/f ramp, the phase boundaries of the servo's shaped move (time
-    /// events for model exchange).
+    /// events for model exchange; co-simulation steps land on them instead of stepping across).
     pub fn next_time_event(&self, t: f64) -> Option<f64> {
         let s = &self.params.supply;
         if !self.has_drive() {

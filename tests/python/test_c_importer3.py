@@ -54,4 +54,4 @@ def test_c_host_runs_rpsystem_fmi3(fmu_dir, tmp_path):
     assert w_tip == pytest.approx(ref["arm.w_tip"][-1], rel=1e-9, abs=1e-15)
     # Bad calls were logged with FMI 3.0's plain message (loggingOn was true for cs).
     assert re.search(r"^\[LOG 3 logStatusError\] fmi3GetFloat64: unknown value reference 99999", run.stdout, re.M)
-    assert "ME nx=18" in run.stdout
+    assert "ME nx=21" in run.stdout

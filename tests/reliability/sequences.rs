@@ -544,6 +544,7 @@ impl Run<'_> {
                                 Slot::ServoControl | Slot::ServoProfile | Slot::ServoShaper => {
                                     (1..=3).contains(v)
                                 }
+                                Slot::SolverMethod => (1..=2).contains(v),
                                 _ => false,
                             }
                     });
