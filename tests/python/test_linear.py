@@ -32,7 +32,9 @@ def test_npz_loads_in_python_control(linear_model):
     m = linear_model
     sys = ct.ss(m["A"], m["B"], m["C"], m["D"])
     assert sys.nstates == len(m["states"]) == 12
-    assert list(m["inputs"]) == ["supply.u_a", "supply.u_b", "supply.u_c", "slider.F_ext"]
+    # Every input of the model, also those the direct supply leaves unused (their columns are 0).
+    assert list(m["inputs"]) == ["supply.u_a", "supply.u_b", "supply.u_c", "slider.F_ext",
+                                 "servo.x_ref", "servo.speed_ref", "servo.i_q_ref"]
     assert "motor.i_a" not in list(m["outputs"])  # periodic in the synchronous frame
     # The operating point: synchronous speed 2 pi 30 / 4 rad/s, load angle -79.27 deg.
     states = list(m["states"])
