@@ -488,7 +488,7 @@ fn cases() -> Vec<Case> {
             allowed: |i, s| i == Iface::Me && matches!(s, St::Im | St::Em | St::Ct | St::T),
             expect: OK,
             call: |f| unsafe {
-                let mut x = [0.0; 18];
+                let mut x = [0.0; rp_fmu::model::NX];
                 let n = rp_fmu::variables::state_indices(f.kind).len();
                 fmi3GetContinuousStates(f.c, x.as_mut_ptr(), n)
             },
@@ -498,7 +498,7 @@ fn cases() -> Vec<Case> {
             allowed: |i, s| i == Iface::Me && matches!(s, St::Im | St::Em | St::Ct | St::T),
             expect: ERR,
             call: |f| unsafe {
-                let mut x = [0.0; 18];
+                let mut x = [0.0; rp_fmu::model::NX];
                 fmi3GetContinuousStates(f.c, x.as_mut_ptr(), 5)
             },
         },
@@ -507,7 +507,7 @@ fn cases() -> Vec<Case> {
             allowed: |i, s| i == Iface::Me && s == St::Ct,
             expect: ERR,
             call: |f| unsafe {
-                let x = [f64::NAN; 18];
+                let x = [f64::NAN; rp_fmu::model::NX];
                 let n = rp_fmu::variables::state_indices(f.kind).len();
                 fmi3SetContinuousStates(f.c, x.as_ptr(), n)
             },
