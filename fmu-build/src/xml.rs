@@ -289,38 +289,62 @@ impl Doc {
 
 /// The `modelDescription.xml` of `kind`, with `date` as `generationDateAndTime`.
 pub fn model_description(kind: ModelKind, date: &str) -> String {
+    render(|doc| write_description(doc, kind, date))
+}
+
+/// The text that `write` puts into a fresh document, with the XML declaration before it and
+/// a final newline: the frame of both standards' descriptions.
+pub(crate) fn render(write: impl FnOnce(&mut Doc) -> io::Result<()>) -> String {
     let mut doc = Doc {
         w: Writer::new_with_indent(Vec::new(), b' ', 2),
     };
-    write_description(&mut doc, kind, date).expect("writing XML into memory cannot fail");
+    doc.w
+        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .and_then(|()| write(&mut doc))
+        .expect("writing XML into memory cannot fail");
     let mut text = String::from_utf8(doc.w.into_inner()).expect("the writer writes UTF-8");
     text.push('\n');
     text
 }
 
+/// The attributes of `<fmiModelDescription>` that both standards write alike, after
+/// `fmiVersion`, `modelName` and the model's identity (`guid` / `instantiationToken`).
+pub(crate) fn header_attrs(
+    kind: ModelKind,
+    fmi_version: &str,
+    identity: (&'static str, String),
+    date: &str,
+) -> Attrs {
+    vec![
+        ("fmiVersion", fmi_version.into()),
+        ("modelName", kind.identifier().into()),
+        identity,
+        ("description", kind.description().into()),
+        ("author", AUTHOR.into()),
+        ("version", description::VERSION.into()),
+        ("generationTool", description::GENERATION_TOOL.into()),
+        ("generationDateAndTime", date.into()),
+        ("variableNamingConvention", "structured".into()),
+    ]
+}
+
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
-    doc.w
-        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    doc.start(
-        "fmiModelDescription",
-        &vec![
-            ("fmiVersion", "2.0".into()),
-            ("modelName", kind.identifier().into()),
-            ("guid", description::guid(kind)),
-            ("description", kind.description().into()),
-            ("author", AUTHOR.into()),
-            ("version", description::VERSION.into()),
-            ("generationTool", description::GENERATION_TOOL.into()),
-            ("generationDateAndTime", date.into()),
-            ("variableNamingConvention", "structured".into()),
-            ("numberOfEventIndicators", "0".into()),
-        ],
-    )?;
+    let mut attrs = header_attrs(kind, "2.0", ("guid", description::guid(kind)), date);
+    attrs.push(("numberOfEventIndicators", "0".into()));
+    doc.start("fmiModelDescription", &attrs)?;
     write_model_exchange(doc, kind)?;
     write_co_simulation(doc, kind)?;
     write_units(doc, kind)?;
     write_types(doc, kind)?;
-    write_log_categories(doc)?;
+    write_log_categories(doc, description::LOG_CATEGORIES)?;
+    write_default_experiment(doc)?;
+    write_variables(doc, kind)?;
+    write_structure(doc, kind)?;
+    doc.end("fmiModelDescription")
+}
+
+/// `<DefaultExperiment>`, the same in both standards (the shared core's defaults).
+pub(crate) fn write_default_experiment(doc: &mut Doc) -> io::Result<()> {
     doc.empty(
         "DefaultExperiment",
         &vec![
@@ -329,10 +353,7 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
             ("tolerance", real(description::DEFAULT_TOLERANCE)),
             ("stepSize", real(description::DEFAULT_STEP)),
         ],
-    )?;
-    write_variables(doc, kind)?;
-    write_structure(doc, kind)?;
-    doc.end("fmiModelDescription")
+    )
 }
 
 fn write_model_exchange(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
@@ -459,28 +480,35 @@ fn write_types(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     for e in types {
         doc.start("SimpleType", &vec![("name", e.name.into())])?;
         doc.start("Enumeration", &vec![])?;
-        for (name, value, text) in e.items {
-            doc.empty(
-                "Item",
-                &vec![
-                    ("name", (*name).into()),
-                    ("value", value.to_string()),
-                    ("description", (*text).into()),
-                ],
-            )?;
-        }
+        write_items(doc, e)?;
         doc.end("Enumeration")?;
         doc.end("SimpleType")?;
     }
     doc.end("TypeDefinitions")
 }
 
-fn write_log_categories(doc: &mut Doc) -> io::Result<()> {
-    if description::LOG_CATEGORIES.is_empty() {
+/// The `<Item>`s of an enumeration type, alike in both standards (only their parents differ).
+pub(crate) fn write_items(doc: &mut Doc, e: &variables::Enumeration) -> io::Result<()> {
+    for (name, value, text) in e.items {
+        doc.empty(
+            "Item",
+            &vec![
+                ("name", (*name).into()),
+                ("value", value.to_string()),
+                ("description", (*text).into()),
+            ],
+        )?;
+    }
+    Ok(())
+}
+
+/// `<LogCategories>` of `categories` (name, description); nothing when there are none.
+pub(crate) fn write_log_categories(doc: &mut Doc, categories: &[(&str, &str)]) -> io::Result<()> {
+    if categories.is_empty() {
         return Ok(());
     }
     doc.start("LogCategories", &vec![])?;
-    for (name, text) in description::LOG_CATEGORIES {
+    for (name, text) in categories {
         doc.empty(
             "Category",
             &vec![("name", (*name).into()), ("description", (*text).into())],

@@ -3,26 +3,18 @@
 //! [`crate::xml`] for FMI 2.0. Structure references are value references.
 
 use crate::xml::{
-    causality_name, enumerations_used, flag, integer, join, real, variability_name, write_units,
-    Attrs, Doc, AUTHOR,
+    causality_name, enumerations_used, flag, header_attrs, integer, join, real, render,
+    variability_name, write_default_experiment, write_items, write_log_categories, write_units,
+    Attrs, Doc,
 };
-use quick_xml::events::{BytesDecl, Event};
-use quick_xml::Writer;
 use rp_fmu::fmi3::arrays::{of_row, variables3, Variable3, DIMENSION};
 use rp_fmu::fmi3::description::{self as d3, Capabilities};
-use rp_fmu::fmu::{DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
 use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type};
 use std::io;
 
 /// The FMI 3.0 `modelDescription.xml` of `kind`, with `date` as `generationDateAndTime`.
 pub fn model_description(kind: ModelKind, date: &str) -> String {
-    let mut doc = Doc {
-        w: Writer::new_with_indent(Vec::new(), b' ', 2),
-    };
-    write_description(&mut doc, kind, date).expect("writing XML into memory cannot fail");
-    let mut text = String::from_utf8(doc.w.into_inner()).expect("the writer writes UTF-8");
-    text.push('\n');
-    text
+    render(|doc| write_description(doc, kind, date))
 }
 
 /// The known (input or state) variables an unknown of `kind` depends on, as FMI 3.0 value
@@ -99,45 +91,16 @@ pub fn initial_unknowns(kind: ModelKind) -> Vec<u32> {
 }
 
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
-    doc.w
-        .write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let identity = ("instantiationToken", d3::token(kind));
     doc.start(
         "fmiModelDescription",
-        &vec![
-            ("fmiVersion", "3.0".into()),
-            ("modelName", kind.identifier().into()),
-            ("instantiationToken", d3::token(kind)),
-            ("description", kind.description().into()),
-            ("author", AUTHOR.into()),
-            ("version", env!("CARGO_PKG_VERSION").into()),
-            (
-                "generationTool",
-                rp_fmu::fmi2::description::GENERATION_TOOL.into(),
-            ),
-            ("generationDateAndTime", date.into()),
-            ("variableNamingConvention", "structured".into()),
-        ],
+        &header_attrs(kind, "3.0", identity, date),
     )?;
     write_interfaces(doc, kind)?;
     write_units(doc, kind)?;
     write_types(doc, kind)?;
-    doc.start("LogCategories", &vec![])?;
-    for (name, text) in d3::LOG_CATEGORIES {
-        doc.empty(
-            "Category",
-            &vec![("name", (*name).into()), ("description", (*text).into())],
-        )?;
-    }
-    doc.end("LogCategories")?;
-    doc.empty(
-        "DefaultExperiment",
-        &vec![
-            ("startTime", real(DEFAULT_START)),
-            ("stopTime", real(DEFAULT_STOP)),
-            ("tolerance", real(DEFAULT_TOLERANCE)),
-            ("stepSize", real(DEFAULT_STEP)),
-        ],
-    )?;
+    write_log_categories(doc, d3::LOG_CATEGORIES)?;
+    write_default_experiment(doc)?;
     write_variables(doc, kind)?;
     write_structure(doc, kind)?;
     doc.end("fmiModelDescription")
@@ -218,16 +181,7 @@ fn write_types(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     doc.start("TypeDefinitions", &vec![])?;
     for e in types {
         doc.start("EnumerationType", &vec![("name", e.name.into())])?;
-        for (name, value, text) in e.items {
-            doc.empty(
-                "Item",
-                &vec![
-                    ("name", (*name).into()),
-                    ("value", value.to_string()),
-                    ("description", (*text).into()),
-                ],
-            )?;
-        }
+        write_items(doc, e)?;
         doc.end("EnumerationType")?;
     }
     doc.end("TypeDefinitions")
