@@ -299,7 +299,8 @@ fn save(table: &Table, csv: Option<PathBuf>) -> Result<()> {
     Ok(())
 }
 
-fn run(cli: Cli) -> Result<()> {
+/// Runs the command; the exit code is 0 unless `sweep` wrote a table with failed runs.
+fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
         Cmd::Build {
             out,
@@ -460,13 +461,20 @@ fn run(cli: Cli) -> Result<()> {
                 jobs,
             };
             let bar = progress_bar();
-            let (csv, svg) = sweep::sweep(&s, &out, &|done, total, what| {
+            let w = sweep::sweep(&s, &out, &|done, total, what| {
                 bar.set_length(total as u64);
                 bar.set_position(done as u64);
                 bar.set_message(what.to_string());
             })?;
             bar.finish_and_clear();
-            println!("wrote {}\nwrote {}", csv.display(), svg.display());
+            println!("wrote {}\nwrote {}", w.csv.display(), w.svg.display());
+            if w.failed > 0 {
+                eprintln!(
+                    "{} of {} runs failed (their status and message are in the CSV)",
+                    w.failed, w.runs
+                );
+                return Ok(ExitCode::from(SWEEP_RUNS_FAILED));
+            }
         }
         Cmd::Modes {
             fmu,
@@ -599,8 +607,13 @@ fn run(cli: Cli) -> Result<()> {
             }
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
+
+/// Exit code of a sweep that wrote its table but some runs failed: distinct from 1 (an error,
+/// nothing written); the count is on stderr and in the CSV's status column (an exit code
+/// cannot carry counts above 255).
+const SWEEP_RUNS_FAILED: u8 = 2;
 
 /// A progress bar on stderr (hidden when stderr is not a terminal).
 fn progress_bar() -> ProgressBar {
@@ -627,7 +640,7 @@ fn main() -> ExitCode {
         }
     };
     match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {e:#}");
             ExitCode::FAILURE

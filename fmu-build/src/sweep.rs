@@ -5,8 +5,12 @@
 //! Every point of the study is fixed before the first simulation (the draws come from one
 //! seeded generator, in sample order), and the rows are written in point order, so the output
 //! does not depend on the number of threads or on which thread ran which point.
+//!
+//! A run that fails (the FMU returns Discard, Error or Fatal, or the importer refuses a value)
+//! is a row with its status and message and empty outputs, and the sweep goes on; only bad
+//! input (an unknown variable, a bad spec) stops it, before the first run.
 
-use crate::importer::{self, number, Fmu, Instance, Recorder};
+use crate::importer::{self, number, FmiError, Fmu, Instance, Recorder, Status};
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{bail, ensure, Context, Result};
 use rand::{RngExt as _, SeedableRng};
@@ -301,6 +305,10 @@ fn run_point(
         }
     }
     inst.terminate()?;
+    ensure!(
+        last.iter().all(|x| x.is_finite()),
+        "a non-finite output at the stop time"
+    );
     Ok(last
         .into_iter()
         .zip(peak)
@@ -308,18 +316,69 @@ fn run_point(
         .collect())
 }
 
-/// The results: the design's columns, then `<output>.final` and `<output>.peak` per output.
+/// The status of a failed run: the FMI status of the call that failed, without its `fmi2`
+/// prefix ("Discard", "Error", "Fatal", ...), or "Exception" when the importer refused before
+/// any FMI call (the words of rpstudy's table, so the two tools' tables read alike).
+fn failure_status(e: &anyhow::Error) -> &'static str {
+    match e
+        .chain()
+        .find_map(|c| c.downcast_ref::<FmiError>())
+        .and_then(|f| f.status)
+    {
+        Some(Status::Ok) => "OK",
+        Some(Status::Warning) => "Warning",
+        Some(Status::Discard) => "Discard",
+        Some(Status::Error) => "Error",
+        Some(Status::Fatal) => "Fatal",
+        Some(Status::Pending) => "Pending",
+        Some(Status::Invalid(_)) | None => "Exception",
+    }
+}
+
+/// The outcome of a failed run on the instance `name`: its status, and the error on one line
+/// without the instance's name (so that the table does not depend on which thread ran it).
+fn outcome_of(e: &anyhow::Error, name: &str) -> Outcome {
+    let text = format!("{e:#}").replace(&format!("[{name}] "), "");
+    Outcome {
+        status: failure_status(e),
+        message: text.split_whitespace().collect::<Vec<_>>().join(" "),
+    }
+}
+
+/// One run's outcome.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// "OK", or the failure's status (see [`failure_status`]).
+    pub status: &'static str,
+    /// Empty for "OK"; else the error with the FMU's log messages, on one line.
+    pub message: String,
+}
+
+/// The results: the design's columns, then `<output>.final` and `<output>.peak` per output,
+/// then each run's status and message.
 pub struct Results {
     /// Parameter column names.
     pub params: Vec<String>,
     /// Output names.
     pub outputs: Vec<String>,
-    /// One row per point: parameter values, then (final, peak) per output.
+    /// One row per point: parameter values, then (final, peak) per output (NaN where the run
+    /// failed).
     pub rows: Vec<Vec<f64>>,
+    /// One outcome per row.
+    pub outcomes: Vec<Outcome>,
+}
+
+/// A CSV field: quoted when it holds a comma or a quote (quotes doubled, RFC 4180).
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
 }
 
 impl Results {
-    /// CSV with a quoted header; numbers in shortest round-trip form.
+    /// CSV with a quoted header; numbers in shortest round-trip form, empty where a run failed.
     pub fn to_csv(&self) -> String {
         let mut s = String::new();
         let header: Vec<String> = self
@@ -331,14 +390,30 @@ impl Results {
                     .iter()
                     .flat_map(|n| [format!("{n}.final"), format!("{n}.peak")]),
             )
+            .chain(["status".to_string(), "message".to_string()])
             .map(|n| format!("\"{n}\""))
             .collect();
         let _ = writeln!(s, "{}", header.join(","));
-        for row in &self.rows {
-            let fields: Vec<String> = row.iter().map(|x| number(*x)).collect();
+        for (row, outcome) in self.rows.iter().zip(&self.outcomes) {
+            let fields: Vec<String> = row
+                .iter()
+                .map(|x| {
+                    if x.is_nan() {
+                        String::new()
+                    } else {
+                        number(*x)
+                    }
+                })
+                .chain([outcome.status.to_string(), csv_field(&outcome.message)])
+                .collect();
             let _ = writeln!(s, "{}", fields.join(","));
         }
         s
+    }
+
+    /// How many runs failed.
+    pub fn failed(&self) -> usize {
+        self.outcomes.iter().filter(|o| o.status != "OK").count()
     }
 
     fn column(&self, name: &str) -> Option<Vec<f64>> {
@@ -356,8 +431,10 @@ impl Results {
     }
 }
 
-/// Runs every point of `s` on `s.jobs` threads and returns the rows in point order. The first
-/// failing run stops the sweep with an error naming its point.
+/// Runs every point of `s` on `s.jobs` threads and returns the rows in point order. A failing
+/// run is a row with its status; a worker whose instance failed makes a new one for its next
+/// point (an instance after fmi2Error or fmi2Fatal may refuse fmi2Reset). Only bad input and
+/// an FMU that cannot be instantiated stop the sweep with an error.
 pub fn run(s: &Sweep, progress: Progress) -> Result<Results> {
     ensure!(s.jobs >= 1, "--jobs must be at least 1");
     let (params, points) = design(s)?;
@@ -365,13 +442,20 @@ pub fn run(s: &Sweep, progress: Progress) -> Result<Results> {
     check_names(&fmu, &params, &s.start_values)?;
     let outputs = outputs(&fmu);
     ensure!(!outputs.is_empty(), "{} has no outputs", s.fmu.display());
+    for name in &s.plot {
+        ensure!(
+            outputs.contains(name),
+            "{name} is not an output of {}",
+            s.fmu.display()
+        );
+    }
     let recorder = Recorder::new(fmu.model(), &outputs)?;
     let steps = importer::grid(0.0, s.stop, s.step)?;
     let total = points.len();
     let next = AtomicUsize::new(0);
     let failed = AtomicBool::new(false);
-    let (tx, rx) = mpsc::channel::<(usize, Result<Vec<f64>>)>();
-    let mut rows: Vec<Option<Vec<f64>>> = vec![None; total];
+    let (tx, rx) = mpsc::channel::<(usize, Result<Vec<f64>, Outcome>)>();
+    let mut rows: Vec<Option<(Vec<f64>, Outcome)>> = vec![None; total];
     let jobs = s.jobs.min(total);
     std::thread::scope(|scope| -> Result<()> {
         for w in 0..jobs {
@@ -381,20 +465,28 @@ pub fn run(s: &Sweep, progress: Progress) -> Result<Results> {
             let (next, failed) = (&next, &failed);
             scope.spawn(move || {
                 let name = format!("{}-{w}", fmu.model().model_identifier);
-                let mut inst = match fmu.instantiate(&name, false) {
-                    Ok(i) => i,
-                    Err(e) => {
-                        failed.store(true, Ordering::Relaxed);
-                        let _ = tx.send((usize::MAX, Err(e)));
-                        return;
-                    }
-                };
+                let mut inst: Option<Instance> = None;
                 let mut used = false;
                 while !failed.load(Ordering::Relaxed) {
                     let k = next.fetch_add(1, Ordering::Relaxed);
                     if k >= points.len() {
                         break;
                     }
+                    let current = match inst.take() {
+                        Some(i) => i,
+                        None => match fmu.instantiate(&name, false) {
+                            Ok(i) => {
+                                used = false;
+                                i
+                            }
+                            Err(e) => {
+                                failed.store(true, Ordering::Relaxed);
+                                let _ = tx.send((usize::MAX, Err(outcome_of(&e, &name))));
+                                return;
+                            }
+                        },
+                    };
+                    let current = inst.insert(current);
                     let values: Vec<(String, f64)> = s
                         .start_values
                         .iter()
@@ -402,12 +494,15 @@ pub fn run(s: &Sweep, progress: Progress) -> Result<Results> {
                         .cloned()
                         .chain(params.iter().cloned().zip(points[k].iter().copied()))
                         .collect();
-                    let result = if used { inst.reset() } else { Ok(()) }
-                        .and_then(|()| run_point(&mut inst, recorder, &values, steps, s.stop));
+                    let result = if used { current.reset() } else { Ok(()) }
+                        .and_then(|()| run_point(current, recorder, &values, steps, s.stop));
                     used = true;
-                    if result.is_err() {
-                        failed.store(true, Ordering::Relaxed);
-                    }
+                    let result = result.map_err(|e| {
+                        // The next point gets a fresh instance: as good as a reset one (the
+                        // sweep test compares the two) and sure to be usable.
+                        inst = None;
+                        outcome_of(&e, &name)
+                    });
                     if tx.send((k, result)).is_err() {
                         break;
                     }
@@ -417,29 +512,39 @@ pub fn run(s: &Sweep, progress: Progress) -> Result<Results> {
         drop(tx);
         let mut done = 0;
         for (k, result) in rx {
-            let values = points.get(k).cloned().unwrap_or_default();
+            if k == usize::MAX {
+                let why = result.err().map(|o| o.message).unwrap_or_default();
+                bail!("instantiating a worker's instance: {why}");
+            }
+            let values = points[k].clone();
             let point = describe(&params, &values);
-            let row = result.with_context(|| {
-                if k == usize::MAX {
-                    "instantiating a worker's instance".to_string()
-                } else {
-                    format!("run {} of {total} ({point})", k + 1)
-                }
-            })?;
-            rows[k] = Some(values.into_iter().chain(row).collect());
+            let (outs, outcome) = match result {
+                Ok(outs) => (
+                    outs,
+                    Outcome {
+                        status: "OK",
+                        message: String::new(),
+                    },
+                ),
+                Err(outcome) => (vec![f64::NAN; 2 * outputs.len()], outcome),
+            };
+            rows[k] = Some((values.into_iter().chain(outs).collect(), outcome));
             done += 1;
             progress(done, total, &point);
         }
         Ok(())
     })?;
-    let rows = rows
+    let (rows, outcomes) = rows
         .into_iter()
         .collect::<Option<Vec<_>>>()
-        .context("a worker stopped before its runs were done")?;
+        .context("a worker stopped before its runs were done")?
+        .into_iter()
+        .unzip();
     Ok(Results {
         params,
         outputs,
         rows,
+        outcomes,
     })
 }
 
@@ -452,18 +557,22 @@ fn describe(names: &[String], values: &[f64]) -> String {
         .join(", ")
 }
 
-/// Runs `s` and writes `sweep_<params>.csv` and `sweep_<params>.svg` into `out`; returns their
-/// paths. The figure plots each chosen output's final and peak value against the first
+/// What [`sweep`] wrote: the CSV and the figure, and how many of how many runs failed.
+pub struct Written {
+    /// The table.
+    pub csv: PathBuf,
+    /// The figure.
+    pub svg: PathBuf,
+    /// Runs whose status is not "OK".
+    pub failed: usize,
+    /// All runs.
+    pub runs: usize,
+}
+
+/// Runs `s` and writes `sweep_<params>.csv` and `sweep_<params>.svg` into `out`. The figure plots each chosen output's final and peak value against the first
 /// parameter: lines for a one-axis grid, dots otherwise.
-pub fn sweep(s: &Sweep, out: &Path, progress: Progress) -> Result<(PathBuf, PathBuf)> {
+pub fn sweep(s: &Sweep, out: &Path, progress: Progress) -> Result<Written> {
     let results = run(s, progress)?;
-    for name in &s.plot {
-        ensure!(
-            results.outputs.contains(name),
-            "{name} is not an output of {}",
-            s.fmu.display()
-        );
-    }
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let stem = results
         .params
@@ -514,7 +623,12 @@ pub fn sweep(s: &Sweep, out: &Path, progress: Progress) -> Result<(PathBuf, Path
     };
     let svg = out.join(format!("sweep_{stem}.svg"));
     std::fs::write(&svg, fig.to_svg()).with_context(|| format!("writing {}", svg.display()))?;
-    Ok((csv, svg))
+    Ok(Written {
+        csv,
+        svg,
+        failed: results.failed(),
+        runs: results.rows.len(),
+    })
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 
 mod common;
 
+use std::path::Path;
 use std::process::Command;
 
 fn fmu_build(args: &[&str]) -> std::process::Output {
@@ -117,16 +118,23 @@ fn sweep_writes_a_csv_and_a_figure() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.path().join("sweep_supply_f.csv")).unwrap();
-    let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines.len(), 4);
-    assert!(lines[0].starts_with("\"supply.f\",\"motor.speed.final\""));
+    assert!(csv.starts_with("\"supply.f\",\"motor.speed.final\""));
+    assert!(csv
+        .lines()
+        .next()
+        .unwrap()
+        .ends_with(",\"status\",\"message\""));
+    let (_, rows) = read_csv(&csv);
+    assert_eq!(rows.len(), 3);
+    assert!(outcomes(&csv)
+        .iter()
+        .all(|(s, m)| s == "OK" && m.is_empty()));
     // Final speed 2 pi f / p at each frequency.
-    for (line, f) in lines[1..].iter().zip([20.0, 30.0, 40.0]) {
-        let fields: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+    for (fields, f) in rows.iter().zip([20.0, 30.0, 40.0]) {
         assert_eq!(fields[0], f);
         assert!(
             (fields[1] - 2.0 * std::f64::consts::PI * f / 4.0).abs() < 0.01 * fields[1],
-            "{line}"
+            "{fields:?}"
         );
     }
     assert!(
@@ -150,19 +158,51 @@ fn sweep_writes_a_csv_and_a_figure() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("no variable \"nope\""));
 }
 
-/// The columns of a CSV written by fmu-build: (header names, rows of numbers).
+/// The columns of a CSV written by fmu-build: (header names, rows of numbers). A sweep's
+/// `status` and `message` columns are left out (see [`outcomes`]); an empty field is NaN.
 fn read_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();
-    let header = lines
+    let mut header: Vec<String> = lines
         .next()
         .unwrap()
         .split(',')
         .map(|h| h.trim_matches('"').to_string())
         .collect();
+    let numbers = header
+        .iter()
+        .position(|h| h == "status")
+        .unwrap_or(header.len());
+    header.truncate(numbers);
     let rows = lines
-        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .map(|l| {
+            l.split(',')
+                .take(numbers)
+                .map(|x| {
+                    if x.is_empty() {
+                        f64::NAN
+                    } else {
+                        x.parse().unwrap()
+                    }
+                })
+                .collect()
+        })
         .collect();
     (header, rows)
+}
+
+/// The (status, message) of each row of a sweep's CSV (the last two columns; the message is
+/// the rest of the line, quoted when it holds a comma).
+fn outcomes(text: &str) -> Vec<(String, String)> {
+    let mut lines = text.lines();
+    let numbers = lines.next().unwrap().split(',').count() - 2;
+    lines
+        .map(|l| {
+            let mut f = l.splitn(numbers + 2, ',').skip(numbers);
+            let status = f.next().unwrap().to_string();
+            let message = f.next().unwrap().trim_matches('"').replace("\"\"", "\"");
+            (status, message)
+        })
+        .collect()
 }
 
 #[test]
@@ -262,6 +302,10 @@ fn sweep_refuses_bad_specs_before_running() {
             "cannot sweep motor.speed",
         ),
         (vec![], "nothing to sweep"),
+        (
+            vec!["--param", "supply.f=30", "--plot", "nope"],
+            "nope is not an output",
+        ),
     ] {
         let mut all = vec![
             "sweep",
@@ -276,4 +320,81 @@ fn sweep_refuses_bad_specs_before_running() {
         assert!(e.contains(says), "{args:?}: {e}");
     }
     assert_eq!(std::fs::read_dir(out.path()).unwrap().count(), 0);
+}
+
+/// The sweep of the fault test: 0.2 s runs on RPSystem over a grid where k_U = 1e200 makes the
+/// integrator fail at the first step (fmi2Discard) and screw.K = -5 is refused (fmi2Error).
+fn faulty_sweep(jobs: &str, grid: [&str; 2], out: &Path) -> std::process::Output {
+    let fmu = common::fmu("RPSystem");
+    fmu_build(&[
+        "sweep",
+        fmu.to_str().unwrap(),
+        "--param",
+        grid[0],
+        "--param",
+        grid[1],
+        "--stop",
+        "0.2",
+        "--step",
+        "1e-3",
+        "--jobs",
+        jobs,
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+#[test]
+fn failing_runs_are_rows_with_their_status_and_the_sweep_goes_on() {
+    let grid = ["supply.k_U=1.2,1e200", "screw.K=80,-5,70"];
+    let dirs = [tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap()];
+    let mut texts = Vec::new();
+    for (jobs, dir) in ["1", "2"].iter().zip(&dirs) {
+        let o = faulty_sweep(jobs, grid, dir.path());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "--jobs {jobs}: {err}");
+        assert!(err.contains("4 of 6 runs failed"), "{err}");
+        texts.push(
+            std::fs::read_to_string(dir.path().join("sweep_supply_k_U__screw_K.csv")).unwrap(),
+        );
+        assert!(dir.path().join("sweep_supply_k_U__screw_K.svg").exists());
+    }
+    assert_eq!(texts[0], texts[1], "--jobs 1 and --jobs 2 differ");
+    let (header, rows) = read_csv(&texts[0]);
+    let out = outcomes(&texts[0]);
+    let status: Vec<&str> = out.iter().map(|(s, _)| s.as_str()).collect();
+    assert_eq!(status, ["OK", "Error", "OK", "Discard", "Error", "Discard"]);
+    for ((s, m), row) in out.iter().zip(&rows) {
+        match s.as_str() {
+            "OK" => assert!(m.is_empty() && row.iter().all(|x| x.is_finite()), "{m}"),
+            "Error" => {
+                assert!(
+                    m.contains("fmi2SetReal") && m.contains("screw.K") && m.contains("> 0"),
+                    "{m}"
+                );
+            }
+            _ => assert!(
+                m.contains("fmi2DoStep") && m.contains("last successful time"),
+                "{m}"
+            ),
+        }
+        if s != "OK" {
+            assert!(row[2..].iter().all(|x| x.is_nan()), "{row:?}");
+            assert!(
+                !m.contains("RPSystem-"),
+                "the instance name leaks into the table: {m}"
+            );
+        }
+    }
+    // The run after a refused one (a new instance on that thread) equals a sweep of its own.
+    let alone = tempfile::tempdir().unwrap();
+    let o = faulty_sweep("1", ["supply.k_U=1.2", "screw.K=70"], alone.path());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(alone.path().join("sweep_supply_k_U__screw_K.csv")).unwrap();
+    let (h, one) = read_csv(&text);
+    assert_eq!(h, header);
+    assert_eq!(
+        one[0], rows[2],
+        "the run after a failed one differs from a run of its own"
+    );
 }
