@@ -3,7 +3,7 @@
 
     python -m rpstudy sweep --fmu FMU [--grid NAME=V1,V2,...]... [--vary NAME=uniform:LO:HI]...
         [--samples N] [--seed S] [--output VAR]... [--stop T] [--step H]
-        [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv [--resume]
+        [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv|FILE.parquet [--resume]
 
 Exit status 0 when the table is written (failed samples are rows with their status), 2 on bad
 input (nothing written), 1 on anything else.
@@ -41,8 +41,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--stop", type=float, default=None, help="stop time [s] (default: the FMU's DefaultExperiment, else 1)")
     s.add_argument("--step", type=float, default=None, help="communication step [s] (default: the FMU's DefaultExperiment, else 1e-3)")
     s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a start value of every sample (repeatable)")
-    s.add_argument("--out", required=True, metavar="FILE.csv", help="the table to write")
-    s.add_argument("--resume", action="store_true", help="keep the rows already written to FILE.csv(.partial), run the rest")
+    s.add_argument("--out", required=True, metavar="FILE.csv|FILE.parquet", help="the table to write (Parquet when the name ends in .parquet)")
+    s.add_argument("--resume", action="store_true", help="keep the rows already written to FILE(.partial), run the rest")
     _add_cluster(s, None)
 
     c = sub.add_parser("claim", help="direct against ideal start over every start angle at 30/40/50 Hz")
@@ -93,6 +93,11 @@ def _sweep(a: argparse.Namespace) -> int:
     out_dir = os.path.dirname(os.path.abspath(a.out))
     if not os.path.isdir(out_dir):
         raise StudyError(f"the folder of --out does not exist: {out_dir}")
+    if a.out.lower().endswith(".parquet"):
+        try:
+            import pyarrow.parquet  # noqa: F401 - known to be there before the first sample runs
+        except ImportError as e:
+            raise StudyError(f"--out {a.out} needs pyarrow (pip install ./rpstudy): {e}") from None
     config = Config(outputs=tuple(outputs), stop=stop, step=step, fixed=tuple(fixed))
     client, cluster = connect(a.scheduler, a.connect_timeout)
     try:

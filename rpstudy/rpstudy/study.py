@@ -7,6 +7,12 @@ each batch written whole and flushed, so an interrupted study leaves only comple
 end the rows are sorted by sample and `FILE.csv` is written through a temporary file and a
 rename, and the partial file removed. `--resume` reads the partial file (or a finished
 `FILE.csv`), checks that its rows belong to this design, and runs only the missing samples.
+
+`FILE.parquet` is the same table as Parquet (pyarrow): `sample` int64, the parameters and
+`peak:`/`final:` columns float64 (null where a sample failed: the CSV's empty field),
+`status` and `message` strings. Its partial file is the same appendable CSV
+(`FILE.parquet.partial`), so an interrupted study resumes the same way; the Parquet file is
+written whole at the end, through a temporary file and a rename.
 """
 
 from __future__ import annotations
@@ -65,17 +71,41 @@ def partial_path(out: str) -> str:
     return out + ".partial"
 
 
-def _read_done(path: str, cols: list[str], names: list[str], samples: list[dict[str, float]]) -> dict[int, dict[str, str]]:
-    """Rows already written by this design, by sample index; anything else is refused."""
+def is_parquet(path: str) -> bool:
+    return path.lower().endswith(".parquet")
+
+
+def _read_csv_rows(path: str) -> tuple[list[str] | None, list[dict[str, str]]]:
     with open(path, newline="") as f:
         text = f.read()
     if text and not text.endswith("\n"):
         text = text[: text.rfind("\n") + 1]  # a row cut by a crash of another writer
     reader = csv.DictReader(io.StringIO(text, newline=""))
-    if reader.fieldnames != cols:
-        raise StudyError(f"cannot resume: {path} has the columns {reader.fieldnames}, this study writes {cols}")
+    rows = list(reader)
+    return reader.fieldnames, rows
+
+
+def _read_parquet_rows(path: str) -> tuple[list[str], list[dict[str, str]]]:
+    """A finished Parquet table as the CSV's text fields (the same `fmt` of each float64, so a
+    resumed row compares and is written again exactly as it was)."""
+    import pyarrow.parquet as pq
+
+    table = pq.read_table(path)
+    cols = table.column_names
+    text = {
+        c: [("" if x is None else str(x) if c in ("sample", "status", "message") else fmt(x)) for x in table.column(c).to_pylist()]
+        for c in cols
+    }
+    return cols, [{c: text[c][k] for c in cols} for k in range(table.num_rows)]
+
+
+def _read_done(path: str, cols: list[str], names: list[str], samples: list[dict[str, float]]) -> dict[int, dict[str, str]]:
+    """Rows already written by this design, by sample index; anything else is refused."""
+    fieldnames, rows = _read_parquet_rows(path) if is_parquet(path) else _read_csv_rows(path)
+    if fieldnames != cols:
+        raise StudyError(f"cannot resume: {path} has the columns {fieldnames}, this study writes {cols}")
     done = {}
-    for row in reader:
+    for row in rows:
         try:
             i = int(row["sample"])
         except (TypeError, ValueError):
@@ -86,12 +116,31 @@ def _read_done(path: str, cols: list[str], names: list[str], samples: list[dict[
     return done
 
 
+def _write_parquet(path: str, cols: list[str], rows: list[dict[str, str]]) -> None:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    arrays = []
+    for c in cols:
+        text = [r[c] for r in rows]
+        if c == "sample":
+            arrays.append(pa.array([int(x) for x in text], pa.int64()))
+        elif c in ("status", "message"):
+            arrays.append(pa.array(text, pa.string()))
+        else:
+            arrays.append(pa.array([float(x) if x != "" else None for x in text], pa.float64()))
+    pq.write_table(pa.Table.from_arrays(arrays, names=cols), path)
+
+
 def _write_final(out: str, cols: list[str], rows: list[dict[str, str]]) -> None:
     tmp = out + ".tmp"
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=cols)
-        w.writeheader()
-        w.writerows(rows)
+    if is_parquet(out):
+        _write_parquet(tmp, cols, rows)
+    else:
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=cols)
+            w.writeheader()
+            w.writerows(rows)
     os.replace(tmp, out)
 
 

@@ -309,3 +309,56 @@ def test_an_interrupted_study_resumes_without_rerunning_what_it_wrote(system, cl
     r = rpstudy("sweep", "--fmu", system, *LONG, "--scheduler", cluster.address, "--out", str(out), "--resume")
     assert r.returncode == 0 and "(0 run, 24 resumed" in r.stdout, r.stdout
     assert_rows_equal_serial(system, rows[::8], ["motor.theta0", "screw.K"], 0.25, 1e-4)
+
+
+def _parquet(path) -> tuple[dict[str, str], list[dict]]:
+    import pyarrow.parquet as pq
+
+    t = pq.read_table(path)
+    return {f.name: str(f.type) for f in t.schema}, t.to_pylist()
+
+
+def _assert_parquet_equals_csv(parquet, csv_rows):
+    types, rows = _parquet(parquet)
+    assert list(types) == list(csv_rows[0])
+    for col, ty in types.items():
+        want = "int64" if col == "sample" else "string" if col in ("status", "message") else "double"
+        assert ty == want, (col, ty)
+    assert len(rows) == len(csv_rows)
+    for p, c in zip(rows, csv_rows):
+        for col in types:
+            if types[col] == "double":
+                assert (p[col] is None and c[col] == "") or p[col] == float(c[col]), (col, p, c)
+            else:
+                assert str(p[col]) == c[col], (col, p, c)
+
+
+# The fault grid (two OK samples, two Error, two Discard: nulls in the Parquet table).
+FAULTS = ["--grid", "supply.k_U=1.2,1e200", "--grid", "screw.K=80,-5,70", "--output", "arm.w_tip",
+          "--output", "motor.speed", "--stop", "0.2", "--step", "1e-3"]
+
+
+def test_parquet_holds_the_csv_table_with_its_types_and_resumes_from_a_partial_csv(system, cluster, tmp_path):
+    csv_out, pq_out = tmp_path / "t.csv", tmp_path / "t.parquet"
+    for out in (csv_out, pq_out):
+        r = rpstudy("sweep", "--fmu", system, *FAULTS, "--scheduler", cluster.address, "--out", str(out))
+        assert r.returncode == 0, r.stderr
+    rows = read(csv_out)
+    assert [x["status"] for x in rows] == ["OK", "Error", "OK", "Discard", "Error", "Discard"]
+    _assert_parquet_equals_csv(pq_out, rows)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["t.csv", "t.parquet"]
+    # An interrupted Parquet study leaves the same partial CSV; --resume runs only the rest.
+    pq_out.unlink()
+    with open(csv_out) as f:
+        lines = f.readlines()
+    with open(str(pq_out) + ".partial", "w") as f:
+        f.writelines(lines[:4])  # the header and samples 0-2
+    r = rpstudy("sweep", "--fmu", system, *FAULTS, "--scheduler", cluster.address, "--out", str(pq_out), "--resume")
+    assert r.returncode == 0, r.stderr
+    assert "6 samples (3 run, 3 resumed, 4 failed)" in r.stdout, r.stdout
+    _assert_parquet_equals_csv(pq_out, rows)
+    assert not os.path.exists(str(pq_out) + ".partial")
+    # Resuming the finished Parquet study reads it back and runs nothing.
+    r = rpstudy("sweep", "--fmu", system, *FAULTS, "--scheduler", cluster.address, "--out", str(pq_out), "--resume")
+    assert r.returncode == 0 and "(0 run, 6 resumed, 4 failed)" in r.stdout, r.stdout
+    _assert_parquet_equals_csv(pq_out, rows)
