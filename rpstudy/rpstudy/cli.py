@@ -24,7 +24,7 @@ def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
     p.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
                    help="seconds to wait for the scheduler (default 10)")
     p.add_argument("--batch", type=int, default=None, metavar="K",
-                   help="samples per Dask task (default: about 8 tasks per worker, at most 16)")
+                   help="samples per Dask task (default: about 4 tasks per worker, at most 64)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -57,7 +57,7 @@ def parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="samples per second: serial FMPy, fmu-build sweep, Dask with 1 and 2 workers")
     b.add_argument("--fmu", required=True, help="RPSystem.fmu")
     b.add_argument("--fmu-build", default="target/release/fmu-build", help="the fmu-build binary")
-    b.add_argument("--samples", type=int, default=96)
+    b.add_argument("--samples", type=int, default=600, help="samples of the main table (default 600: the fixed costs are a few %% of it); the steady state is also timed on a quarter of them")
     b.add_argument("--step", type=float, default=1e-3)
     b.add_argument("--repeat", type=int, default=3, help="timed runs per row; the fastest counts")
     return top

@@ -5,6 +5,11 @@ The plugin carries the FMU's bytes; the scheduler keeps it and hands it to every
 joins, also to one that replaces a killed worker, so no worker ever reads the FMU from a shared
 disk. Each worker process extracts the archive once into its local directory and keeps one
 Runner (one FMPy instance) for all its tasks, behind a lock because FMPy is not thread-safe.
+
+The plugin also takes the worker's statistical profiler off while the FMU is there: every
+10 ms it takes the GIL on the worker's event loop to walk the task thread's stack, which
+runs about 2000 ctypes calls per sample (each one a GIL release); measured on one worker, it
+cost about 0.4 of 8 ms CPU per sample. Nothing of a study needs Dask's profile.
 """
 
 from __future__ import annotations
@@ -52,12 +57,40 @@ class FMUPlugin(WorkerPlugin):
         with zipfile.ZipFile(archive) as z:
             z.extractall(unzip)
         _RUNNERS[self.digest] = (threading.Lock(), Runner(unzip))
+        _profiler_off(worker)
 
     def teardown(self, worker):
         entry = _RUNNERS.pop(self.digest, None)
         if entry is not None:
             with entry[0]:
                 entry[1].close()
+        if not _RUNNERS:
+            _profiler_on(worker)
+
+
+# The worker's periodic callbacks of its statistical profiler (distributed.worker.profile).
+_PROFILER = ("profile", "profile-cycle")
+# Per worker process: the callbacks taken off, to put back at the last teardown.
+_PARKED: dict = {}
+
+
+def _profiler_off(worker) -> None:
+    """Stops the profiler's callbacks and takes them out of the worker's table, so that a
+    worker that joins later (the plugin runs before it starts its callbacks) does not start
+    them either."""
+    callbacks = getattr(worker, "periodic_callbacks", {})
+    for name in _PROFILER:
+        pc = callbacks.pop(name, None)
+        if pc is not None:
+            pc.stop()
+            _PARKED[name] = pc
+
+
+def _profiler_on(worker) -> None:
+    for name, pc in list(_PARKED.items()):
+        worker.periodic_callbacks[name] = pc
+        pc.start()
+        del _PARKED[name]
 
 
 def run_batch(digest: str, config: Config, batch: list[tuple[int, dict[str, float]]]) -> list[tuple[int, Result]]:

@@ -144,10 +144,17 @@ def _write_final(out: str, cols: list[str], rows: list[dict[str, str]]) -> None:
     os.replace(tmp, out)
 
 
+# Most samples in one task: 64 samples of the 30 Hz 1 s run are about 0.4 s of work, so the
+# progress bar moves and a killed worker's rescheduled tasks are short.
+MAX_BATCH = 64
+
+
 def auto_batch(n: int, workers: int) -> int:
-    """Samples per task: about 8 tasks per worker for balance and quick rescheduling, at most 16
-    samples per task, at least 1."""
-    return max(1, min(16, n // max(1, 8 * workers)))
+    """Samples per task: about 4 equal tasks per worker (at most MAX_BATCH samples each, at
+    least 1). A task costs about 1.5 ms of the worker's CPU and 2.5 ms of the client's and
+    scheduler's (measured with one sample per task), so the fewer the better, while 4 per
+    worker keep the workers busy to the end."""
+    return max(1, min(MAX_BATCH, math.ceil(n / max(1, 4 * workers))))
 
 
 def run_study(

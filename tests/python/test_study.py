@@ -362,3 +362,21 @@ def test_parquet_holds_the_csv_table_with_its_types_and_resumes_from_a_partial_c
     r = rpstudy("sweep", "--fmu", system, *FAULTS, "--scheduler", cluster.address, "--out", str(pq_out), "--resume")
     assert r.returncode == 0 and "(0 run, 6 resumed, 4 failed)" in r.stdout, r.stdout
     _assert_parquet_equals_csv(pq_out, rows)
+
+
+def test_the_plugin_takes_the_workers_profiler_off_while_the_fmu_is_there(system, cluster, tmp_path):
+    from distributed import Client
+
+    def _worker_state(dask_worker):  # nested: cloudpickle sends it by value (the workers cannot import this file)
+        from rpstudy.cluster import _RUNNERS
+
+        return sorted(_RUNNERS), sorted(dask_worker.periodic_callbacks)
+
+    r = rpstudy("sweep", "--fmu", system, *STUDY, "--scheduler", cluster.address, "--out", str(tmp_path / "p.csv"))
+    assert r.returncode == 0, r.stderr
+    with Client(cluster.address, timeout=WAIT) as client:
+        state = client.run(_worker_state)
+    assert len(state) == 2
+    for runners, callbacks in state.values():
+        assert runners, "the worker has no FMU"
+        assert "heartbeat" in callbacks and "profile" not in callbacks and "profile-cycle" not in callbacks, callbacks
