@@ -5,12 +5,21 @@ The communication points are FMPy's own (`start + (n + 1) * step`, the last step
 time), so a sample gives the same bits as `fmpy.simulate_fmu` with `output_interval=step`.
 FMPy instances are not thread-safe: a Runner is used by one thread at a time (the worker
 plugin holds a lock around it).
+
+The loop over the communication points calls fmi2DoStep and fmi2GetReal of the instance's own
+library through `ctypes.PyDLL`, with prebuilt arrays: the same C calls with the same arguments
+as FMPy's `doStep`/`getReal` (so the same bits), but they keep the GIL. A call is a few
+microseconds; releasing and retaking the GIL around each of the ~2000 calls of a sample made
+every other thread of a Dask worker (its event loop, its profiler) wait for races it kept
+losing. The price: a single doStep that takes long (a communication step of seconds on a
+slow FMU) holds the worker's event loop for its duration.
 """
 
 from __future__ import annotations
 
+import ctypes
 import math
-from ctypes import byref
+from ctypes import POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from dataclasses import dataclass, field
 from math import isclose
 
@@ -18,6 +27,7 @@ from fmpy import calloc, free, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
+    fmi2True,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
     fmi2CallbackFunctions,
@@ -75,6 +85,9 @@ class Runner:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.fmu: FMU2Slave | None = None
         self.used = False
+        # fmi2DoStep and fmi2GetReal of the instance's library, called with the GIL held.
+        self._do_step = None
+        self._get_real = None
         self.messages: list[str] = []
         # Kept alive as long as the instance: the FMU holds pointers to them.
         self._logger = fmi2CallbackLoggerTYPE(self._log)
@@ -109,11 +122,18 @@ class Runner:
                 instanceName="rpstudy",
             )
             self.fmu.instantiate(callbacks=self._callbacks)
+            # The handle FMPy opened (dlopen again would give the same one): no second load.
+            lib = ctypes.PyDLL(None, handle=self.fmu.dll._handle)
+            self._do_step, self._get_real = lib.fmi2DoStep, lib.fmi2GetReal
+            self._do_step.argtypes = [c_void_p, c_double, c_double, c_int]
+            self._get_real.argtypes = [c_void_p, POINTER(c_uint), c_size_t, POINTER(c_double)]
+            self._do_step.restype = self._get_real.restype = c_int
         self.used = True
         return self.fmu
 
     def _discard_instance(self) -> None:
         """Frees an instance that cannot be reused (FMPy unloads its library with it)."""
+        self._do_step = self._get_real = None  # the library may be unloaded with the instance
         if self.fmu is not None:
             try:
                 self.fmu.freeInstance()
@@ -165,11 +185,24 @@ class Runner:
         types = {self.vars[n].type for n in config.outputs}
         if types - {"Real"}:
             raise ValueError("only Real outputs are recorded")
-        last = fmu.getReal(vrs)
+        n = len(vrs)
+        vr = (c_uint * n)(*vrs)
+        values = (c_double * n)()
+        comp, do_step, get_real = fmu.component, self._do_step, self._get_real
+        # FMPy's check: a status above fmi2Warning raises.
+        status = get_real(comp, vr, n, values)
+        if status > 1:
+            raise FMICallException("fmi2GetReal", status)
+        last = values[:]
         peaks = [abs(x) for x in last]
         for time, h in communication_points(0.0, config.stop, config.step):
-            fmu.doStep(currentCommunicationPoint=time, communicationStepSize=h)
-            last = fmu.getReal(vrs)
+            status = do_step(comp, time, h, fmi2True)
+            if status > 1:
+                raise FMICallException("fmi2DoStep", status)
+            status = get_real(comp, vr, n, values)
+            if status > 1:
+                raise FMICallException("fmi2GetReal", status)
+            last = values[:]
             peaks = [p if p >= abs(x) else abs(x) for p, x in zip(peaks, last)]
         fmu.terminate()
         if not all(math.isfinite(x) for x in last):
