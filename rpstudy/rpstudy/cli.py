@@ -4,6 +4,7 @@
     python -m rpstudy sweep --fmu FMU [--grid NAME=V1,V2,...]... [--vary NAME=uniform:LO:HI]...
         [--samples N] [--seed S] [--output VAR]... [--stop T] [--step H]
         [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv|FILE.parquet [--resume]
+    python -m rpstudy sweep --fmu FMU --design FILE.csv ...   (the samples of a table)
 
 Exit status 0 when the table is written (failed samples are rows with their status), 2 on bad
 input (nothing written), 1 on anything else.
@@ -15,7 +16,7 @@ import argparse
 import os
 import sys
 
-from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, samples, workers_of
+from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, read_design, samples, workers_of
 
 
 def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
@@ -35,6 +36,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--fmu", required=True, help="the .fmu file (co-simulation)")
     s.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...", help="a grid axis (repeatable; Cartesian product)")
     s.add_argument("--vary", action="append", default=[], metavar="NAME=DIST", help="NAME=uniform:LO:HI or NAME=normal:MEAN:SD (repeatable)")
+    s.add_argument("--design", default=None, metavar="FILE.csv",
+                   help="the samples as a table, one row each, a column per parameter (a result table of fmu-build sweep or rpstudy will do); instead of --grid/--vary")
     s.add_argument("--samples", type=int, default=100, help="Monte Carlo draws, each run at every grid point (default 100)")
     s.add_argument("--seed", type=int, default=1, help="seed of the draws (default 1)")
     s.add_argument("--output", action="append", default=[], metavar="VAR", help="output to reduce to peak and final value (repeatable; default: every output)")
@@ -75,7 +78,12 @@ def _sweep(a: argparse.Namespace) -> int:
     grid = [parse_grid(g) for g in a.grid]
     vary = [parse_vary(v) for v in a.vary]
     fixed = [parse_set(s) for s in a.set]
-    names, points = samples(grid, vary, a.samples, a.seed)
+    if a.design is not None:
+        if grid or vary:
+            raise StudyError("--design gives the samples: no --grid or --vary with it")
+        names, points = read_design(a.design)
+    else:
+        names, points = samples(grid, vary, a.samples, a.seed)
     fixed = [(n, v) for n, v in fixed if n not in names]
     outputs = a.output or [v.name for v in md.modelVariables if v.causality == "output"]
     check_names(md, names + [n for n, _ in fixed], outputs)

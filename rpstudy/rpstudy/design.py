@@ -110,6 +110,42 @@ def samples(grid: list[tuple[str, list[float]]], vary: list[Vary], n: int, seed:
     return names, out
 
 
+# Columns of a result table that are no parameters: rpstudy's and fmu-build sweep's.
+_RESULT_COLUMNS = ("sample", "status", "message")
+
+
+def _is_result_column(name: str) -> bool:
+    return name in _RESULT_COLUMNS or name.startswith(("peak:", "final:")) or name.endswith((".peak", ".final"))
+
+
+def read_design(path: str) -> tuple[list[str], list[dict[str, float]]]:
+    """The samples of a parameter table: one sample per row, one parameter per column (by
+    variable name), in the file's order. A result table of `fmu-build sweep` or of this package
+    is one too: its result columns (`sample`, `status`, `message`, `peak:`/`final:` or
+    `.peak`/`.final`) are left out. So a study drawn by one tool runs the same points in the
+    other (the two draw from different generators: ChaCha8 and PCG64)."""
+    import csv
+
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            cols = [c for c in (reader.fieldnames or []) if not _is_result_column(c)]
+            raw = list(reader)
+    except OSError as e:
+        raise StudyError(f"cannot read the design {path}: {e}") from None
+    if not cols:
+        raise StudyError(f"the design {path} has no parameter column")
+    if not raw:
+        raise StudyError(f"the design {path} has no rows")
+    points = []
+    for k, row in enumerate(raw):
+        point = {}
+        for c in cols:
+            point[c] = _number(row[c] or "", f"row {k + 1}, {c}:", path)
+        points.append(point)
+    return cols, points
+
+
 def check_names(model_description, settable: list[str], outputs: list[str]) -> None:
     """Every settable name must be a parameter or input of the model, every output a variable."""
     variables = {v.name: v for v in model_description.modelVariables}

@@ -380,3 +380,40 @@ def test_the_plugin_takes_the_workers_profiler_off_while_the_fmu_is_there(system
     for runners, callbacks in state.values():
         assert runners, "the worker has no FMU"
         assert "heartbeat" in callbacks and "profile" not in callbacks and "profile-cycle" not in callbacks, callbacks
+
+
+def test_a_design_drawn_by_fmu_build_sweep_runs_the_same_points_here(system, cluster, tmp_path):
+    from cosim_engines import fmu_build
+
+    sweep = tmp_path / "sweep"
+    fmu_build("sweep", system, "--param", "supply.f=30,50", "--vary", "motor.theta0=uniform:0:1.5707963",
+              "--vary", "screw.K=normal:80:5", "--samples", "3", "--seed", "11", "--stop", "0.2", "--step", "1e-3",
+              "--jobs", "1", "--out", str(sweep))
+    design = sweep / "sweep_supply_f__motor_theta0__screw_K.csv"
+    theirs = read(design)
+    out = tmp_path / "design.csv"
+    r = rpstudy("sweep", "--fmu", system, "--design", str(design), "--output", "arm.w_tip", "--output", "motor.speed",
+                "--stop", "0.2", "--step", "1e-3", "--scheduler", cluster.address, "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    ours = read(out)
+    names = ["supply.f", "motor.theta0", "screw.K"]
+    assert list(ours[0])[1:4] == names
+    assert len(ours) == len(theirs) == 6
+    for a, b in zip(ours, theirs):
+        assert all(float(a[n]) == float(b[n]) for n in names), (a, b)
+        assert a["status"] == b["status"] == "OK"
+        # The same points through FMPy and through fmu-build's importer: measured within a few
+        # ulps (up to 3e-15 relative), not bit for bit (the cause was not traced).
+        for o in OUTPUTS:
+            assert float(a[f"peak:{o}"]) == pytest.approx(float(b[f"{o}.peak"]), rel=1e-9), (o, a, b)
+    assert_rows_equal_serial(system, ours, names, 0.2, 1e-3)
+    # --design with --grid, or a design with a non-number, is bad input.
+    r = rpstudy("sweep", "--fmu", system, "--design", str(design), "--grid", "supply.f=30", "--scheduler", "local:1",
+                "--out", str(tmp_path / "bad.csv"), timeout=WAIT)
+    assert r.returncode == 2 and "no --grid or --vary" in r.stderr, r.stderr
+    broken = tmp_path / "broken.csv"
+    broken.write_text("supply.f,screw.K\n30,x\n")
+    r = rpstudy("sweep", "--fmu", system, "--design", str(broken), "--scheduler", "local:1",
+                "--out", str(tmp_path / "bad.csv"), timeout=WAIT)
+    assert r.returncode == 2 and "not a number" in r.stderr, r.stderr
+    assert not (tmp_path / "bad.csv").exists()
