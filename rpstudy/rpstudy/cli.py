@@ -25,7 +25,7 @@ def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
     p.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
                    help="seconds to wait for the scheduler (default 10)")
     p.add_argument("--batch", type=int, default=None, metavar="K",
-                   help="samples per Dask task (default: about 4 tasks per worker, at most 64)")
+                   help="samples per Dask task (default: equal tasks of at most 64, at least 4 per worker, a multiple of the workers)")
 
 
 def parser() -> argparse.ArgumentParser:

@@ -150,11 +150,15 @@ MAX_BATCH = 64
 
 
 def auto_batch(n: int, workers: int) -> int:
-    """Samples per task: about 4 equal tasks per worker (at most MAX_BATCH samples each, at
-    least 1). A task costs about 1.5 ms of the worker's CPU and 2.5 ms of the client's and
-    scheduler's (measured with one sample per task), so the fewer the better, while 4 per
-    worker keep the workers busy to the end."""
-    return max(1, min(MAX_BATCH, math.ceil(n / max(1, 4 * workers))))
+    """Samples per task: tasks of at most MAX_BATCH samples, at least 4 per worker, their number
+    a multiple of the workers' and their sizes as equal as it goes, so that no worker is left
+    with the last long task while the others idle. A task costs about 1.5 ms of the worker's
+    CPU and 2.5 ms of the client's and scheduler's (measured with one sample per task): the
+    fewer the better, short of idling workers."""
+    w = max(1, workers)
+    tasks = max(4 * w, math.ceil(n / MAX_BATCH))
+    tasks = math.ceil(tasks / w) * w
+    return max(1, math.ceil(n / tasks))
 
 
 def run_study(
