@@ -18,6 +18,7 @@ slow FMU) holds the worker's event loop for its duration.
 from __future__ import annotations
 
 import ctypes
+import functools
 import math
 from ctypes import POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
 from dataclasses import dataclass, field
@@ -62,8 +63,10 @@ class Result:
     finals: list[float] = field(default_factory=list)
 
 
-def communication_points(start: float, stop: float, step: float) -> list[tuple[float, float]]:
-    """(time, step size) of each doStep, exactly as fmpy.simulation.simulateCS computes them."""
+@functools.lru_cache(maxsize=8)
+def communication_points(start: float, stop: float, step: float) -> tuple[tuple[float, float], ...]:
+    """(time, step size) of each doStep, exactly as fmpy.simulation.simulateCS computes them
+    (kept per grid: every sample of a study has the same, 0.25 ms to compute for 1000 steps)."""
     points = []
     time, n = start, 0
     while not (time > stop or isclose(time, stop)):
@@ -73,7 +76,7 @@ def communication_points(start: float, stop: float, step: float) -> list[tuple[f
         points.append((time, nxt - time))
         time = nxt
         n += 1
-    return points
+    return tuple(points)
 
 
 class Runner:
@@ -187,22 +190,22 @@ class Runner:
             raise ValueError("only Real outputs are recorded")
         n = len(vrs)
         vr = (c_uint * n)(*vrs)
-        values = (c_double * n)()
+        out = (c_double * n)()
         comp, do_step, get_real = fmu.component, self._do_step, self._get_real
         # FMPy's check: a status above fmi2Warning raises.
-        status = get_real(comp, vr, n, values)
+        status = get_real(comp, vr, n, out)
         if status > 1:
             raise FMICallException("fmi2GetReal", status)
-        last = values[:]
+        last = out[:]
         peaks = [abs(x) for x in last]
         for time, h in communication_points(0.0, config.stop, config.step):
             status = do_step(comp, time, h, fmi2True)
             if status > 1:
                 raise FMICallException("fmi2DoStep", status)
-            status = get_real(comp, vr, n, values)
+            status = get_real(comp, vr, n, out)
             if status > 1:
                 raise FMICallException("fmi2GetReal", status)
-            last = values[:]
+            last = out[:]
             peaks = [p if p >= abs(x) else abs(x) for p, x in zip(peaks, last)]
         fmu.terminate()
         if not all(math.isfinite(x) for x in last):

@@ -149,16 +149,31 @@ def _write_final(out: str, cols: list[str], rows: list[dict[str, str]]) -> None:
 MAX_BATCH = 64
 
 
-def auto_batch(n: int, workers: int) -> int:
-    """Samples per task: tasks of at most MAX_BATCH samples, at least 4 per worker, their number
-    a multiple of the workers' and their sizes as equal as it goes, so that no worker is left
-    with the last long task while the others idle. A task costs about 1.5 ms of the worker's
-    CPU and 2.5 ms of the client's and scheduler's (measured with one sample per task): the
-    fewer the better, short of idling workers."""
+def auto_tasks(n: int, workers: int) -> int:
+    """How many tasks `n` samples make by default: at least 4 per worker and each of at most
+    MAX_BATCH samples, their number a multiple of the workers' (so that no worker is left with
+    the last task while the others idle), never more than the samples. A task costs about
+    1.5 ms of the worker's CPU and 2.5 ms of the client's and scheduler's (measured with one
+    sample per task): the fewer the better, short of idling workers."""
     w = max(1, workers)
     tasks = max(4 * w, math.ceil(n / MAX_BATCH))
-    tasks = math.ceil(tasks / w) * w
-    return max(1, math.ceil(n / tasks))
+    return max(1, min(n, math.ceil(tasks / w) * w))
+
+
+def split(todo: list[int], workers: int, batch: int | None = None) -> list[list[int]]:
+    """The tasks of a study: `batch` samples each when given, else `auto_tasks` tasks whose
+    sizes differ by one sample at most."""
+    if batch:
+        return [todo[k:k + batch] for k in range(0, len(todo), batch)]
+    if not todo:
+        return []
+    q, r = divmod(len(todo), auto_tasks(len(todo), workers))
+    tasks, k = [], 0
+    while k < len(todo):
+        m = q + (1 if len(tasks) < r else 0)
+        tasks.append(todo[k:k + m])
+        k += m
+    return tasks
 
 
 def run_study(
@@ -193,8 +208,7 @@ def run_study(
         plugin = FMUPlugin(data)
         client.register_plugin(plugin)
         workers = max(1, len(client.scheduler_info(n_workers=-1).get("workers", {})))
-        size = batch or auto_batch(len(todo), workers)
-        batches = [[(i, samples[i]) for i in todo[k:k + size]] for k in range(0, len(todo), size)]
+        batches = [[(i, samples[i]) for i in task] for task in split(todo, workers, batch)]
         futures = client.map(run_batch, [plugin.digest] * len(batches), [config] * len(batches), batches, pure=False)
         bar = _progress_bar(len(todo), progress)
         try:

@@ -53,3 +53,20 @@ def test_communication_points_are_fmpys():
     assert pts[999][0] == 999 * 1e-3 and pts[999][0] + pts[999][1] == 1000 * 1e-3
     pts = communication_points(0.0, 0.25, 0.1)
     assert [round(t, 12) for t, _ in pts] == [0.0, 0.1, 0.2] and abs(pts[-1][1] - 0.05) < 1e-15
+
+
+def test_default_tasks_are_equal_and_a_multiple_of_the_workers():
+    from rpstudy.study import MAX_BATCH, split
+
+    for n in (1, 6, 150, 600, 1000, 3001):
+        for workers in (1, 2, 3):
+            tasks = split(list(range(n)), workers)
+            sizes = [len(t) for t in tasks]
+            assert [i for t in tasks for i in t] == list(range(n))  # every sample once, in order
+            assert max(sizes) <= MAX_BATCH and max(sizes) - min(sizes) <= 1
+            if n >= 4 * workers:
+                assert len(tasks) >= 4 * workers and len(tasks) % workers == 0
+            else:
+                assert sizes == [1] * n
+    assert [len(t) for t in split(list(range(600)), 2)] == [60] * 10
+    assert [len(t) for t in split(list(range(10)), 2, batch=4)] == [4, 4, 2]
