@@ -145,6 +145,11 @@ enum Cmd {
         /// Worker threads, each with its own instance (default: the number of cores)
         #[arg(long)]
         jobs: Option<usize>,
+        /// The points as a table instead of --param/--vary: one row each, a column per
+        /// parameter (a result table of a sweep or of rpstudy will do: its result columns are
+        /// left out)
+        #[arg(long, value_name = "FILE.csv")]
+        design: Option<PathBuf>,
         /// Stop time of each run [s]
         #[arg(long, default_value_t = 1.0)]
         stop: f64,
@@ -431,6 +436,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
             samples,
             seed,
             jobs,
+            design,
             stop,
             step,
             set,
@@ -459,6 +465,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 step,
                 plot,
                 jobs,
+                design,
             };
             let bar = progress_bar();
             let w = sweep::sweep(&s, &out, &|done, total, what| {

@@ -177,11 +177,69 @@ pub struct Sweep {
     pub plot: Vec<String>,
     /// Worker threads (each with its own instance).
     pub jobs: usize,
+    /// A table of the points instead of `grid` and `vary` (see [`read_design`]).
+    pub design: Option<PathBuf>,
+}
+
+/// Whether a column of a result table holds results rather than a parameter: this tool's
+/// (`.final`, `.peak`, `status`, `message`) and rpstudy's (`sample`, `peak:`, `final:`).
+fn is_result_column(name: &str) -> bool {
+    ["sample", "status", "message"].contains(&name)
+        || name.starts_with("peak:")
+        || name.starts_with("final:")
+        || name.ends_with(".final")
+        || name.ends_with(".peak")
+}
+
+/// The points of a parameter table: one per row, a column per parameter (by variable name),
+/// in the file's order; the result columns of a sweep's or rpstudy's table are left out, so a
+/// design drawn by rpstudy (numpy's PCG64) runs here as it is.
+pub fn read_design(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>)> {
+    let mut reader = csv::Reader::from_path(path)
+        .with_context(|| format!("reading the design {}", path.display()))?;
+    let header = reader
+        .headers()
+        .with_context(|| format!("reading the header of {}", path.display()))?
+        .clone();
+    let cols: Vec<usize> = (0..header.len())
+        .filter(|&i| !is_result_column(&header[i]))
+        .collect();
+    ensure!(
+        !cols.is_empty(),
+        "the design {} has no parameter column",
+        path.display()
+    );
+    let names = cols.iter().map(|&i| header[i].to_string()).collect();
+    let mut rows = Vec::new();
+    for (k, record) in reader.records().enumerate() {
+        let record = record.with_context(|| format!("row {} of {}", k + 1, path.display()))?;
+        let row = cols
+            .iter()
+            .map(|&i| {
+                let spec = format!("row {} of {}", k + 1, path.display());
+                finite(record.get(i).unwrap_or(""), &header[i], &spec)
+            })
+            .collect::<Result<Vec<f64>>>()?;
+        rows.push(row);
+    }
+    ensure!(
+        !rows.is_empty(),
+        "the design {} has no rows",
+        path.display()
+    );
+    Ok((names, rows))
 }
 
 /// The study's points: the column names (grid axes, then varied parameters) and one row of
 /// values per point, grid-major (the draws of sample k are the same at every grid point).
 pub fn design(s: &Sweep) -> Result<(Vec<String>, Vec<Vec<f64>>)> {
+    if let Some(path) = &s.design {
+        ensure!(
+            s.grid.is_empty() && s.vary.is_empty(),
+            "--design gives the points: no --param or --vary with it"
+        );
+        return read_design(path);
+    }
     ensure!(
         !s.grid.is_empty() || !s.vary.is_empty(),
         "nothing to sweep: give --param or --vary"
@@ -647,6 +705,7 @@ mod tests {
             step: 1e-3,
             plot: Vec::new(),
             jobs: 1,
+            design: None,
         }
     }
 

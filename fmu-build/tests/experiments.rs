@@ -398,3 +398,74 @@ fn failing_runs_are_rows_with_their_status_and_the_sweep_goes_on() {
         "the run after a failed one differs from a run of its own"
     );
 }
+
+#[test]
+fn a_design_table_from_rpstudy_runs_its_points_in_order() {
+    let fmu = common::fmu("RPSystem");
+    let dir = tempfile::tempdir().unwrap();
+    // rpstudy's columns: its result columns (and a message holding a comma and quotes) are
+    // left out; the parameters are run as they are, row by row.
+    let design = dir.path().join("design.csv");
+    std::fs::write(
+        &design,
+        "sample,supply.f,motor.theta0,peak:arm.w_tip,final:arm.w_tip,status,message\n\
+         0,50.0,1.1,,,Discard,\"fmi2DoStep failed, \"\"discard\"\"\"\n\
+         1,30.0,0.3,0.001,0.0,OK,\n",
+    )
+    .unwrap();
+    let run = |args: &[&str], out: &Path| {
+        let mut all = vec![
+            "sweep",
+            fmu.to_str().unwrap(),
+            "--stop",
+            "0.2",
+            "--step",
+            "1e-3",
+        ];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--out", out.to_str().unwrap()]);
+        fmu_build(&all)
+    };
+    let out = dir.path().join("out");
+    let o = run(&["--design", design.to_str().unwrap(), "--jobs", "2"], &out);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(out.join("sweep_supply_f__motor_theta0.csv")).unwrap();
+    let (header, rows) = read_csv(&text);
+    assert_eq!(header[..2], ["supply.f", "motor.theta0"]);
+    assert_eq!(rows.len(), 2);
+    assert_eq!((rows[0][0], rows[0][1]), (50.0, 1.1));
+    // Each row equals the same point run as a grid of its own.
+    for row in &rows {
+        let one = dir.path().join(format!("one_{}", row[0]));
+        let (f, theta) = (
+            format!("supply.f={}", row[0]),
+            format!("motor.theta0={}", row[1]),
+        );
+        let o = run(&["--param", &f, "--param", &theta], &one);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let alone = std::fs::read_to_string(one.join("sweep_supply_f__motor_theta0.csv")).unwrap();
+        assert_eq!(&read_csv(&alone).1[0], row);
+    }
+    // Bad designs and --design with --param are refused before any run, writing nothing.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "supply.f,screw.K\n30,x\n").unwrap();
+    let nothing = dir.path().join("nothing");
+    for (args, says) in [
+        (vec!["--design", bad.to_str().unwrap()], "not a number"),
+        (
+            vec![
+                "--design",
+                design.to_str().unwrap(),
+                "--param",
+                "screw.K=70",
+            ],
+            "no --param or --vary",
+        ),
+    ] {
+        let o = run(&args, &nothing);
+        assert_eq!(o.status.code(), Some(1), "{args:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(says), "{args:?}: {e}");
+        assert!(!nothing.exists());
+    }
+}
