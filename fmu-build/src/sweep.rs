@@ -375,8 +375,9 @@ fn run_point(
 }
 
 /// The status of a failed run: the FMI status of the call that failed, without its `fmi2`
-/// prefix ("Discard", "Error", "Fatal", ...), or "Exception" when the importer refused before
-/// any FMI call (the words of rpstudy's table, so the two tools' tables read alike).
+/// prefix ("Discard", "Error", "Fatal", ...), or "Exception" for a failure outside an FMI call
+/// (a value the importer refuses, a non-finite output): the words of rpstudy's table, so the
+/// two tools' tables read alike.
 fn failure_status(e: &anyhow::Error) -> &'static str {
     match e
         .chain()
