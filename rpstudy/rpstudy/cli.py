@@ -3,7 +3,8 @@
 
     python -m rpstudy sweep --fmu FMU [--grid NAME=V1,V2,...]... [--vary NAME=uniform:LO:HI]...
         [--samples N] [--seed S] [--output VAR]... [--stop T] [--step H]
-        [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv [--resume]
+        [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv|FILE.parquet [--resume]
+    python -m rpstudy sweep --fmu FMU --design FILE.csv ...   (the samples of a table)
 
 Exit status 0 when the table is written (failed samples are rows with their status), 2 on bad
 input (nothing written), 1 on anything else.
@@ -15,7 +16,7 @@ import argparse
 import os
 import sys
 
-from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, samples, workers_of
+from rpstudy.design import StudyError, check_names, parse_grid, parse_set, parse_vary, read_design, samples, workers_of
 
 
 def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
@@ -24,7 +25,7 @@ def _add_cluster(p: argparse.ArgumentParser, default: str | None) -> None:
     p.add_argument("--connect-timeout", type=float, default=10.0, metavar="S",
                    help="seconds to wait for the scheduler (default 10)")
     p.add_argument("--batch", type=int, default=None, metavar="K",
-                   help="samples per Dask task (default: about 8 tasks per worker, at most 16)")
+                   help="samples per Dask task (default: equal tasks of at most 64, at least 4 per worker, a multiple of the workers)")
 
 
 def parser() -> argparse.ArgumentParser:
@@ -35,14 +36,16 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("--fmu", required=True, help="the .fmu file (co-simulation)")
     s.add_argument("--grid", action="append", default=[], metavar="NAME=V1,V2,...", help="a grid axis (repeatable; Cartesian product)")
     s.add_argument("--vary", action="append", default=[], metavar="NAME=DIST", help="NAME=uniform:LO:HI or NAME=normal:MEAN:SD (repeatable)")
+    s.add_argument("--design", default=None, metavar="FILE.csv",
+                   help="the samples as a table, one row each, a column per parameter (a result table of fmu-build sweep or rpstudy will do); instead of --grid/--vary")
     s.add_argument("--samples", type=int, default=100, help="Monte Carlo draws, each run at every grid point (default 100)")
     s.add_argument("--seed", type=int, default=1, help="seed of the draws (default 1)")
     s.add_argument("--output", action="append", default=[], metavar="VAR", help="output to reduce to peak and final value (repeatable; default: every output)")
     s.add_argument("--stop", type=float, default=None, help="stop time [s] (default: the FMU's DefaultExperiment, else 1)")
     s.add_argument("--step", type=float, default=None, help="communication step [s] (default: the FMU's DefaultExperiment, else 1e-3)")
     s.add_argument("--set", action="append", default=[], metavar="NAME=VALUE", help="a start value of every sample (repeatable)")
-    s.add_argument("--out", required=True, metavar="FILE.csv", help="the table to write")
-    s.add_argument("--resume", action="store_true", help="keep the rows already written to FILE.csv(.partial), run the rest")
+    s.add_argument("--out", required=True, metavar="FILE.csv|FILE.parquet", help="the table to write (Parquet when the name ends in .parquet)")
+    s.add_argument("--resume", action="store_true", help="keep the rows already written to FILE(.partial), run the rest")
     _add_cluster(s, None)
 
     c = sub.add_parser("claim", help="direct against ideal start over every start angle at 30/40/50 Hz")
@@ -57,7 +60,7 @@ def parser() -> argparse.ArgumentParser:
     b = sub.add_parser("bench", help="samples per second: serial FMPy, fmu-build sweep, Dask with 1 and 2 workers")
     b.add_argument("--fmu", required=True, help="RPSystem.fmu")
     b.add_argument("--fmu-build", default="target/release/fmu-build", help="the fmu-build binary")
-    b.add_argument("--samples", type=int, default=96)
+    b.add_argument("--samples", type=int, default=600, help="samples of the main table (default 600: the fixed costs are a few %% of it); the steady state is also timed on a quarter of them")
     b.add_argument("--step", type=float, default=1e-3)
     b.add_argument("--repeat", type=int, default=3, help="timed runs per row; the fastest counts")
     return top
@@ -75,7 +78,12 @@ def _sweep(a: argparse.Namespace) -> int:
     grid = [parse_grid(g) for g in a.grid]
     vary = [parse_vary(v) for v in a.vary]
     fixed = [parse_set(s) for s in a.set]
-    names, points = samples(grid, vary, a.samples, a.seed)
+    if a.design is not None:
+        if grid or vary:
+            raise StudyError("--design gives the samples: no --grid or --vary with it")
+        names, points = read_design(a.design)
+    else:
+        names, points = samples(grid, vary, a.samples, a.seed)
     fixed = [(n, v) for n, v in fixed if n not in names]
     outputs = a.output or [v.name for v in md.modelVariables if v.causality == "output"]
     check_names(md, names + [n for n, _ in fixed], outputs)
@@ -93,6 +101,11 @@ def _sweep(a: argparse.Namespace) -> int:
     out_dir = os.path.dirname(os.path.abspath(a.out))
     if not os.path.isdir(out_dir):
         raise StudyError(f"the folder of --out does not exist: {out_dir}")
+    if a.out.lower().endswith(".parquet"):
+        try:
+            import pyarrow.parquet  # noqa: F401 - known to be there before the first sample runs
+        except ImportError as e:
+            raise StudyError(f"--out {a.out} needs pyarrow (pip install ./rpstudy): {e}") from None
     config = Config(outputs=tuple(outputs), stop=stop, step=step, fixed=tuple(fixed))
     client, cluster = connect(a.scheduler, a.connect_timeout)
     try:
