@@ -472,7 +472,7 @@ fn run_sim_with(
             for k in 0..n {
                 sim.advance_to(k as f64 * h + h).expect("the run succeeds");
                 if k % 10 == 0 {
-                    states.push((sim.t, sim.x));
+                    states.push((sim.t(), *sim.x()));
                 }
             }
             (Duration::ZERO, sim)
@@ -555,6 +555,14 @@ fn machine_scaling() -> f64 {
 /// allocator is its own), so that the counting allocator sees the FMU's allocations: after
 /// instantiate and init, 10 000 fmi2DoStep + fmi2GetReal calls at step 1e-4.
 fn count_allocations() -> (u64, u64) {
+    let (_, calls, allocations) = in_process_calls(1e-4);
+    (calls, allocations)
+}
+
+/// After instantiate and init, fmi2DoStep + fmi2GetReal(speed, tip) at step `h` over the run,
+/// calling the exported functions in this process (symbols a profiler can name): the time of
+/// the loop, the number of calls and the heap allocations during the loop.
+fn in_process_calls(h: f64) -> (Duration, u64, u64) {
     use rp_fmu::fmi2::exports::*;
     use rp_fmu::variables::{variables, ModelKind};
     let kind = ModelKind::RpSystem;
@@ -568,7 +576,6 @@ fn count_allocations() -> (u64, u64) {
     let vr_f = vr("supply.f");
     let guid = CString::new(rp_fmu::fmi2::description::guid(kind)).expect("no NUL");
     let cb = callbacks();
-    let h = 1e-4;
     // SAFETY: the FMI calling sequence with valid arguments; the instance is freed at the end.
     unsafe {
         let c = fmi2Instantiate(
@@ -590,6 +597,7 @@ fn count_allocations() -> (u64, u64) {
         ok(fmi2ExitInitializationMode(c), "exit");
         let mut v = [0.0; 2];
         let before = ALLOCATIONS.load(Ordering::Relaxed);
+        let t0 = Instant::now();
         for k in 0..n_steps(h) {
             ok(fmi2DoStep(c, k as f64 * h, h, fmi2True), "fmi2DoStep");
             ok(
@@ -597,10 +605,11 @@ fn count_allocations() -> (u64, u64) {
                 "fmi2GetReal",
             );
         }
+        let elapsed = t0.elapsed();
         let allocations = ALLOCATIONS.load(Ordering::Relaxed) - before;
         ok(fmi2Terminate(c), "terminate");
         fmi2FreeInstance(c);
-        (2 * n_steps(h) as u64, allocations)
+        (elapsed, 2 * n_steps(h) as u64, allocations)
     }
 }
 
@@ -639,9 +648,55 @@ fn profile() {
     println!("{acc}");
 }
 
+/// `RP_BENCH_CALLS=STEP`: the in-process loop of the exported functions (see
+/// [`in_process_calls`]) at communication step STEP, the best of 51 runs, for `perf record`.
+///
+/// `RP_BENCH_ABI=STEP` (with `RP_FMU_DIR`): only row 1 and row 1" at communication step STEP,
+/// the best of 21 runs of each printed, for a profiler or a quick before/after of the per-call
+/// path.
+fn profile_abi(h: f64, fmu_dir: &Path) {
+    let l = load(&fmu_dir.join("RPSystem.fmu"));
+    let mut rec = Vec::with_capacity(n_steps(h) + 1);
+    let t2 = repeat(21, || run_fmu(&l, TOL, h, &mut rec));
+    let t3 = repeat(21, || {
+        run_fmu3(&fmu_dir.join("fmi3/RPSystem.fmu"), l.vr_f, h, &mut rec)
+    });
+    let n = n_steps(h) as f64;
+    println!(
+        "step {h:e}: row 1 {:.3} ms ({:.1} ns per DoStep + GetReal), row 1\" {:.3} ms ({:.1} ns)",
+        secs(t2) * 1e3,
+        secs(t2) * 1e9 / n,
+        secs(t3) * 1e3,
+        secs(t3) * 1e9 / n
+    );
+}
+
 fn main() {
     if std::env::var_os("RP_BENCH_PROFILE").is_some() {
         return profile();
+    }
+    if let Some(h) = std::env::var("RP_BENCH_CALLS")
+        .ok()
+        .and_then(|h| h.parse().ok())
+    {
+        let t = repeat(51, || in_process_calls(h).0);
+        let n = n_steps(h) as f64;
+        println!(
+            "step {h:e}: {:.3} ms for {n} fmi2DoStep + fmi2GetReal in process, {:.1} ns a pair",
+            secs(t) * 1e3,
+            secs(t) * 1e9 / n
+        );
+        return;
+    }
+    if let Some(h) = std::env::var("RP_BENCH_ABI")
+        .ok()
+        .and_then(|h| h.parse().ok())
+    {
+        let dir = std::env::var_os("RP_FMU_DIR").map_or_else(
+            || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmus"),
+            PathBuf::from,
+        );
+        return profile_abi(h, &dir);
     }
     let mut json_path = None;
     let mut args = std::env::args().skip(1);
@@ -722,8 +777,8 @@ fn main() {
         let t0 = Instant::now();
         for _ in 0..100 {
             for (t, x) in &states {
-                probe.t = *t;
-                probe.x = *x;
+                probe.set_t(*t);
+                *probe.x_mut() = *x;
                 black_box(black_box(&probe).outputs());
             }
         }

@@ -1076,7 +1076,25 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
 #[derive(Default)]
 pub struct Evaluated {
     outputs: Option<Outputs>,
+    /// `outputs` holds the kinematic ones only (see [`Simulation::kinematic_outputs`]).
+    kinematic: bool,
     derivatives: Option<crate::model::State>,
+}
+
+impl Evaluated {
+    /// The outputs at `sim`'s time, all of them if `rotor_frame`, else at least the
+    /// kinematic ones; each set computed at most once.
+    fn outputs(&mut self, sim: &Simulation, rotor_frame: bool) -> &Outputs {
+        if self.outputs.is_none() || (rotor_frame && self.kinematic) {
+            self.kinematic = !rotor_frame;
+            self.outputs = Some(if rotor_frame {
+                sim.outputs()
+            } else {
+                sim.kinematic_outputs()
+            });
+        }
+        self.outputs.get_or_insert_with(|| sim.outputs())
+    }
 }
 
 /// Current value of `slot` in `sim`; `ev` caches what a batch of reads shares.
@@ -1088,42 +1106,56 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         return ev.derivatives.get_or_insert_with(|| sim.derivatives())[i];
     }
     let modal = sim.model.modal();
-    let inp = &sim.inputs;
-    let mut out = || *ev.outputs.get_or_insert_with(|| sim.outputs());
+    let inp = sim.inputs();
     match slot {
-        Slot::Time => sim.t,
-        Slot::ArmMass => modal.mass,
-        Slot::ArmResidualMass => modal.residual_mass(),
-        Slot::ArmFrequency(i) if i < modal.n => modal.frequency_hz(i),
-        Slot::ArmFrequency(_) => 0.0,
-        Slot::VoltageA => inp.u[0],
-        Slot::VoltageB => inp.u[1],
-        Slot::VoltageC => inp.u[2],
-        Slot::Force => inp.force,
-        Slot::BaseAccel => inp.base_a,
-        Slot::XRef => inp.x_ref,
-        Slot::SpeedRef => inp.speed_ref,
-        Slot::IqRef => inp.i_q_ref,
-        Slot::ServoGain(k) => servo_gain(sim, k),
-        Slot::CurrentD => out().i_d,
-        Slot::CurrentQ => out().i_q,
-        Slot::VoltageD => out().u_d,
-        Slot::VoltageQ => out().u_q,
-        Slot::ServoCommand => out().x_cmd,
-        Slot::ServoError => out().error,
-        Slot::Speed => out().speed,
-        Slot::Theta => out().theta,
-        Slot::CurrentA => out().i[0],
-        Slot::CurrentB => out().i[1],
-        Slot::CurrentC => out().i[2],
-        Slot::Torque => out().torque,
-        Slot::SliderX => out().x,
-        Slot::SliderV => out().v,
-        Slot::SliderA => out().a,
-        Slot::TipDeflection => out().w_tip,
-        Slot::ModeDeflection(i) => out().w_mode.get(i).copied().unwrap_or(0.0),
-        Slot::State(i) => sim.x[i],
-        Slot::BaseForce => out().f_base,
+        Slot::Time => return sim.t(),
+        Slot::ArmMass => return modal.mass,
+        Slot::ArmResidualMass => return modal.residual_mass(),
+        Slot::ArmFrequency(i) if i < modal.n => return modal.frequency_hz(i),
+        Slot::ArmFrequency(_) => return 0.0,
+        Slot::VoltageA => return inp.u[0],
+        Slot::VoltageB => return inp.u[1],
+        Slot::VoltageC => return inp.u[2],
+        Slot::Force => return inp.force,
+        Slot::BaseAccel => return inp.base_a,
+        Slot::XRef => return inp.x_ref,
+        Slot::SpeedRef => return inp.speed_ref,
+        Slot::IqRef => return inp.i_q_ref,
+        Slot::ServoGain(k) => return servo_gain(sim, k),
+        Slot::State(i) => return sim.x()[i],
+        _ => {}
+    }
+    // The rotor-frame outputs and the slider acceleration cost a sin_cos that the others
+    // do not need.
+    let rotor_frame = matches!(
+        slot,
+        Slot::CurrentD
+            | Slot::CurrentQ
+            | Slot::VoltageD
+            | Slot::VoltageQ
+            | Slot::Torque
+            | Slot::SliderA
+    );
+    let o = ev.outputs(sim, rotor_frame);
+    match slot {
+        Slot::CurrentD => o.i_d,
+        Slot::CurrentQ => o.i_q,
+        Slot::VoltageD => o.u_d,
+        Slot::VoltageQ => o.u_q,
+        Slot::ServoCommand => o.x_cmd,
+        Slot::ServoError => o.error,
+        Slot::Speed => o.speed,
+        Slot::Theta => o.theta,
+        Slot::CurrentA => o.i[0],
+        Slot::CurrentB => o.i[1],
+        Slot::CurrentC => o.i[2],
+        Slot::Torque => o.torque,
+        Slot::SliderX => o.x,
+        Slot::SliderV => o.v,
+        Slot::SliderA => o.a,
+        Slot::TipDeflection => o.w_tip,
+        Slot::ModeDeflection(i) => o.w_mode.get(i).copied().unwrap_or(0.0),
+        Slot::BaseForce => o.f_base,
         // Parameters were answered above.
         _ => f64::NAN,
     }
@@ -1273,7 +1305,7 @@ pub fn retune(sim: &mut Simulation, params: &Params) {
         sim.set_supply_frequency(params.supply.f);
     }
     if params.supply.k_u != sim.model.params().supply.k_u {
-        sim.model.set_supply_amplitude_rule(params.supply.k_u);
+        sim.set_supply_amplitude_rule(params.supply.k_u);
     }
 }
 
@@ -1374,10 +1406,10 @@ fn probe_dependencies_with(kind: ModelKind, mut p: Params) -> Dependencies {
     let Ok(mut sim) = Simulation::new(kind.variant(), p, 0.0123, 1e-6) else {
         return Vec::new();
     };
-    for (i, x) in sim.x.iter_mut().enumerate() {
+    for (i, x) in sim.x_mut().iter_mut().enumerate() {
         *x = crate::model::system::NOMINALS[i] * (0.37 + 0.11 * i as f64);
     }
-    sim.inputs = Inputs {
+    *sim.inputs_mut() = Inputs {
         u: [3.1, -1.7, 2.3],
         force: 0.9,
         base_a: 1.3,

@@ -137,7 +137,7 @@ fn speeds(p: &Params, rtol: f64, h: f64, stop: f64, land: bool) -> (Vec<f64>, Si
             sim.restart();
         }
         sim.advance_to(k as f64 * h).unwrap();
-        v.push(sim.x[ix::OMEGA]);
+        v.push(sim.x()[ix::OMEGA]);
     }
     (v, sim)
 }
@@ -182,28 +182,36 @@ fn the_integrator_runs_ahead_while_nothing_changes() {
         let t = k as f64 * 1e-4;
         assert!(k == 1 || sim.continues());
         sim.advance_to(t).unwrap();
-        assert_eq!(sim.t, t);
+        assert_eq!(sim.t(), t);
         assert!(sim.integrator_time() >= t);
         ahead += usize::from(sim.integrator_time() > t);
     }
     assert!(ahead > 250, "ahead of t after {ahead} of 500 calls");
     // The state reports the time of the communication point, not the integrator's.
-    let t = sim.t;
-    sim.x[ix::V] += 0.0;
-    assert!(sim.continues());
-    sim.inputs.force = 1.0;
-    assert!(!sim.continues(), "an input set must restart the integrator");
+    let t = sim.t();
+    let _ = sim.outputs();
+    assert!(sim.continues(), "reading changes nothing");
+    let same = sim.inputs().force;
+    sim.inputs_mut().force = same;
+    assert!(
+        !sim.continues(),
+        "an input set must restart the integrator, whatever its value"
+    );
     sim.advance_to(t + 1e-4).unwrap();
     assert!(
-        sim.integrator_time() > sim.t,
+        sim.integrator_time() > sim.t(),
         "one change: natural steps from t"
     );
     // Changes in two calls in a row: the importer changes something every step, and gets
     // exactly its steps integrated.
     for k in 2..5 {
-        sim.inputs.force = k as f64;
+        sim.inputs_mut().force = k as f64;
         sim.advance_to(t + k as f64 * 1e-4).unwrap();
-        assert_eq!(sim.integrator_time(), sim.t, "a change every step: landing");
+        assert_eq!(
+            sim.integrator_time(),
+            sim.t(),
+            "a change every step: landing"
+        );
     }
 }
 
@@ -218,15 +226,15 @@ fn an_input_set_between_steps_acts_exactly_there_like_an_exact_landing_run() {
         let mut v = Vec::new();
         for k in 1..=1000 {
             if k == 501 {
-                sim.inputs.force = 20.0;
+                sim.inputs_mut().force = 20.0;
             }
             if land {
                 sim.restart();
             }
             sim.advance_to(k as f64 * 1e-4).unwrap();
-            v.push(sim.x[ix::V]);
+            v.push(sim.x()[ix::V]);
         }
-        (v, sim.x)
+        (v, *sim.x())
     };
     let (reference, x_ref) = run(1e-11, true);
     let (span, x_span) = run(1e-6, false);
@@ -291,7 +299,7 @@ fn a_spanning_run_saved_and_restored_mid_step_continues_bit_identically() {
     for method in [Method::Dopri5, Method::Dop853] {
         let mut sim = Simulation::new(Variant::System, params(50.0, method), 0.0, 1e-6).unwrap();
         let mut k = 0;
-        while k < 200 || sim.integrator_time() == sim.t {
+        while k < 200 || sim.integrator_time() == sim.t() {
             k += 1;
             sim.advance_to(k as f64 * 1e-4).unwrap();
         }
@@ -307,9 +315,9 @@ fn a_spanning_run_saved_and_restored_mid_step_continues_bit_identically() {
             copy.advance_to(t).unwrap();
             for other in [&restored, &copy] {
                 assert!(
-                    sim.x
+                    sim.x()
                         .iter()
-                        .zip(&other.x)
+                        .zip(other.x())
                         .all(|(a, b)| a.to_bits() == b.to_bits()),
                     "{method:?}: differs at {t}"
                 );

@@ -34,7 +34,7 @@ fn simulate(params: Params, t_end: f64, dt: f64) -> Run {
     for k in 1..=n {
         sim.advance_to(k as f64 * dt).unwrap();
         let o = sim.outputs();
-        r.t.push(sim.t);
+        r.t.push(sim.t());
         r.speed.push(o.speed);
         r.v.push(o.v);
         r.w_tip.push(o.w_tip);
@@ -234,7 +234,7 @@ fn smooth_start_peak(v: f64, t_ramp: f64) -> f64 {
     let mut p: f64 = 0.0;
     for k in 1..=10000 {
         let t = k as f64 * 1e-4;
-        sim.inputs.base_a = if t <= t_ramp + 1e-12 { v / t_ramp } else { 0.0 };
+        sim.inputs_mut().base_a = if t <= t_ramp + 1e-12 { v / t_ramp } else { 0.0 };
         sim.advance_to(t).unwrap();
         p = p.max(sim.outputs().w_tip.abs());
     }
@@ -401,17 +401,17 @@ fn energy_balance_over_a_direct_start_within_tolerance() {
     let inputs = Inputs::default();
     let dt = 1e-5;
     let mut net = 0.0;
-    let mut prev = model.power(0.0, &sim.x, &inputs);
+    let mut prev = model.power(0.0, sim.x(), &inputs);
     let mut supplied = 0.0;
     for k in 1..=30000 {
         sim.advance_to(k as f64 * dt).unwrap();
-        let pw = model.power(sim.t, &sim.x, &inputs);
+        let pw = model.power(sim.t(), sim.x(), &inputs);
         // Trapezoid rule on the net power.
         net += 0.5 * dt * ((prev.input - prev.loss) + (pw.input - pw.loss));
         supplied += 0.5 * dt * (prev.input + pw.input);
         prev = pw;
     }
-    let stored = model.energy(&sim.x);
+    let stored = model.energy(sim.x());
     assert!(supplied > 0.5, "the supply did work: {supplied} J");
     assert!(
         (stored - net).abs() < 2e-4 * supplied,
@@ -515,8 +515,8 @@ fn drive_plus_arm_reproduces_the_system() {
         let h = 1e-4;
         for k in 0..10000 {
             // Jacobi coupling that respects the drive's feedthrough F_arm -> slider.a.
-            drive.inputs.force = arm.outputs().f_base;
-            arm.inputs.base_a = drive.outputs().a;
+            drive.inputs_mut().force = arm.outputs().f_base;
+            arm.inputs_mut().base_a = drive.outputs().a;
             let t = (k + 1) as f64 * h;
             drive.advance_to(t).unwrap();
             arm.advance_to(t).unwrap();
@@ -553,7 +553,7 @@ fn fewer_modes_keep_the_state_size_and_move_mass_into_the_residual() {
     p.arm.n_modes = 1;
     let m1 = Modal::new(&p.arm);
     let r = Simulation::new(Variant::System, p.clone(), 0.0, 1e-6).unwrap();
-    assert_eq!(r.x.len(), NX);
+    assert_eq!(r.x().len(), NX);
     assert!(rel(m1.residual_mass(), m1.mass * (1.0 - 0.613)) < 2e-3);
     let p1 = peak(&simulate(p, 0.5, 1e-4).w_tip);
     let p3 = peak(&simulate(direct(30.0), 0.5, 1e-4).w_tip);

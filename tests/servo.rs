@@ -43,7 +43,7 @@ fn run(variant: Variant, p: Params, t_end: f64, dt: f64) -> Run {
     for k in 1..=n {
         sim.advance_to(k as f64 * dt).unwrap();
         let o = sim.outputs();
-        r.t.push(sim.t);
+        r.t.push(sim.t());
         r.x.push(o.x);
         r.error.push(o.error);
         r.w_tip.push(o.w_tip);
@@ -252,9 +252,9 @@ fn response_at(
         let (s, c) = (w * t).sin_cos();
         let v = [amp * s, amp * w * c, -amp * w * w * s, -amp * w * w * w * c];
         match input {
-            5 => sim.inputs.x_ref = v[0],
-            6 => sim.inputs.speed_ref = v[0],
-            _ => sim.inputs.i_q_ref = v[0],
+            5 => sim.inputs_mut().x_ref = v[0],
+            6 => sim.inputs_mut().speed_ref = v[0],
+            _ => sim.inputs_mut().i_q_ref = v[0],
         }
         for (order, d) in v.iter().enumerate().skip(1) {
             sim.set_input_derivative(input, order, *d);
@@ -421,15 +421,15 @@ fn energy_balance_over_a_move_within_tolerance() {
     let inputs = Inputs::default();
     let dt = 1e-5;
     let (mut net, mut supplied) = (0.0, 0.0);
-    let mut prev = model.power(0.0, &sim.x, &inputs);
+    let mut prev = model.power(0.0, sim.x(), &inputs);
     for k in 1..=40000 {
         sim.advance_to(k as f64 * dt).unwrap();
-        let pw = model.power(sim.t, &sim.x, &inputs);
+        let pw = model.power(sim.t(), sim.x(), &inputs);
         net += 0.5 * dt * ((prev.input - prev.loss) + (pw.input - pw.loss));
         supplied += 0.5 * dt * (prev.input.abs() + pw.input.abs());
         prev = pw;
     }
-    let stored = model.energy(&sim.x);
+    let stored = model.energy(sim.x());
     assert!(supplied > 0.01, "the inverter did work: {supplied} J");
     assert!(
         (stored - net).abs() < 1e-4 * supplied,
@@ -673,21 +673,21 @@ fn directional_derivatives_are_exact_in_the_servo_mode() {
         p.servo.profile = MoveProfile::External;
         let mut sim = Simulation::new(Variant::System, p, 0.2, 1e-6).unwrap();
         let excited = [0.4, -0.3, 2e-4, 30.0, 0.02, 0.04, 4.0, -3.0, 0.1];
-        sim.x[..9].copy_from_slice(&excited);
-        sim.inputs.x_ref = 0.021;
-        sim.inputs.speed_ref = 25.0;
-        sim.inputs.i_q_ref = 0.3;
+        sim.x_mut()[..9].copy_from_slice(&excited);
+        sim.inputs_mut().x_ref = 0.021;
+        sim.inputs_mut().speed_ref = 25.0;
+        sim.inputs_mut().i_q_ref = 0.3;
         for i in 0..NX {
             let mut seed = [0.0; NX];
             seed[i] = 1.0;
             let (_, dx) = sim.directional(&seed, &[0.0; rp_fmu::model::simulation::N_INPUTS]);
             let eps = 1e-7 * rp_fmu::model::system::NOMINALS[i];
-            let (mut xp, mut xm) = (sim.x, sim.x);
+            let (mut xp, mut xm) = (*sim.x(), *sim.x());
             xp[i] += eps;
             xm[i] -= eps;
             let (mut fp, mut fm) = ([0.0; NX], [0.0; NX]);
-            sim.model.rhs(sim.t, &xp, &sim.inputs, &mut fp);
-            sim.model.rhs(sim.t, &xm, &sim.inputs, &mut fm);
+            sim.model.rhs(sim.t(), &xp, sim.inputs(), &mut fp);
+            sim.model.rhs(sim.t(), &xm, sim.inputs(), &mut fm);
             for k in 0..NX {
                 let fd = (fp[k] - fm[k]) / (2.0 * eps);
                 let exact: Dual = dx[k];

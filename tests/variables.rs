@@ -147,3 +147,44 @@ fn start_values_are_the_model_defaults_and_the_instance_serves_them() {
         }
     }
 }
+
+/// A GetReal of kinematic outputs skips the rotor frame's sin_cos: what it computes must be
+/// the full evaluation's value, bit for bit, and what it leaves out must not be served from it.
+#[test]
+fn kinematic_outputs_are_the_full_outputs_less_the_rotor_frame() {
+    use rp_fmu::model::SupplyMode;
+    for kind in ModelKind::ALL {
+        for mode in [SupplyMode::Direct, SupplyMode::Servo] {
+            let mut p = Params::default();
+            p.supply.mode = mode;
+            let Ok(mut sim) = Simulation::new(kind.variant(), p, 0.0, 1e-6) else {
+                continue;
+            };
+            sim.inputs_mut().force = 3.0;
+            sim.inputs_mut().x_ref = 0.02;
+            sim.advance_to(0.013).unwrap();
+            let (full, kin) = (sim.outputs(), sim.kinematic_outputs());
+            let mut expected = full;
+            (expected.a, expected.torque) = (0.0, 0.0);
+            (expected.i_d, expected.i_q, expected.u_d, expected.u_q) = (0.0, 0.0, 0.0, 0.0);
+            assert_eq!(kin, expected, "{kind:?} {mode:?}");
+            // Served through the table, in any order of reads within one batch.
+            let mut ev = variables::Evaluated::default();
+            let mut ev2 = variables::Evaluated::default();
+            let vars: Vec<_> = variables::variables(kind)
+                .filter(|v| v.causality == Causality::Output)
+                .collect();
+            for v in vars.iter().chain(vars.iter().rev()) {
+                let a = variables::get(&sim, &mut ev, v.slot);
+                let b = variables::get(&sim, &mut ev2, v.slot);
+                let mut fresh = variables::Evaluated::default();
+                let c = variables::get(&sim, &mut fresh, v.slot);
+                assert!(
+                    a.to_bits() == c.to_bits() && b.to_bits() == c.to_bits(),
+                    "{}",
+                    v.name
+                );
+            }
+        }
+    }
+}

@@ -87,18 +87,34 @@ fn build(kind: ModelKind) -> Vec<Variable3> {
 
 /// The FMI 3.0 variables of `kind`, ordered by value reference.
 pub fn variables3(kind: ModelKind) -> &'static [Variable3] {
-    static ALL: OnceLock<[Vec<Variable3>; 3]> = OnceLock::new();
-    let all = ALL.get_or_init(|| ModelKind::ALL.map(build));
+    &tables(kind).0
+}
+
+/// Per model, its FMI 3.0 variables and, by value reference, the index of each in them: made
+/// once, together, so that the first lookup allocates nothing (tests/alloc.rs).
+#[allow(clippy::type_complexity)]
+fn tables(kind: ModelKind) -> &'static (Vec<Variable3>, Vec<Option<usize>>) {
+    static ALL: OnceLock<[(Vec<Variable3>, Vec<Option<usize>>); 3]> = OnceLock::new();
+    let all = ALL.get_or_init(|| {
+        ModelKind::ALL.map(|k| {
+            let vars = build(k);
+            let max = vars.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+            let mut index = vec![None; max + 1];
+            for (i, v) in vars.iter().enumerate() {
+                index[v.vr as usize] = Some(i);
+            }
+            (vars, index)
+        })
+    });
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     &all[i]
 }
 
-/// The FMI 3.0 variable of `kind` with value reference `vr`.
+/// The FMI 3.0 variable of `kind` with value reference `vr`: one index into a table (every
+/// fmi3GetFloat64 looks its references up twice, for nValues and for the values).
 pub fn by_vr3(kind: ModelKind, vr: u32) -> Option<&'static Variable3> {
-    let vars = variables3(kind);
-    vars.binary_search_by_key(&vr, |v| v.vr)
-        .ok()
-        .map(|i| &vars[i])
+    let (vars, index) = tables(kind);
+    index.get(vr as usize).copied().flatten().map(|i| &vars[i])
 }
 
 /// The FMI 3.0 variable a table row belongs to and the row's 1-based element index (0 for a

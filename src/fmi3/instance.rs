@@ -418,10 +418,12 @@ impl Instance {
     /// end t + h.
     pub fn begin_step(&mut self, t: f64, h: f64) -> CallResult<(Option<f64>, f64)> {
         let t_end = self.core.check_step(t, h)?;
-        let event = self
-            .core
-            .next_time_event()
-            .filter(|&te| self.event_mode_used && te <= t_end);
+        // Only an importer that uses event mode hears of time events (and pays for asking).
+        let event = if self.event_mode_used {
+            self.core.next_time_event().filter(|&te| te <= t_end)
+        } else {
+            None
+        };
         Ok((event, t_end))
     }
 

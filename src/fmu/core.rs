@@ -79,7 +79,7 @@ impl Core {
 
     /// Current time [s].
     pub fn time(&self) -> f64 {
-        self.sim.t
+        self.sim.t()
     }
 
     /// Whether a failed step asked the importer to stop.
@@ -95,7 +95,7 @@ impl Core {
     /// Rebuilds the simulation from the parameters if they or the experiment changed.
     pub fn rebuild_if_stale(&mut self) -> CallResult {
         if self.stale {
-            let inputs = self.sim.inputs;
+            let inputs = *self.sim.inputs();
             self.sim = Simulation::new(
                 self.kind.variant(),
                 self.params.clone(),
@@ -103,7 +103,7 @@ impl Core {
                 self.tolerance,
             )
             .map_err(|e| Fail::error(e.to_string()))?;
-            self.sim.inputs = inputs;
+            *self.sim.inputs_mut() = inputs;
             self.stale = false;
         }
         Ok(())
@@ -156,7 +156,7 @@ impl Core {
         } else {
             Err(Fail::discard(format!(
                 "outputs became non-finite at t = {}",
-                self.sim.t
+                self.sim.t()
             )))
         }
     }
@@ -181,7 +181,9 @@ impl Core {
             if !v.is_finite() {
                 return Err(Fail::discard(format!(
                     "{} (vr {}) is not finite ({v}) at t = {}",
-                    var.name, var.vr, self.sim.t
+                    var.name,
+                    var.vr,
+                    self.sim.t()
                 )));
             }
             write(k, v);
@@ -225,7 +227,7 @@ impl Core {
         phase: Phase,
     ) -> CallResult {
         let mut params = self.params.clone();
-        let mut inputs = self.sim.inputs;
+        let mut inputs = *self.sim.inputs();
         for item in items {
             let (var, v) = item?;
             Self::settable(var, phase)?;
@@ -239,15 +241,16 @@ impl Core {
         }
         if params != self.params {
             if phase == Phase::Running {
-                let before = self.sim.x;
+                let before = *self.sim.x();
                 variables::retune(&mut self.sim, &params);
-                self.states_changed |= before != self.sim.x;
+                self.states_changed |= before != *self.sim.x();
             } else {
                 self.stale = true;
             }
             self.params = params;
         }
-        self.sim.inputs = inputs;
+        // Any set restarts the integrator at t, whatever the value (see Simulation).
+        *self.sim.inputs_mut() = inputs;
         Ok(())
     }
 
@@ -258,7 +261,7 @@ impl Core {
                 "communication step size must be finite and > 0, got {h}"
             )));
         }
-        let now = self.sim.t;
+        let now = self.sim.t();
         // Communication points are sums of steps: compare them with a tolerance, not ==.
         let eps = 1e-9 * now.abs().max(1.0);
         if !t.is_finite() || (t - now).abs() > eps {
@@ -282,7 +285,7 @@ impl Core {
     /// Integrates to `t_end` (one internal step only, if `one_step`): a failure is a discard
     /// that names the last successful time.
     pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
-        let t = self.sim.t;
+        let t = self.sim.t();
         let result = if one_step {
             self.sim.advance_one_step(t_end).map(|_| ())
         } else {
@@ -295,7 +298,7 @@ impl Core {
             self.terminate_requested = matches!(e, SolverError::NonFinite { .. });
             Fail::discard(format!(
                 "integration from {t} to {t_end} stopped: {e}; the last successful time is {}",
-                self.sim.t
+                self.sim.t()
             ))
         })
     }
@@ -472,7 +475,7 @@ impl Core {
         if !t.is_finite() {
             return Err(Fail::error(format!("time must be finite, got {t}")));
         }
-        self.sim.t = t;
+        self.sim.set_t(t);
         Ok(())
     }
 
@@ -483,7 +486,7 @@ impl Core {
             return Err(Fail::error(format!("state {k} is not finite: {}", x[k])));
         }
         let r = self.states();
-        self.sim.x[r].copy_from_slice(x);
+        self.sim.x_mut()[r].copy_from_slice(x);
         Ok(())
     }
 
@@ -491,7 +494,7 @@ impl Core {
     pub fn continuous_states(&mut self, x: &mut [f64]) -> CallResult {
         self.check_nx(x.len())?;
         self.rebuild_if_stale()?;
-        x.copy_from_slice(&self.sim.x[self.states()]);
+        x.copy_from_slice(&self.sim.x()[self.states()]);
         Ok(())
     }
 
@@ -504,7 +507,7 @@ impl Core {
         if let Some(k) = dx.iter().position(|v| !v.is_finite()) {
             return Err(Fail::discard(format!(
                 "derivative {k} is not finite at t = {}",
-                self.sim.t
+                self.sim.t()
             )));
         }
         Ok(())
@@ -532,7 +535,7 @@ impl Core {
     /// The next time event [s] still ahead: the end of the V/f ramp, the servo move's phase
     /// boundaries (see [`crate::model::Model::next_time_event`]).
     pub fn next_time_event(&self) -> Option<f64> {
-        self.sim.model.next_time_event(self.sim.t)
+        self.sim.model.next_time_event(self.sim.t())
     }
 
     /// Whether a retune moved the continuous states since the last call; clears the flag.

@@ -213,8 +213,8 @@ fn at(model: &Model, t: f64, x: &State, inputs: &Inputs) -> Simulation {
     let mut sim = Simulation::new(model.variant, model.params().clone(), t, 1e-6)
         .unwrap_or_else(|_| unreachable!("the parameters of a built model are valid"));
     sim.model = model.clone();
-    sim.x = *x;
-    sim.inputs = *inputs;
+    *sim.x_mut() = *x;
+    *sim.inputs_mut() = *inputs;
     sim
 }
 

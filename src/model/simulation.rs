@@ -131,70 +131,32 @@ impl Integrator {
 ///
 /// Co-simulation steps ([`Simulation::advance_to`]) span communication points: the integrator
 /// keeps its own time and state, usually ahead of `t`, and values at a communication point come
-/// from its dense output. Whenever something the right-hand side depends on changed between two
-/// calls (the state, the time, an input, a tunable parameter, input derivatives), it restarts
-/// from (`t`, `x`), so that the change takes effect exactly at `t`.
+/// from its dense output. Any write of what the right-hand side depends on (the state, the
+/// time, the inputs, a tunable parameter, input derivatives) goes through a method here that
+/// marks it, whatever the value, and the next step restarts from (`t`, `x`), so that the
+/// change takes effect exactly at `t`: a flag, not a comparison on every call.
 #[derive(Clone, Debug)]
 pub struct Simulation {
     /// The model with its parameters.
     pub model: Model,
     /// The state at `t`.
-    pub x: State,
+    x: State,
     /// Time [s].
-    pub t: f64,
+    t: f64,
     /// Inputs at `t`.
-    pub inputs: Inputs,
+    inputs: Inputs,
     /// Time derivatives of the inputs at `t`, orders 1..=MAX_INPUT_ORDER: over a step the
     /// inputs follow their Taylor polynomial.
     input_derivatives: [[f64; MAX_INPUT_ORDER]; N_INPUTS],
     /// Tolerances in the packed state order the integrator works in.
     tol: Tolerance<NX>,
     integrator: Integrator,
-    /// What the last `advance_to` left: while it still matches, the integrator's time, state
-    /// and first stage continue the same trajectory and the next call resumes from them.
-    ahead: Option<Continuation>,
+    /// Nothing was written since the last `advance_to` succeeded: the integrator's time,
+    /// state and first stage continue the same trajectory and the next call resumes from them.
+    ahead: bool,
     /// The last `advance_to` restarted: a change in two calls in a row says the importer
     /// changes something every step, so the next restart lands exactly on its end.
     restarted: bool,
-}
-
-/// Everything the right-hand side depends on: time, state, inputs and the parameters that can
-/// change on a running model (the others are fixed once the [`Model`] is made, and replacing
-/// the model goes through [`Simulation::new`]).
-#[derive(Clone, Debug)]
-struct Continuation {
-    t: f64,
-    x: State,
-    inputs: Inputs,
-    f: f64,
-    k_u: f64,
-    phase_offset: f64,
-}
-
-impl Continuation {
-    fn of(sim: &Simulation) -> Continuation {
-        let s = &sim.model.params().supply;
-        Continuation {
-            t: sim.t,
-            x: sim.x,
-            inputs: sim.inputs,
-            f: s.f,
-            k_u: s.k_u,
-            phase_offset: sim.model.phase_offset(),
-        }
-    }
-
-    /// Bit for bit (so -0.0 differs from 0.0: the right-hand side could tell them apart).
-    fn matches(&self, sim: &Simulation) -> bool {
-        let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
-        let s = &sim.model.params().supply;
-        same(self.t, sim.t)
-            && self.x.iter().zip(&sim.x).all(|(a, b)| same(*a, *b))
-            && (0..N_INPUTS).all(|i| same(input(&self.inputs, i), input(&sim.inputs, i)))
-            && same(self.f, s.f)
-            && same(self.k_u, s.k_u)
-            && same(self.phase_offset, sim.model.phase_offset())
-    }
 }
 
 impl Simulation {
@@ -213,7 +175,7 @@ impl Simulation {
             input_derivatives: [[0.0; MAX_INPUT_ORDER]; N_INPUTS],
             tol: Tolerance::from_nominals(rtol, &pack(&NOMINALS)),
             integrator,
-            ahead: None,
+            ahead: false,
             // The first call lands on its end: a cold start's first step, bounded by the
             // communication step, costs fewer evaluations than the starting-step guess
             // (measured: 25727 against 26123 rhs at 1e-4 s).
@@ -226,8 +188,42 @@ impl Simulation {
         self.tol.rtol
     }
 
+    /// The state at [`Simulation::t`] (public order).
+    pub fn x(&self) -> &State {
+        &self.x
+    }
+
+    /// Time [s].
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Inputs at [`Simulation::t`].
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    /// The state, to write: the next [`Simulation::advance_to`] restarts from it.
+    pub fn x_mut(&mut self) -> &mut State {
+        self.ahead = false;
+        &mut self.x
+    }
+
+    /// Sets the time [s]: the next [`Simulation::advance_to`] restarts there.
+    pub fn set_t(&mut self, t: f64) {
+        self.ahead = false;
+        self.t = t;
+    }
+
+    /// The inputs, to write: the next [`Simulation::advance_to`] restarts with them.
+    pub fn inputs_mut(&mut self) -> &mut Inputs {
+        self.ahead = false;
+        &mut self.inputs
+    }
+
     /// Sets the `order`-th time derivative (1..=MAX_INPUT_ORDER) of input `i` at the current time.
     pub fn set_input_derivative(&mut self, i: usize, order: usize, value: f64) {
+        self.ahead = false;
         self.input_derivatives[i][order - 1] = value;
     }
 
@@ -243,13 +239,13 @@ impl Simulation {
     /// Whether the next [`Simulation::advance_to`] continues the integrator's trajectory
     /// (nothing changed since the last one) rather than restarting at (`t`, `x`).
     pub fn continues(&self) -> bool {
-        !self.has_input_derivatives() && self.ahead.as_ref().is_some_and(|k| k.matches(self))
+        self.ahead && !self.has_input_derivatives()
     }
 
     /// Makes the next [`Simulation::advance_to`] restart from (`t`, `x`), as if something had
-    /// changed (it lands exactly on its end when the call before restarted too).
+    /// been written (it lands exactly on its end when the call before restarted too).
     pub fn restart(&mut self) {
-        self.ahead = None;
+        self.ahead = false;
     }
 
     /// The integrator's own time [s]: `t` or ahead of it.
@@ -298,7 +294,7 @@ impl Simulation {
             self.integrator
                 .cover(&mut f, model, t_end, !resume && self.restarted, &self.tol)
         };
-        self.ahead = None;
+        self.ahead = false;
         self.restarted = !resume;
         match result {
             Ok(()) => {
@@ -314,8 +310,8 @@ impl Simulation {
             // Re-base the input polynomials at the time reached.
             (self.inputs, self.input_derivatives) =
                 extrapolate(&self.inputs, &self.input_derivatives, self.t - t0);
-        } else if result.is_ok() {
-            self.ahead = Some(Continuation::of(self));
+        } else {
+            self.ahead = result.is_ok();
         }
         result
     }
@@ -340,6 +336,12 @@ impl Simulation {
     /// Outputs at the current time.
     pub fn outputs(&self) -> Outputs {
         self.model.outputs(self.t, &self.x, &self.inputs)
+    }
+
+    /// Outputs at the current time without the slider acceleration and the rotor-frame ones
+    /// (see [`Model::kinematic_outputs`]).
+    pub fn kinematic_outputs(&self) -> Outputs {
+        self.model.kinematic_outputs(self.t, &self.x, &self.inputs)
     }
 
     /// State derivatives at the current time.
@@ -378,10 +380,17 @@ impl Simulation {
 
     /// Retunes the supply frequency [Hz] at the current time (see [`Model::set_supply_frequency`]).
     pub fn set_supply_frequency(&mut self, f: f64) {
-        self.ahead = None;
+        self.ahead = false;
         self.model.set_supply_frequency(self.t, &mut self.x, f);
         // A speed step in the ideal mode is a discontinuity: start the step size afresh.
         with!(&mut self.integrator, s => s.reset_step_size());
+    }
+
+    /// Sets the supply amplitude rule k_U [-] (see [`Model::set_supply_amplitude_rule`]); the
+    /// next step restarts.
+    pub fn set_supply_amplitude_rule(&mut self, k_u: f64) {
+        self.ahead = false;
+        self.model.set_supply_amplitude_rule(k_u);
     }
 
     /// Integrator counters.
@@ -453,7 +462,7 @@ impl Simulation {
             if !(ahead == t || (ahead > t && covered)) {
                 return Err("the saved integrator does not continue from the saved time".into());
             }
-            sim.ahead = Some(Continuation::of(&sim));
+            sim.ahead = true;
         }
         sim.restarted = match d.u8()? {
             0 => false,

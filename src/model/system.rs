@@ -603,6 +603,25 @@ impl Model {
         x: &[T; NX],
         inputs: &Inputs<T>,
     ) -> Outputs<T> {
+        self.outputs_in(t, x, inputs, true)
+    }
+
+    /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d` and
+    /// `u_q` (the slider acceleration and what is computed in the rotor frame), which are
+    /// left 0. A GetReal of speeds, positions, currents or deflections, the common
+    /// co-simulation read, pays for no sin_cos.
+    pub fn kinematic_outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
+        self.outputs_in(t, x, inputs, false)
+    }
+
+    /// The outputs, those of the rotor frame only if `rotor_frame`.
+    fn outputs_in<T: Scalar + Default>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        rotor_frame: bool,
+    ) -> Outputs<T> {
         // What every GetReal batch computes, so kept lean: the slider acceleration is the
         // right-hand side's expression without the supply and the current derivatives (it
         // depends on neither, nor on the time), and one sin_cos serves torque and Park.
@@ -614,8 +633,10 @@ impl Model {
             o.x = x[ix::X];
             o.v = x[ix::V];
             if !self.ideal() {
-                o.a = self.slider_acceleration::<T, Public>(x, inputs, f_base);
                 o.i = Self::currents::<T, Public>(x);
+            }
+            if !self.ideal() && rotor_frame {
+                o.a = self.slider_acceleration::<T, Public>(x, inputs, f_base);
                 let pp = f64::from(self.params.motor.p);
                 let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
                 o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
