@@ -12,9 +12,14 @@
 //!   `RelTol` and the optional `OutputIntervalLength`;
 //! - `README.md`.
 //!
-//! The reference comes from fmu-build's own importer through the C ABI: inputs are set from the
-//! `_in.csv` signals at every communication point before the step (so an output with direct
-//! feedthrough is recorded with the input of the step that led to it, as FMPy records it).
+//! The reference comes from fmu-build's own importer through the C ABI, with the calls FMPy
+//! 0.3.32's `simulate_fmu` makes (fmpy/simulation.py, `simulateCS` and `Input.apply`): inputs
+//! set from the `_in.csv` signals in initialization mode and at every communication point
+//! before the step (so an output with direct feedthrough is recorded with the input of the
+//! step that led to it), communication points `start + k * step` and each step size their
+//! difference. Every set restarts the FMU's integrator (see the README's DoStep paragraph), so
+//! the two importers integrate the same steps and FMPy reproduces `_ref.csv` to the rounding
+//! of its interpolated inputs.
 
 use crate::importer::{self, grid, number, Fmu, Recorder, Table};
 use anyhow::{ensure, Context, Result};
@@ -184,17 +189,22 @@ pub fn simulate_with_inputs(
     inst.exit_initialization_mode()?;
     let mut table = Table::new(outputs.to_vec());
     table.push(opts.start, &recorder.read(&mut inst)?);
-    for (k, (t, h)) in steps.iter().enumerate() {
-        inst.set_reals(&vrs, &values(*t))
-            .with_context(|| format!("inputs at t = {t}"))?;
-        inst.do_step(*t, *h)
-            .with_context(|| format!("communication step {k} at t = {t}"))?;
-        let now = if k + 1 < steps.len() {
-            opts.start + (k + 1) as f64 * opts.step
+    // FMPy's communication points: start + k * step, the last one the stop time; each step
+    // the difference of two points, not `step` itself (they differ in the last bits).
+    let point = |k: usize| {
+        if k < steps.len() {
+            opts.start + k as f64 * opts.step
         } else {
             opts.stop
-        };
-        table.push(now, &recorder.read(&mut inst)?);
+        }
+    };
+    for k in 0..steps.len() {
+        let (t, next) = (point(k), point(k + 1));
+        inst.set_reals(&vrs, &values(t))
+            .with_context(|| format!("inputs at t = {t}"))?;
+        inst.do_step(t, next - t)
+            .with_context(|| format!("communication step {k} at t = {t}"))?;
+        table.push(next, &recorder.read(&mut inst)?);
     }
     inst.terminate()?;
     Ok(table)

@@ -80,8 +80,11 @@ fn tree_follows_the_cross_check_layout() {
 }
 
 #[test]
-fn with_zero_inputs_the_reference_is_the_plain_run() {
-    // RPSystem's inputs are all zero: feeding them changes nothing.
+fn with_zero_inputs_the_reference_is_the_plain_run_to_the_integration_accuracy() {
+    // RPSystem's inputs are all zero: feeding them changes no value, but every set restarts
+    // the integrator at the communication point (the README's DoStep paragraph), so the fed
+    // run lands on every point where the plain run's steps span them: the same trajectory to
+    // the tolerance, not to the bit.
     let path = common::fmu("RPSystem");
     let opts = CrossCheckOptions {
         stop: 0.2,
@@ -108,7 +111,22 @@ fn with_zero_inputs_the_reference_is_the_plain_run() {
         },
     )
     .unwrap();
-    assert_eq!(fed, plain);
+    assert_eq!((&fed.names, &fed.time), (&plain.names, &plain.time));
+    assert_ne!(fed.columns, plain.columns, "the sets restarted nothing");
+    for ((name, a), b) in fed.names.iter().zip(&fed.columns).zip(&plain.columns) {
+        let peak = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let err = a
+            .iter()
+            .zip(b)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+            / peak;
+        println!("{name}: {err:.2e} of its peak");
+        // Measured: 3e-8 (slider.x) to 2.6e-5 (slider.v) of the peaks; slider.a 7.7e-4, as it
+        // carries the stiffness force of the 326 Hz mode, whose amplitude is near the absolute
+        // tolerance (nominal x RelTol), where two step sequences differ most.
+        let bound = if name == "slider.a" { 2e-3 } else { 1e-4 };
+        assert!(err < bound, "{name} differs by {err:e} of its peak");
+    }
 }
 
 #[test]

@@ -92,10 +92,14 @@ def test_fmpy_reproduces_the_reference(resimulated, model):
     idx = np.searchsorted(r["time"], ref["time"] - 1e-12)
     assert np.all(idx < len(r)), "FMPy's result ends before the reference"
     assert np.max(np.abs(r["time"][idx] - ref["time"])) < 1e-12
-    # The bound is the integration accuracy (RelTol 1e-6), not bit-equality: FMPy computes a held
-    # input as w0 v + (1 - w0) v, an ulp off v, so the FMU restarts its integrator at those
-    # communication points (a set input takes effect exactly there), while the importer that
-    # wrote _ref.csv passes v itself and lets the integrator's steps span them.
+    # Bit-equality is not the bound, the rounding of the inputs is: fmu-build's reference importer
+    # makes FMPy's calls (inputs set in initialization mode and before every step, points
+    # start + k * step, step sizes their differences), and every set restarts the FMU's integrator
+    # at that point whatever the value, so both integrate the same steps. What is left is FMPy's
+    # input interpolation, w0 v0 + (1 - w0) v1, a few ulps off the reference's v0 + (v1 - v0) s:
+    # measured 0 (RPSystem, zero inputs), 3e-18 (RPDrive) and 6e-15 (FlexibleArm's 326 Hz mode)
+    # of each output's peak; 1e-12 leaves room for another libm, not for a different step sequence
+    # (which differs by 1e-5 and more: git log 8bc5def).
     worst = 0.0
     errors = {}
     for name in ref.dtype.names[1:]:
@@ -103,11 +107,6 @@ def test_fmpy_reproduces_the_reference(resimulated, model):
         errors[name] = float(np.max(np.abs(r[name][idx] - ref[name]))) / scale
         worst = max(worst, errors[name])
     print(f"{model}: largest differences of each output's peak: {errors}")
-    # The higher arm modes (116 and 326 Hz), and the base force and slider acceleration that carry its
-    # stiffness force, have amplitudes near the integrator's absolute tolerance (nominal x
-    # RelTol): two step sequences differ there by several percent of their small peaks.
-    loose = {"arm.w_mode[2]": 1e-3, "arm.w_mode[3]": 0.1, "arm.F_base": 1e-2, "slider.a": 1e-2}
     for name, err in errors.items():
-        bound = loose.get(name, 1e-4)
-        assert err <= bound, f"{model}: {name} differs from the reference by {err:.3g} of its peak"
+        assert err <= 1e-12, f"{model}: {name} differs from the reference by {err:.3g} of its peak"
     print(f"{model}: FMPy reproduces {len(ref.dtype.names) - 1} reference signals to {worst:.3g} of their peaks")
