@@ -12,8 +12,8 @@
 
 use super::codec::{Dec, Enc};
 use super::solver::{
-    combine, first_non_finite, initial_step, load_vectors, save_vectors, Control, SolverError,
-    Stats, Tolerance, Track,
+    combine, first_non_finite, initial_step, load_vectors, save_vectors, shared_methods, Control,
+    SolverError, Stats, Tolerance, Track,
 };
 
 /// Nodes c_i: the twelve stages (c_12 = 1, evaluated at the step's end), the end point
@@ -71,144 +71,9 @@ pub struct Dop853<const N: usize> {
     dense: [[f64; N]; 8],
 }
 
-impl<const N: usize> Default for Dop853<N> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+shared_methods!(Dop853, stages: 16, dense: 8, last: LAST, control: CONTROL8);
 
 impl<const N: usize> Dop853<N> {
-    /// An integrator with no step history, at t = 0, x = 0.
-    pub fn new() -> Self {
-        Dop853 {
-            track: Track::new(),
-            k: [[0.0; N]; 16],
-            x_stage: [0.0; N],
-            x_new: [0.0; N],
-            dense: [[0.0; N]; 8],
-        }
-    }
-
-    /// Integrates only the components in `active` (see [`super::solver::Dopri5::set_active`]).
-    ///
-    /// # Panics
-    /// If the range is empty or reaches past N.
-    pub fn set_active(&mut self, active: std::ops::Range<usize>) {
-        self.track.set_active(active);
-    }
-
-    /// The components being integrated.
-    pub fn active(&self) -> std::ops::Range<usize> {
-        self.track.lo..self.track.hi
-    }
-
-    /// Forgets the step-size history (after a discontinuity of the state).
-    pub fn reset_step_size(&mut self) {
-        self.track.h = 0.0;
-        self.track.fac_old = 1e-4;
-    }
-
-    /// The step size the next step will try [s] (0 before the first step).
-    pub fn next_step_size(&self) -> f64 {
-        self.track.h
-    }
-
-    /// Largest internal step [s].
-    pub fn set_max_step(&mut self, h_max: f64) {
-        self.track.h_max = h_max;
-    }
-
-    /// Most internal steps (accepted or rejected) one [`Dop853::advance`] may take.
-    pub fn set_step_budget(&mut self, steps: u64) {
-        self.track.max_steps = steps;
-    }
-
-    /// Most internal steps one call may take.
-    pub fn step_budget(&self) -> u64 {
-        self.track.max_steps
-    }
-
-    /// Counters.
-    pub fn stats(&self) -> Stats {
-        self.track.stats
-    }
-
-    /// Time reached [s].
-    pub fn time(&self) -> f64 {
-        self.track.t
-    }
-
-    /// State at [`Dop853::time`].
-    pub fn state(&self) -> &[f64; N] {
-        &self.track.x
-    }
-
-    /// Moves to (`t` [s], `x`), keeping the step-size memory; the next step evaluates f there.
-    pub fn restart(&mut self, t: f64, x: &[f64; N]) {
-        self.track.restart(t, x);
-        self.hold_inactive();
-    }
-
-    /// Components outside the active range keep their values in every stage: set once here,
-    /// since the steps write only the active ones.
-    fn hold_inactive(&mut self) {
-        self.x_stage = self.track.x;
-        self.x_new = self.track.x;
-    }
-
-    /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
-    pub fn forget_first_stage(&mut self) {
-        self.track.first_stage = false;
-    }
-
-    /// One accepted step toward `limit` (see [`super::solver::Dopri5::step`]).
-    pub fn step<F>(
-        &mut self,
-        f: &mut F,
-        limit: f64,
-        tol: &Tolerance<N>,
-        steps: &mut u64,
-    ) -> Result<(), SolverError>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        if !self.track.first_stage {
-            f(self.track.t, &self.track.x, &mut self.k[LAST]);
-            self.track.stats.rhs_evals += 1;
-            self.track.check_start(&self.k[LAST])?;
-            self.track.first_stage = true;
-        }
-        self.k[0] = self.k[LAST];
-        // Every try overwrites the slot; an accepted step refills it.
-        self.track.first_stage = false;
-        if self.track.h <= 0.0 {
-            let (k0, rest) = self.k.split_first_mut().expect("sixteen stages");
-            self.track.h = initial_step(
-                f,
-                &mut self.track,
-                k0,
-                &mut rest[0],
-                &mut self.x_stage,
-                tol,
-                CONTROL8.order,
-            );
-        }
-        let mut rejected = false;
-        loop {
-            let p = self.track.plan(limit, steps)?;
-            self.stages(f, p.h, p.t_new);
-            let err = self.error_norm(p.h, tol);
-            if err <= 1.0 {
-                self.track.check_active(&self.x_new)?;
-                self.dense[0] = self.track.x;
-                self.track.accept(&CONTROL8, &p, &self.x_new, err, rejected);
-                return Ok(());
-            }
-            self.track.reject(&CONTROL8, &p, err);
-            rejected = true;
-        }
-    }
-
     /// Prepares [`Dop853::interpolate`] for the last step: three more stages and the seven
     /// coefficient vectors (Hairer's CONTD8 form).
     pub fn dense_output<F>(&mut self, f: &mut F)
@@ -296,57 +161,6 @@ impl<const N: usize> Dop853<N> {
         }
     }
 
-    /// Whether [`Dop853::interpolate`] can give the state at `t` [s]: inside the last step,
-    /// with its dense output prepared.
-    pub fn covers(&self, t: f64) -> bool {
-        self.track.dense_ready && self.track.t_old <= t && t <= self.track.t
-    }
-
-    /// Integrates `x' = f(t, x)` from `*t` to exactly `t_end` (see
-    /// [`super::solver::Dopri5::advance`]).
-    pub fn advance<F>(
-        &mut self,
-        mut f: F,
-        t: &mut f64,
-        x: &mut [f64; N],
-        t_end: f64,
-        tol: &Tolerance<N>,
-    ) -> Result<(), SolverError>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        self.restart(*t, x);
-        let mut steps = 0;
-        let mut result = first_non_finite(x)
-            .map_or(Ok(()), |index| Err(SolverError::NonFinite { t: *t, index }));
-        while result.is_ok() && self.track.t < t_end {
-            result = self.step(&mut f, t_end, tol, &mut steps);
-        }
-        *t = self.track.t;
-        *x = self.track.x;
-        result
-    }
-
-    /// One step of size `h` from (`t`, `x`) without error control (for convergence tests); its
-    /// dense output can be asked for afterwards.
-    pub fn fixed_step<F>(&mut self, mut f: F, t: f64, x: &mut [f64; N], h: f64)
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        self.track.restart(t, x);
-        self.x_stage = *x;
-        self.x_new = *x;
-        f(t, x, &mut self.k[0]);
-        self.stages(&mut f, h, t + h);
-        // Taken over like an accepted step, so that its dense output can be asked for.
-        self.dense[0] = *x;
-        self.track.t_old = t;
-        self.track.h_old = h;
-        self.track.t = t + h;
-        self.track.x = self.x_new;
-        *x = self.x_new;
-    }
-
     /// Stages 2..12 from `self.k[0]` = f(t, x) and the 8th-order solution in `x_new` with
     /// f there in slot 12. Stage 12 and the end point are evaluated at `t_new`.
     fn stages<F>(&mut self, f: &mut F, h: f64, t_new: f64)
@@ -427,22 +241,5 @@ impl<const N: usize> Dop853<N> {
         let deno = err5 + 0.01 * err3;
         let deno = if deno <= 0.0 { 1.0 } else { deno };
         h.abs() * err5 * (1.0 / (n as f64 * deno)).sqrt()
-    }
-
-    /// Appends everything that carries over from one step to the next (see
-    /// [`Dop853::load`]).
-    pub fn save(&self, e: &mut Enc) {
-        self.track.save(e);
-        e.f64s(&self.k[LAST]);
-        save_vectors(e, &self.dense);
-    }
-
-    /// Reads what [`Dop853::save`] wrote, checking every value (the active range stays).
-    pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
-        self.track.load(d)?;
-        self.hold_inactive();
-        let (first, dense) = (self.track.first_stage, self.track.dense_ready);
-        load_vectors(d, std::slice::from_mut(&mut self.k[LAST]), first)?;
-        load_vectors(d, &mut self.dense, dense)
     }
 }

@@ -474,6 +474,230 @@ macro_rules! combine {
 }
 pub(crate) use combine;
 
+/// The methods both Runge–Kutta pairs share, written once: everything but the stages, the
+/// error norm and the continuous extension. `$ty` is the integrator's type (with fields
+/// `track`, `k` (`$stages` stage vectors, slot `$last` holding f at the end of an accepted
+/// step), `x_stage`, `x_new` and `dense` (`$dense` vectors)), `$control` its step-size
+/// controller; it implements `stages(f, h, t_new)` (the stages from `k[0]`, the solution in
+/// `x_new`, f there in `k[$last]`) and `error_norm(h, tol)`.
+macro_rules! shared_methods {
+    ($ty:ident, stages: $stages:literal, dense: $dense:literal, last: $last:expr, control: $control:expr) => {
+        impl<const N: usize> Default for $ty<N> {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+
+        impl<const N: usize> $ty<N> {
+            /// An integrator with no step history, at t = 0, x = 0.
+            pub fn new() -> Self {
+                $ty {
+                    track: Track::new(),
+                    k: [[0.0; N]; $stages],
+                    x_stage: [0.0; N],
+                    x_new: [0.0; N],
+                    dense: [[0.0; N]; $dense],
+                }
+            }
+
+            /// Integrates only the components in `active` (a range within 0..N) from now on; the others
+            /// keep their values and their derivatives are not looked at.
+            ///
+            /// # Panics
+            /// If the range is empty or reaches past N.
+            pub fn set_active(&mut self, active: std::ops::Range<usize>) {
+                self.track.set_active(active);
+            }
+
+            /// The components being integrated.
+            pub fn active(&self) -> std::ops::Range<usize> {
+                self.track.lo..self.track.hi
+            }
+
+            /// Forgets the step-size history (after a discontinuity of the state).
+            pub fn reset_step_size(&mut self) {
+                self.track.h = 0.0;
+                self.track.fac_old = 1e-4;
+            }
+
+            /// The step size the next step will try [s] (0 before the first step).
+            pub fn next_step_size(&self) -> f64 {
+                self.track.h
+            }
+
+            /// Largest internal step [s].
+            pub fn set_max_step(&mut self, h_max: f64) {
+                self.track.h_max = h_max;
+            }
+
+            /// Most internal steps (accepted or rejected) one [`Self::advance`] may take.
+            pub fn set_step_budget(&mut self, steps: u64) {
+                self.track.max_steps = steps;
+            }
+
+            /// Most internal steps one call may take.
+            pub fn step_budget(&self) -> u64 {
+                self.track.max_steps
+            }
+
+            /// Counters.
+            pub fn stats(&self) -> Stats {
+                self.track.stats
+            }
+
+            /// Time reached [s].
+            pub fn time(&self) -> f64 {
+                self.track.t
+            }
+
+            /// State at [`Self::time`].
+            pub fn state(&self) -> &[f64; N] {
+                &self.track.x
+            }
+
+            /// Moves to (`t` [s], `x`), keeping the step-size memory: the next step evaluates f there
+            /// afresh (the inputs or the state may have changed).
+            pub fn restart(&mut self, t: f64, x: &[f64; N]) {
+                self.track.restart(t, x);
+                self.hold_inactive();
+            }
+
+            /// Components outside the active range keep their values in every stage: set once here,
+            /// since the steps write only the active ones.
+            fn hold_inactive(&mut self) {
+                self.x_stage = self.track.x;
+                self.x_new = self.track.x;
+            }
+
+            /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
+            pub fn forget_first_stage(&mut self) {
+                self.track.first_stage = false;
+            }
+
+            /// Takes one accepted step from [`Self::time`] of the controller's size, or shorter to
+            /// land exactly on `limit` [s] (which must lie ahead); rejected tries are repeated. Every
+            /// try counts against `steps`, which may not pass the step budget. On error the
+            /// integrator stays where it was.
+            pub fn step<F>(
+                &mut self,
+                f: &mut F,
+                limit: f64,
+                tol: &Tolerance<N>,
+                steps: &mut u64,
+            ) -> Result<(), SolverError>
+            where
+                F: FnMut(f64, &[f64; N], &mut [f64; N]),
+            {
+                if !self.track.first_stage {
+                    f(self.track.t, &self.track.x, &mut self.k[$last]);
+                    self.track.stats.rhs_evals += 1;
+                    self.track.check_start(&self.k[$last])?;
+                    self.track.first_stage = true;
+                }
+                self.k[0] = self.k[$last];
+                // Every try overwrites the slot; an accepted step refills it.
+                self.track.first_stage = false;
+                if self.track.h <= 0.0 {
+                    let (k0, rest) = self.k.split_first_mut().expect("the first stage and more");
+                    self.track.h = initial_step(
+                        f,
+                        &mut self.track,
+                        k0,
+                        &mut rest[0],
+                        &mut self.x_stage,
+                        tol,
+                        $control.order,
+                    );
+                }
+                let mut rejected = false;
+                loop {
+                    let p = self.track.plan(limit, steps)?;
+                    self.stages(f, p.h, p.t_new);
+                    let err = self.error_norm(p.h, tol);
+                    if err <= 1.0 {
+                        self.track.check_active(&self.x_new)?;
+                        self.dense[0] = self.track.x;
+                        self.track.accept(&$control, &p, &self.x_new, err, rejected);
+                        return Ok(());
+                    }
+                    self.track.reject(&$control, &p, err);
+                    rejected = true;
+                }
+            }
+
+            /// Whether [`Self::interpolate`] can give the state at `t` [s]: inside the last step,
+            /// with its dense output prepared.
+            pub fn covers(&self, t: f64) -> bool {
+                self.track.dense_ready && self.track.t_old <= t && t <= self.track.t
+            }
+
+            /// Integrates `x' = f(t, x)` from `*t` to exactly `t_end`, updating `t` and `x` step by step.
+            /// On error, `t` and `x` hold the last accepted step.
+            pub fn advance<F>(
+                &mut self,
+                mut f: F,
+                t: &mut f64,
+                x: &mut [f64; N],
+                t_end: f64,
+                tol: &Tolerance<N>,
+            ) -> Result<(), SolverError>
+            where
+                F: FnMut(f64, &[f64; N], &mut [f64; N]),
+            {
+                self.restart(*t, x);
+                let mut steps = 0;
+                let mut result = first_non_finite(x)
+                    .map_or(Ok(()), |index| Err(SolverError::NonFinite { t: *t, index }));
+                while result.is_ok() && self.track.t < t_end {
+                    result = self.step(&mut f, t_end, tol, &mut steps);
+                }
+                *t = self.track.t;
+                *x = self.track.x;
+                result
+            }
+
+            /// One step of size `h` from (`t`, `x`) without error control (for convergence tests); its
+            /// dense output can be asked for afterwards.
+            pub fn fixed_step<F>(&mut self, mut f: F, t: f64, x: &mut [f64; N], h: f64)
+            where
+                F: FnMut(f64, &[f64; N], &mut [f64; N]),
+            {
+                self.track.restart(t, x);
+                self.x_stage = *x;
+                self.x_new = *x;
+                f(t, x, &mut self.k[0]);
+                self.stages(&mut f, h, t + h);
+                // Taken over like an accepted step, so that its dense output can be asked for.
+                self.dense[0] = *x;
+                self.track.t_old = t;
+                self.track.h_old = h;
+                self.track.t = t + h;
+                self.track.x = self.x_new;
+                *x = self.x_new;
+            }
+
+            /// Appends everything that carries over from one step to the next (see
+            /// [`Self::load`]): position, controller, counters, the first stage and the last step's
+            /// continuous extension.
+            pub fn save(&self, e: &mut Enc) {
+                self.track.save(e);
+                e.f64s(&self.k[$last]);
+                save_vectors(e, &self.dense);
+            }
+
+            /// Reads what [`Self::save`] wrote, checking every value (the active range stays).
+            pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
+                self.track.load(d)?;
+                self.hold_inactive();
+                let (first, dense) = (self.track.first_stage, self.track.dense_ready);
+                load_vectors(d, std::slice::from_mut(&mut self.k[$last]), first)?;
+                load_vectors(d, &mut self.dense, dense)
+            }
+        }
+    };
+}
+pub(crate) use shared_methods;
+
 const C2: f64 = 1.0 / 5.0;
 const C3: f64 = 3.0 / 10.0;
 const C4: f64 = 4.0 / 5.0;
@@ -540,149 +764,9 @@ pub struct Dopri5<const N: usize> {
     dense: [[f64; N]; 5],
 }
 
-impl<const N: usize> Default for Dopri5<N> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+shared_methods!(Dopri5, stages: 7, dense: 5, last: 6, control: CONTROL5);
 
 impl<const N: usize> Dopri5<N> {
-    /// An integrator with no step history, at t = 0, x = 0.
-    pub fn new() -> Self {
-        Dopri5 {
-            track: Track::new(),
-            k: [[0.0; N]; 7],
-            x_stage: [0.0; N],
-            x_new: [0.0; N],
-            dense: [[0.0; N]; 5],
-        }
-    }
-
-    /// Integrates only the components in `active` (a range within 0..N) from now on; the others
-    /// keep their values and their derivatives are not looked at.
-    ///
-    /// # Panics
-    /// If the range is empty or reaches past N.
-    pub fn set_active(&mut self, active: std::ops::Range<usize>) {
-        self.track.set_active(active);
-    }
-
-    /// The components being integrated.
-    pub fn active(&self) -> std::ops::Range<usize> {
-        self.track.lo..self.track.hi
-    }
-
-    /// Forgets the step-size history (after a discontinuity of the state).
-    pub fn reset_step_size(&mut self) {
-        self.track.h = 0.0;
-        self.track.fac_old = 1e-4;
-    }
-
-    /// The step size the next step will try [s] (0 before the first step).
-    pub fn next_step_size(&self) -> f64 {
-        self.track.h
-    }
-
-    /// Largest internal step [s].
-    pub fn set_max_step(&mut self, h_max: f64) {
-        self.track.h_max = h_max;
-    }
-
-    /// Most internal steps (accepted or rejected) one [`Dopri5::advance`] may take.
-    pub fn set_step_budget(&mut self, steps: u64) {
-        self.track.max_steps = steps;
-    }
-
-    /// Most internal steps one call may take.
-    pub fn step_budget(&self) -> u64 {
-        self.track.max_steps
-    }
-
-    /// Counters.
-    pub fn stats(&self) -> Stats {
-        self.track.stats
-    }
-
-    /// Time reached [s].
-    pub fn time(&self) -> f64 {
-        self.track.t
-    }
-
-    /// State at [`Dopri5::time`].
-    pub fn state(&self) -> &[f64; N] {
-        &self.track.x
-    }
-
-    /// Moves to (`t` [s], `x`), keeping the step-size memory: the next step evaluates f there
-    /// afresh (the inputs or the state may have changed).
-    pub fn restart(&mut self, t: f64, x: &[f64; N]) {
-        self.track.restart(t, x);
-        self.hold_inactive();
-    }
-
-    /// Components outside the active range keep their values in every stage: set once here,
-    /// since the steps write only the active ones.
-    fn hold_inactive(&mut self) {
-        self.x_stage = self.track.x;
-        self.x_new = self.track.x;
-    }
-
-    /// Makes the next step evaluate f(t, x) afresh (the right-hand side may jump at t).
-    pub fn forget_first_stage(&mut self) {
-        self.track.first_stage = false;
-    }
-
-    /// Takes one accepted step from [`Dopri5::time`] of the controller's size, or shorter to
-    /// land exactly on `limit` [s] (which must lie ahead); rejected tries are repeated. Every
-    /// try counts against `steps`, which may not pass the step budget. On error the
-    /// integrator stays where it was.
-    pub fn step<F>(
-        &mut self,
-        f: &mut F,
-        limit: f64,
-        tol: &Tolerance<N>,
-        steps: &mut u64,
-    ) -> Result<(), SolverError>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        if !self.track.first_stage {
-            f(self.track.t, &self.track.x, &mut self.k[6]);
-            self.track.stats.rhs_evals += 1;
-            self.track.check_start(&self.k[6])?;
-            self.track.first_stage = true;
-        }
-        self.k[0] = self.k[6];
-        // Every try overwrites the slot; an accepted step refills it.
-        self.track.first_stage = false;
-        if self.track.h <= 0.0 {
-            let (k0, rest) = self.k.split_first_mut().expect("seven stages");
-            self.track.h = initial_step(
-                f,
-                &mut self.track,
-                k0,
-                &mut rest[0],
-                &mut self.x_stage,
-                tol,
-                CONTROL5.order,
-            );
-        }
-        let mut rejected = false;
-        loop {
-            let p = self.track.plan(limit, steps)?;
-            self.stages(f, p.h, p.t_new);
-            let err = self.error_norm(p.h, tol);
-            if err <= 1.0 {
-                self.track.check_active(&self.x_new)?;
-                self.dense[0] = self.track.x;
-                self.track.accept(&CONTROL5, &p, &self.x_new, err, rejected);
-                return Ok(());
-            }
-            self.track.reject(&CONTROL5, &p, err);
-            rejected = true;
-        }
-    }
-
     /// Prepares [`Dopri5::interpolate`] for the last step (DOPRI5's extension needs no further
     /// evaluation of f; the argument keeps the two methods' calls alike).
     pub fn dense_output<F>(&mut self, _f: &mut F)
@@ -726,57 +810,6 @@ impl<const N: usize> Dopri5<N> {
         for i in 0..n {
             out[i] = x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * r4[i])));
         }
-    }
-
-    /// Whether [`Dopri5::interpolate`] can give the state at `t` [s]: inside the last step,
-    /// with its dense output prepared.
-    pub fn covers(&self, t: f64) -> bool {
-        self.track.dense_ready && self.track.t_old <= t && t <= self.track.t
-    }
-
-    /// Integrates `x' = f(t, x)` from `*t` to exactly `t_end`, updating `t` and `x` step by step.
-    /// On error, `t` and `x` hold the last accepted step.
-    pub fn advance<F>(
-        &mut self,
-        mut f: F,
-        t: &mut f64,
-        x: &mut [f64; N],
-        t_end: f64,
-        tol: &Tolerance<N>,
-    ) -> Result<(), SolverError>
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        self.restart(*t, x);
-        let mut steps = 0;
-        let mut result = first_non_finite(x)
-            .map_or(Ok(()), |index| Err(SolverError::NonFinite { t: *t, index }));
-        while result.is_ok() && self.track.t < t_end {
-            result = self.step(&mut f, t_end, tol, &mut steps);
-        }
-        *t = self.track.t;
-        *x = self.track.x;
-        result
-    }
-
-    /// One step of size `h` from (`t`, `x`) without error control (for convergence tests); its
-    /// dense output can be asked for afterwards.
-    pub fn fixed_step<F>(&mut self, mut f: F, t: f64, x: &mut [f64; N], h: f64)
-    where
-        F: FnMut(f64, &[f64; N], &mut [f64; N]),
-    {
-        self.track.restart(t, x);
-        self.x_stage = *x;
-        self.x_new = *x;
-        f(t, x, &mut self.k[0]);
-        self.stages(&mut f, h, t + h);
-        // Taken over like an accepted step, so that its dense output can be asked for.
-        self.dense[0] = *x;
-        self.track.t_old = t;
-        self.track.h_old = h;
-        self.track.t = t + h;
-        self.track.x = self.x_new;
-        *x = self.x_new;
     }
 
     /// Stages 2..7 from `self.k[0]` = f(t, x); leaves the 5th-order solution in `x_new`. The
@@ -834,23 +867,5 @@ impl<const N: usize> Dopri5<N> {
             sum += r * r;
         }
         (sum / n as f64).sqrt()
-    }
-
-    /// Appends everything that carries over from one step to the next (see
-    /// [`Dopri5::load`]): position, controller, counters, the first stage and the last step's
-    /// continuous extension.
-    pub fn save(&self, e: &mut Enc) {
-        self.track.save(e);
-        e.f64s(&self.k[6]);
-        save_vectors(e, &self.dense);
-    }
-
-    /// Reads what [`Dopri5::save`] wrote, checking every value (the active range stays).
-    pub fn load(&mut self, d: &mut Dec) -> Result<(), String> {
-        self.track.load(d)?;
-        self.hold_inactive();
-        let (first, dense) = (self.track.first_stage, self.track.dense_ready);
-        load_vectors(d, std::slice::from_mut(&mut self.k[6]), first)?;
-        load_vectors(d, &mut self.dense, dense)
     }
 }
