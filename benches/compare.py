@@ -229,8 +229,21 @@ def main():
     ok = lambda b: "met   " if b else "MISSED"  # noqa: E731
     # Accuracy = speed RMS error and peak-tip error; where row 1 at tolerance 1e-6 is less
     # accurate than the other row, the comparison is with the fastest row-1 run at a tighter
-    # tolerance that is as accurate in both.
-    as_good = lambda a, b: a["rms"] <= b["rms"] and a["peak"] <= b["peak"]  # noqa: E731
+    # tolerance that is as accurate in both. "As accurate" allows each error EQUAL_WITHIN above
+    # the other's: the finest rung of the tolerance ladder (1e-6 -> 7e-7) moves the errors by
+    # about 30 %, so a few percent say nothing about which run is more accurate (two runs of the
+    # same method, Hairer's DOP853, at the same tolerance differ by that much from their step
+    # sequences alone); an error below RESOLVED times the reference's own (its difference from
+    # the same run at a 10 x looser tolerance) counts as zero.
+    EQUAL_WITHIN, RESOLVED = 1.10, 10.0
+    as_good = lambda a, b: all(  # noqa: E731
+        a[k] <= max(EQUAL_WITHIN * b[k], RESOLVED * ref_check[k]) for k in ("rms", "peak")
+    )
+    print(
+        f"  (equal accuracy: speed RMS and peak-tip errors each at most {100 * (EQUAL_WITHIN - 1):.0f} % "
+        f"above the other row's, or below {RESOLVED:g} x the reference's own: the tolerance ladder's "
+        f"finest step moves them by about 30 %)"
+    )
     for h in row1:
         native = sorted((r for r in rows if r[0] in ("1", "1'") and r[2] == h), key=lambda r: r[3])
         for num, want in (("4", 100.0), ("3", 30.0)):
