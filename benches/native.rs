@@ -613,6 +613,55 @@ fn in_process_calls(h: f64) -> (Duration, u64, u64) {
     }
 }
 
+/// [`in_process_calls`] through the FMI 3.0 exports: fmi3DoStep + fmi3GetFloat64(speed, tip)
+/// at step `h`, the loop's time (for `perf record` of the FMI 3.0 per-call path).
+fn in_process_calls3(h: f64) -> Duration {
+    use rp_fmu::fmi3::exports::*;
+    use rp_fmu::fmi3::types::*;
+    let kind = rp_fmu::variables::ModelKind::RpSystem;
+    let token = CString::new(rp_fmu::fmi3::description::token(kind)).expect("no NUL");
+    let vr_f = rp_fmu::variables::variables(kind)
+        .find(|v| v.name == "supply.f")
+        .expect("supply.f")
+        .vr;
+    let vrs = [200u32, 220u32];
+    // SAFETY: the FMI 3.0 calling sequence with valid arguments; the instance is freed.
+    unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            c"calls".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            0,
+            0,
+            0,
+            0,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            None,
+        );
+        assert!(!c.is_null(), "fmi3InstantiateCoSimulation in process");
+        assert_eq!(fmi3SetFloat64(c, &vr_f, 1, &F_SUPPLY, 1), fmi3OK);
+        assert_eq!(fmi3EnterInitializationMode(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
+        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
+        let mut v = [0.0; 2];
+        let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
+        let t0 = Instant::now();
+        for k in 0..n_steps(h) {
+            let st = fmi3DoStep(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
+            assert_eq!(st, fmi3OK, "fmi3DoStep");
+            assert_eq!(
+                fmi3GetFloat64(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2),
+                fmi3OK
+            );
+        }
+        let elapsed = t0.elapsed();
+        fmi3FreeInstance(c);
+        elapsed
+    }
+}
+
 /// The fastest of `n` runs: on a machine shared with other work, the run least disturbed.
 fn repeat(n: usize, mut f: impl FnMut() -> Duration) -> Duration {
     (0..n).map(|_| f()).min().expect("n > 0")
@@ -683,6 +732,19 @@ fn main() {
         let n = n_steps(h) as f64;
         println!(
             "step {h:e}: {:.3} ms for {n} fmi2DoStep + fmi2GetReal in process, {:.1} ns a pair",
+            secs(t) * 1e3,
+            secs(t) * 1e9 / n
+        );
+        return;
+    }
+    if let Some(h) = std::env::var("RP_BENCH_CALLS3")
+        .ok()
+        .and_then(|h| h.parse().ok())
+    {
+        let t = repeat(51, || in_process_calls3(h));
+        let n = n_steps(h) as f64;
+        println!(
+            "step {h:e}: {:.3} ms for {n} fmi3DoStep + fmi3GetFloat64 in process, {:.1} ns a pair",
             secs(t) * 1e3,
             secs(t) * 1e9 / n
         );

@@ -384,9 +384,25 @@ impl Instance {
         n_values: usize,
         write: impl FnMut(usize, f64),
     ) -> CallResult {
-        self.check_n_values(vrs, want, function, n_values)?;
+        // One pass, each reference looked up once (this is every co-simulation step's read):
+        // the count is checked against nValues as the values are served, and no value goes
+        // past nValues.
         let kind = self.kind();
-        self.core.get(elements(kind, vrs, want, function), write)
+        let mut total = 0;
+        let rows = elements(kind, vrs, want, function).inspect(|_| total += 1);
+        let mut write = write;
+        self.core.get(rows, |k, v| {
+            if k < n_values {
+                write(k, v)
+            }
+        })?;
+        if total == n_values {
+            Ok(())
+        } else {
+            Err(Fail::error(format!(
+                "nValues is {n_values}; the value references given serialize to {total} values"
+            )))
+        }
     }
 
     /// Writes `value(k)` into the `k`-th serialized element of `vrs`: all or none.
@@ -655,17 +671,45 @@ fn typed(kind: ModelKind, vr: u32, want: Type3, function: &str) -> CallResult<&'
 }
 
 /// The rows of `vrs`, arrays element by element, without allocating.
-fn elements<'a>(
+fn elements<'a>(kind: ModelKind, vrs: &'a [u32], want: Type3, function: &'a str) -> Elements<'a> {
+    Elements {
+        kind,
+        vrs: vrs.iter(),
+        want,
+        function,
+        rows: [].iter(),
+    }
+}
+
+/// The table rows of FMI 3.0 value references in serialization order, an error in place of
+/// the first reference that is unknown or of another type (after which it ends). Written out
+/// rather than as a `flat_map` with a `chain`: it serves every fmi3GetFloat64, and the adapters
+/// cost a quarter of a step's read.
+struct Elements<'a> {
     kind: ModelKind,
-    vrs: &'a [u32],
+    vrs: std::slice::Iter<'a, u32>,
     want: Type3,
     function: &'a str,
-) -> impl Iterator<Item = CallResult<&'static Variable>> + 'a {
-    vrs.iter().flat_map(move |&vr| {
-        let (rows, err) = match typed(kind, vr, want, function) {
-            Ok(v) => (v.elements.as_slice(), None),
-            Err(e) => (&[][..], Some(Err(e))),
-        };
-        rows.iter().map(|r| Ok(*r)).chain(err)
-    })
+    /// What is left of the current reference's rows.
+    rows: std::slice::Iter<'static, &'static Variable>,
+}
+
+impl Iterator for Elements<'_> {
+    type Item = CallResult<&'static Variable>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        loop {
+            if let Some(r) = self.rows.next() {
+                return Some(Ok(*r));
+            }
+            let &vr = self.vrs.next()?;
+            match typed(self.kind, vr, self.want, self.function) {
+                Ok(v) => self.rows = v.elements.iter(),
+                Err(e) => {
+                    self.vrs = [].iter();
+                    return Some(Err(e));
+                }
+            }
+        }
+    }
 }
