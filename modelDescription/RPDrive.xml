@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{68a935b6-e01e-3245-9274-25c013e8fce1}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{13c3f033-cb92-c913-b5d1-87a0d1f4ff3c}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -276,7 +276,7 @@
       <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -300,178 +300,182 @@
       <Real unit="1/s"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
     <!-- index 42 -->
+    <ScalarVariable name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 43 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 47 -->
     <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="51"/>
-    </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
       <Real unit="A/s" derivative="52"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="64"/>
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="53"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="49"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="65"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="59"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="50"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="60"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="60"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="65"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="61"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
       <Real unit="V/s" derivative="66"/>
     </ScalarVariable>
     <!-- index 76 -->
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="67"/>
+    </ScalarVariable>
+    <!-- index 77 -->
     <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="67"/>
+      <Real unit="A/s" derivative="68"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="49" dependencies="49" dependenciesKind="dependent"/>
-      <Unknown index="50" dependencies="59 64" dependenciesKind="dependent dependent"/>
-      <Unknown index="51" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="50" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="51" dependencies="60 65" dependenciesKind="dependent dependent"/>
       <Unknown index="52" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="53" dependencies="51 52" dependenciesKind="dependent dependent"/>
-      <Unknown index="54" dependencies="51 52 59 64" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="55" dependencies="51 52 59 64" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="56" dependencies="51 52 59 64" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="42 43 44 46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="42 43 44 46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="59" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="53" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="54" dependencies="52 53" dependenciesKind="dependent dependent"/>
+      <Unknown index="55" dependencies="52 53 60 65" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="56" dependencies="52 53 60 65" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="57" dependencies="52 53 60 65" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="43 44 45 47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="59" dependencies="43 44 45 47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="45 60 64" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="62" dependencies="46" dependenciesKind="fixed"/>
-      <Unknown index="63" dependencies="46 59" dependenciesKind="fixed dependent"/>
+      <Unknown index="61" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="62" dependencies="46 61 65" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="63" dependencies="47" dependenciesKind="fixed"/>
+      <Unknown index="64" dependencies="47 60" dependenciesKind="fixed dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="68" dependencies="42 43 44 46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="42 43 44 46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="49 60" dependenciesKind="dependent dependent"/>
-      <Unknown index="71" dependencies="49 51 52 59 64" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="45 60 64" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="74" dependencies="46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="75" dependencies="46 47 48 49 51 52 59 64 65 66 67" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="46 47 49 59 64" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="43 44 45 47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="43 44 45 47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="50 61" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="50 52 53 60 65" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="46 61 65" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="75" dependencies="47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="76" dependencies="47 48 49 50 52 53 60 65 66 67 68" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="77" dependencies="47 48 50 60 65" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="36"/>
@@ -480,7 +484,7 @@
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
-      <Unknown index="49"/>
+      <Unknown index="42"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
@@ -508,6 +512,7 @@
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
+      <Unknown index="77"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

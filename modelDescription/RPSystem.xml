@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{9cd7f28a-5f18-90d8-b28f-893c52bc0187}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{6301c6ca-e211-4dc1-2d4c-5d07277951f0}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -126,6 +126,12 @@
         <Item name="none" value="1" description="the move unshaped"/>
         <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
         <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ShaperTuning">
+      <Enumeration>
+        <Item name="clamped" value="1" description="the arm&apos;s first clamped-free mode, damping arm.zeta"/>
+        <Item name="closed_loop" value="2" description="the arm-dominated mode of the servo and system linearized at standstill"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SolverMethod">
@@ -339,350 +345,358 @@
       <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed">
+    <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
+    <ScalarVariable name="servo.shaper_tuning" valueReference="85" description="Mode the shaper is tuned to when servo.shaper_f = 0: clamped = 1 (arm.f[1], arm.zeta), closed_loop = 2 (the arm-dominated mode of the closed loop linearized at standstill, as fmu-build modes reports it)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ShaperTuning" min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 51 -->
     <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+    <!-- index 56 -->
+    <ScalarVariable name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
+    <ScalarVariable name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 58 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 59 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 60 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 61 -->
     <ScalarVariable name="slider.F_ext" valueReference="104" description="External force on the slider in the direction of travel" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 62 -->
     <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 63 -->
     <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 64 -->
     <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 65 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 66 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 67 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 68 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 69 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 70 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Electromagnetic torque" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 71 -->
     <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 72 -->
     <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 73 -->
     <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 74 -->
     <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 75 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 76 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 77 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 78 -->
     <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 79 -->
     <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 80 -->
     <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 81 -->
     <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 82 -->
     <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 83 -->
     <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 84 -->
     <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 85 -->
     <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 86 -->
     <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 87 -->
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 88 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 89 -->
     <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 90 -->
     <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 91 -->
     <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 92 -->
     <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 93 -->
     <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 94 -->
     <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 95 -->
     <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 96 -->
     <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 97 -->
     <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 [sqrt(kg) m] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 98 -->
     <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 99 -->
     <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 100 -->
     <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 101 -->
     <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 102 -->
     <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 103 -->
     <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 [sqrt(kg) m/s] (continuous state)" causality="local" variability="continuous">
       <Real/>
     </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="65"/>
-    </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="66"/>
-    </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="86"/>
+    <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="67"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="63"/>
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="68"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="73"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="88"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="74"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="65"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="87"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="75"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="88"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="76"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="89"/>
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="89"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="der(arm.q[1])" valueReference="309" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
-      <Real derivative="90"/>
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="90"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="der(arm.q[2])" valueReference="310" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
-      <Real derivative="91"/>
+    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="91"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="der(arm.q[3])" valueReference="311" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[1])" valueReference="309" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
       <Real derivative="92"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="der(arm.q[4])" valueReference="312" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[2])" valueReference="310" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
       <Real derivative="93"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="der(arm.q[5])" valueReference="313" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[3])" valueReference="311" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
       <Real derivative="94"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="der(arm.q[6])" valueReference="314" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[4])" valueReference="312" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
       <Real derivative="95"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="der(arm.qd[1])" valueReference="315" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[5])" valueReference="313" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
       <Real derivative="96"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="der(arm.qd[2])" valueReference="316" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[6])" valueReference="314" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
       <Real derivative="97"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="der(arm.qd[3])" valueReference="317" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[1])" valueReference="315" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
       <Real derivative="98"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="der(arm.qd[4])" valueReference="318" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[2])" valueReference="316" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
       <Real derivative="99"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="der(arm.qd[5])" valueReference="319" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[3])" valueReference="317" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
       <Real derivative="100"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[4])" valueReference="318" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
       <Real derivative="101"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="der(arm.qd[5])" valueReference="319" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+      <Real derivative="102"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
+      <Real derivative="103"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="63" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="73 86" dependenciesKind="dependent dependent"/>
       <Unknown index="65" dependencies="65" dependenciesKind="dependent"/>
-      <Unknown index="66" dependencies="66" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="65 66" dependenciesKind="dependent dependent"/>
-      <Unknown index="68" dependencies="65 66 73 86" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="65 66 73 86" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="65 66 73 86" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="71" dependencies="56 57 58 60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="72" dependencies="56 57 58 60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="73" dependencies="73" dependenciesKind="dependent"/>
-      <Unknown index="74" dependencies="74" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="76" dependencies="60" dependenciesKind="fixed"/>
-      <Unknown index="77" dependencies="60 73" dependenciesKind="fixed dependent"/>
-      <Unknown index="78" dependencies="90 91 92 93 94 95" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="79" dependencies="90" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="91" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="75 88" dependenciesKind="dependent dependent"/>
+      <Unknown index="67" dependencies="67" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="68" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="67 68" dependenciesKind="dependent dependent"/>
+      <Unknown index="70" dependencies="67 68 75 88" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="71" dependencies="67 68 75 88" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="72" dependencies="67 68 75 88" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="58 59 60 62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="74" dependencies="58 59 60 62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="75" dependencies="75" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="78" dependencies="62" dependenciesKind="fixed"/>
+      <Unknown index="79" dependencies="62 75" dependenciesKind="fixed dependent"/>
+      <Unknown index="80" dependencies="92 93 94 95 96 97" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="92" dependenciesKind="dependent"/>
       <Unknown index="82" dependencies="93" dependenciesKind="dependent"/>
       <Unknown index="83" dependencies="94" dependenciesKind="dependent"/>
       <Unknown index="84" dependencies="95" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="96" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="102" dependencies="56 57 58 60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="103" dependencies="56 57 58 60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="104" dependencies="63 74" dependenciesKind="dependent dependent"/>
-      <Unknown index="105" dependencies="63 65 66 73 86" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="106" dependencies="74" dependenciesKind="dependent"/>
-      <Unknown index="107" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="108" dependencies="60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="109" dependencies="60 61 62 63 65 66 73 86 87 88 89" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="110" dependencies="60 61 63 73 86" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="111" dependencies="96" dependenciesKind="dependent"/>
-      <Unknown index="112" dependencies="97" dependenciesKind="dependent"/>
+      <Unknown index="104" dependencies="58 59 60 62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="58 59 60 62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="106" dependencies="65 76" dependenciesKind="dependent dependent"/>
+      <Unknown index="107" dependencies="65 67 68 75 88" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="109" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="110" dependencies="62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="111" dependencies="62 63 64 65 67 68 75 88 89 90 91" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="112" dependencies="62 63 65 75 88" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="113" dependencies="98" dependenciesKind="dependent"/>
       <Unknown index="114" dependencies="99" dependenciesKind="dependent"/>
       <Unknown index="115" dependencies="100" dependenciesKind="dependent"/>
       <Unknown index="116" dependencies="101" dependenciesKind="dependent"/>
-      <Unknown index="117" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="59 74 86 90 91 92 93 94 95 96 97 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="102" dependenciesKind="dependent"/>
+      <Unknown index="118" dependencies="103" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="124" dependencies="61 76 88 92 93 94 95 96 97 98 99 100 101 102 103" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="27"/>
@@ -693,14 +707,13 @@
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
-      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
       <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
@@ -759,6 +772,8 @@
       <Unknown index="120"/>
       <Unknown index="121"/>
       <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -9,7 +9,8 @@ use crate::model::arm::MAX_MODES;
 use crate::model::solver::Method;
 use crate::model::system::{ix, NX};
 use crate::model::{
-    Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, Simulation, SupplyMode, Variant,
+    Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, ShaperTuning, Simulation,
+    SupplyMode, Variant,
 };
 use std::sync::OnceLock;
 
@@ -199,6 +200,21 @@ pub const ENUMERATIONS: &[Enumeration] = &[
                 "ZVD",
                 3,
                 "zero vibration and derivative: three impulses over one damped period",
+            ),
+        ],
+    },
+    Enumeration {
+        name: "ShaperTuning",
+        items: &[
+            (
+                "clamped",
+                1,
+                "the arm's first clamped-free mode, damping arm.zeta",
+            ),
+            (
+                "closed_loop",
+                2,
+                "the arm-dominated mode of the servo and system linearized at standstill",
             ),
         ],
     },
@@ -413,8 +429,9 @@ pub enum Slot {
     ServoTStart,
     ServoShaper,
     ServoShaperF,
+    ServoShaperTuning,
     /// A gain the servo computed: 0 K_p and 1 K_i of the current loops, 2 K_p and 3 K_i of the
-    /// speed loop, 4 K_p of the position loop, 5 the shaper frequency.
+    /// speed loop, 4 K_p of the position loop, 5 the shaper's natural frequency, 6 its damping ratio.
     ServoGain(usize),
     SolverMethod,
     ArmMass,
@@ -719,7 +736,12 @@ const SPECS: &[Spec] = &[
         description: "Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3",
     },
     param(84, "servo.shaper_f", "Hz", POS, MOTOR, Slot::ServoShaperF,
-        "Shaper frequency; 0 tunes it to the arm's first clamped-free mode (arm.f[1]) with damping arm.zeta"),
+        "Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)"),
+    Spec {
+        vr: 85, name: "servo.shaper_tuning", ty: Type::Enumeration("ShaperTuning"), causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(2.0)), models: SYSTEM, slot: Slot::ServoShaperTuning,
+        description: "Mode the shaper is tuned to when servo.shaper_f = 0: clamped = 1 (arm.f[1], arm.zeta), closed_loop = 2 (the arm-dominated mode of the closed loop linearized at standstill, as fmu-build modes reports it)",
+    },
     real(90, "servo.Kp_i", C::CalculatedParameter, V::Fixed, Some("Ohm"), None, NONE, MOTOR, Slot::ServoGain(0),
         "Current-loop proportional gain L_s 2 pi f_current"),
     real(91, "servo.Ki_i", C::CalculatedParameter, V::Fixed, Some("Ohm/s"), None, NONE, MOTOR, Slot::ServoGain(1),
@@ -731,7 +753,9 @@ const SPECS: &[Spec] = &[
     real(94, "servo.Kp_x", C::CalculatedParameter, V::Fixed, Some("1/s"), None, NONE, MOTOR, Slot::ServoGain(4),
         "Position-loop gain 2 pi f_position (rotor angle error to speed reference)"),
     real(95, "servo.f_shaper", C::CalculatedParameter, V::Fixed, Some("Hz"), None, NONE, MOTOR, Slot::ServoGain(5),
-        "Frequency the shaper is tuned to"),
+        "Natural frequency the shaper is tuned to"),
+    real(96, "servo.zeta_shaper", C::CalculatedParameter, V::Fixed, None, None, NONE, MOTOR, Slot::ServoGain(6),
+        "Damping ratio the shaper is tuned to"),
     Spec {
         vr: 50, name: "solver.method", ty: Type::Enumeration("SolverMethod"), causality: C::Parameter, variability: V::Fixed,
         unit: None, display: None, range: (Some(1.0), Some(2.0)), models: DRIVE | ARM | SYSTEM, slot: Slot::SolverMethod,
@@ -1042,6 +1066,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ServoTStart => p.servo.t_start,
         Slot::ServoShaper => p.servo.shaper as i32 as f64,
         Slot::ServoShaperF => p.servo.shaper_f,
+        Slot::ServoShaperTuning => p.servo.shaper_tuning as i32 as f64,
         Slot::SolverMethod => p.method as i32 as f64,
         _ => return None,
     })
@@ -1138,7 +1163,8 @@ fn servo_gain(sim: &Simulation, k: usize) -> f64 {
         2 => g.kp_w,
         3 => g.ki_w,
         4 => g.kp_x,
-        _ => sim.model.command().shaper_frequency,
+        5 => sim.model.command().shaper_frequency,
+        _ => sim.model.command().shaper_zeta,
     }
 }
 
@@ -1236,6 +1262,12 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
                 })?
         }
         Slot::ServoShaperF => p.servo.shaper_f = v,
+        Slot::ServoShaperTuning => {
+            p.servo.shaper_tuning =
+                ShaperTuning::from_i32(integral(v, "servo.shaper_tuning")? as i32).ok_or_else(
+                    || format!("servo.shaper_tuning must be 1 (clamped) or 2 (closed_loop), got {v}"),
+                )?
+        }
         Slot::SolverMethod => {
             p.method = Method::from_i32(integral(v, "solver.method")? as i32)
                 .ok_or_else(|| format!("solver.method must be 1 (dopri5) or 2 (dop853), got {v}"))?

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{45409443-a99e-d3be-626f-93338d37a197}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{331bb6bb-fce6-fdd3-e90f-789a38e15311}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -163,13 +163,14 @@
     <Float64 name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed" unit="m/s3" min="0" start="40"/>
     <Float64 name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed" unit="s" min="0" start="0"/>
     <Enumeration name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed" declaredType="Shaper" min="1" max="3" start="1"/>
-    <Float64 name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed" unit="Hz" min="0" start="0"/>
+    <Float64 name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed" unit="Hz" min="0" start="0"/>
     <Float64 name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed" unit="Ohm"/>
     <Float64 name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed" unit="Ohm/s"/>
     <Float64 name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed" unit="A.s/rad"/>
     <Float64 name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed" unit="A/rad"/>
     <Float64 name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed" unit="1/s"/>
-    <Float64 name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed"/>
     <Float64 name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
     <Float64 name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
     <Float64 name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
@@ -237,6 +238,7 @@
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="94"/>
     <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>

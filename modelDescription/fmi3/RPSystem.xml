@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{687033be-60fe-1d52-5aee-4f1150899bc8}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{150e2c2f-e03e-3b60-c227-eb24bf0eb97e}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -120,6 +120,10 @@
       <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
       <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
     </EnumerationType>
+    <EnumerationType name="ShaperTuning">
+      <Item name="clamped" value="1" description="the arm&apos;s first clamped-free mode, damping arm.zeta"/>
+      <Item name="closed_loop" value="2" description="the arm-dominated mode of the servo and system linearized at standstill"/>
+    </EnumerationType>
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
@@ -181,13 +185,15 @@
     <Float64 name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed" unit="m/s3" min="0" start="40"/>
     <Float64 name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed" unit="s" min="0" start="0"/>
     <Enumeration name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed" declaredType="Shaper" min="1" max="3" start="1"/>
-    <Float64 name="servo.shaper_f" valueReference="84" description="Shaper frequency; 0 tunes it to the arm&apos;s first clamped-free mode (arm.f[1]) with damping arm.zeta" causality="parameter" variability="fixed" unit="Hz" min="0" start="0"/>
+    <Float64 name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed" unit="Hz" min="0" start="0"/>
+    <Enumeration name="servo.shaper_tuning" valueReference="85" description="Mode the shaper is tuned to when servo.shaper_f = 0: clamped = 1 (arm.f[1], arm.zeta), closed_loop = 2 (the arm-dominated mode of the closed loop linearized at standstill, as fmu-build modes reports it)" causality="parameter" variability="fixed" declaredType="ShaperTuning" min="1" max="2" start="1"/>
     <Float64 name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed" unit="Ohm"/>
     <Float64 name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed" unit="Ohm/s"/>
     <Float64 name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed" unit="A.s/rad"/>
     <Float64 name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed" unit="A/rad"/>
     <Float64 name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed" unit="1/s"/>
-    <Float64 name="servo.f_shaper" valueReference="95" description="Frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed" unit="Hz"/>
+    <Float64 name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed"/>
     <Float64 name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
     <Float64 name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
     <Float64 name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous" unit="V" start="0"/>
@@ -280,6 +286,7 @@
     <InitialUnknown valueReference="93"/>
     <InitialUnknown valueReference="94"/>
     <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
     <InitialUnknown valueReference="200"/>
     <InitialUnknown valueReference="201"/>
     <InitialUnknown valueReference="202"/>

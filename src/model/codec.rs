@@ -2,8 +2,8 @@
 //! its bits (so a restored run continues bit-identically), every read checked.
 
 use super::params::{
-    Arm, Motor, MoveProfile, Params, Screw, Servo, ServoControl, ShaperKind, Slider, Supply,
-    SupplyMode,
+    Arm, Motor, MoveProfile, Params, Screw, Servo, ServoControl, ShaperKind, ShaperTuning, Slider,
+    Supply, SupplyMode,
 };
 use super::solver::Method;
 
@@ -98,6 +98,7 @@ pub fn put_params(e: &mut Enc, p: &Params) {
     e.f64s(&[s.distance, s.v_max, s.a_max, s.j_max, s.t_start]);
     e.u8(s.shaper as u8);
     e.f64(s.shaper_f);
+    e.u8(s.shaper_tuning as u8);
     e.u8(p.method as u8);
 }
 
@@ -126,6 +127,9 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
     let shaper =
         ShaperKind::from_i32(i32::from(shaper)).ok_or_else(|| format!("bad shaper {shaper}"))?;
     let shaper_f = d.f64()?;
+    let tuning = d.u8()?;
+    let shaper_tuning = ShaperTuning::from_i32(i32::from(tuning))
+        .ok_or_else(|| format!("bad shaper tuning {tuning}"))?;
     let method = d.u8()?;
     let method =
         Method::from_i32(i32::from(method)).ok_or_else(|| format!("bad solver method {method}"))?;
@@ -182,6 +186,7 @@ pub fn get_params(d: &mut Dec) -> Result<Params, String> {
             t_start,
             shaper,
             shaper_f,
+            shaper_tuning,
         },
         method,
     };

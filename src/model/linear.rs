@@ -209,10 +209,8 @@ pub fn jacobians(
 
 /// A simulation of `model` standing at (`t`, `x`, `inputs`), to evaluate it there.
 fn at(model: &Model, t: f64, x: &State, inputs: &Inputs) -> Simulation {
-    // The tolerance is irrelevant: nothing is integrated. The parameters were valid for `model`.
-    let mut sim = Simulation::new(model.variant, model.params().clone(), t, 1e-6)
-        .unwrap_or_else(|_| unreachable!("the parameters of a built model are valid"));
-    sim.model = model.clone();
+    // The tolerance is irrelevant: nothing is integrated.
+    let mut sim = Simulation::of_model(model.clone(), t, 1e-6);
     sim.x = *x;
     sim.inputs = *inputs;
     sim

@@ -14,7 +14,10 @@ pub mod simulation;
 pub mod solver;
 pub mod supply;
 pub mod system;
+pub mod tuning;
 
-pub use params::{MoveProfile, ParamError, Params, ServoControl, ShaperKind, SupplyMode};
+pub use params::{
+    MoveProfile, ParamError, Params, ServoControl, ShaperKind, ShaperTuning, SupplyMode,
+};
 pub use simulation::Simulation;
 pub use system::{Inputs, Model, Outputs, State, Variant, NX};

@@ -6,7 +6,6 @@
 //! acceleration), each with its position, speed and acceleration at its start, so evaluating
 //! it is one cubic. Its boundaries, shifted by each shaper impulse, are the model's time events.
 
-use super::arm::Modal;
 use super::params::{MoveProfile, Servo, ShaperKind};
 use std::f64::consts::PI;
 
@@ -211,6 +210,15 @@ impl Shaper {
     }
 }
 
+/// The mode a shaper is tuned to: natural frequency [Hz] and damping ratio [-].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShaperMode {
+    /// Undamped natural frequency [Hz].
+    pub f_n: f64,
+    /// Damping ratio [-].
+    pub zeta: f64,
+}
+
 /// The whole built-in command: the move, its shaper, where and when it starts.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Command {
@@ -222,30 +230,28 @@ pub struct Command {
     pub motion: Option<Move>,
     /// The shaper.
     pub shaper: Shaper,
-    /// Frequency the shaper is tuned to [Hz].
+    /// Natural frequency the shaper is tuned to [Hz].
     pub shaper_frequency: f64,
+    /// Damping ratio the shaper is tuned to [-].
+    pub shaper_zeta: f64,
 }
 
 impl Command {
-    /// The command of the servo parameters `s`, starting at `x0` [m]; the shaper is tuned to
-    /// the first mode of `modal` unless `s.shaper_f` > 0.
-    pub fn new(s: &Servo, modal: &Modal, x0: f64) -> Command {
+    /// The command of the servo parameters `s`, starting at `x0` [m], its shaper tuned to
+    /// `mode` (the caller decides which mode that is, see [`super::tuning`]).
+    pub fn new(s: &Servo, mode: ShaperMode, x0: f64) -> Command {
         let motion = match s.profile {
             MoveProfile::External => None,
             MoveProfile::Trapezoid => Some(Move::trapezoid(s.distance, s.v_max, s.a_max)),
             MoveProfile::SCurve => Some(Move::s_curve(s.distance, s.v_max, s.a_max, s.j_max)),
         };
-        let f_n = if s.shaper_f > 0.0 {
-            s.shaper_f
-        } else {
-            modal.frequency_hz(0)
-        };
         Command {
             x0,
             t_start: s.t_start,
             motion,
-            shaper: Shaper::new(s.shaper, f_n, modal.zeta),
-            shaper_frequency: f_n,
+            shaper: Shaper::new(s.shaper, mode.f_n, mode.zeta),
+            shaper_frequency: mode.f_n,
+            shaper_zeta: mode.zeta,
         }
     }
 

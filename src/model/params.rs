@@ -150,6 +150,17 @@ pub enum ShaperKind {
     Zvd = 3,
 }
 
+/// Which mode the input shaper is tuned to when `servo.shaper_f` is 0.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShaperTuning {
+    /// The arm's first clamped-free mode: frequency arm.f[1], damping arm.zeta.
+    Clamped = 1,
+    /// The arm-dominated mode of the servo and the system linearized at standstill before the
+    /// move (the closed loop: servo gains, slider mass, screw as set), its natural frequency
+    /// and damping ratio.
+    ClosedLoop = 2,
+}
+
 macro_rules! from_i32 {
     ($t:ty, $($v:literal => $e:expr),+) => {
         impl $t {
@@ -166,6 +177,7 @@ macro_rules! from_i32 {
 from_i32!(ServoControl, 1 => Self::Position, 2 => Self::Speed, 3 => Self::Current);
 from_i32!(MoveProfile, 1 => Self::External, 2 => Self::Trapezoid, 3 => Self::SCurve);
 from_i32!(ShaperKind, 1 => Self::None, 2 => Self::Zv, 3 => Self::Zvd);
+from_i32!(ShaperTuning, 1 => Self::Clamped, 2 => Self::ClosedLoop);
 
 /// Servo amplifier and command parameters (supply mode `servo`).
 #[derive(Clone, Debug, PartialEq)]
@@ -202,8 +214,10 @@ pub struct Servo {
     pub t_start: f64,
     /// Input shaper on the built-in move.
     pub shaper: ShaperKind,
-    /// Shaper frequency [Hz]; 0 tunes it to the arm's first clamped-free mode.
+    /// Shaper frequency [Hz]; 0 tunes it to the mode `shaper_tuning` names.
     pub shaper_f: f64,
+    /// The mode the shaper is tuned to when `shaper_f` is 0.
+    pub shaper_tuning: ShaperTuning,
 }
 
 /// Every parameter of the model.
@@ -274,6 +288,7 @@ impl Default for Params {
                 t_start: 0.0,
                 shaper: ShaperKind::None,
                 shaper_f: 0.0,
+                shaper_tuning: ShaperTuning::Clamped,
             },
             method: Method::Dop853,
         }

@@ -202,10 +202,15 @@ impl Simulation {
     /// relative tolerance `rtol` (absolute tolerances rtol times the states' nominals) and the
     /// integrator `params.method`.
     pub fn new(variant: Variant, params: Params, t0: f64, rtol: f64) -> Result<Self, ParamError> {
-        let model = Model::new(variant, params)?;
+        Ok(Simulation::of_model(Model::new(variant, params)?, t0, rtol))
+    }
+
+    /// A simulation of `model` as [`Simulation::new`] makes it (the model already built: the
+    /// linear analysis evaluates a model without building it again).
+    pub fn of_model(model: Model, t0: f64, rtol: f64) -> Self {
         let x = model.initial_state();
         let integrator = Integrator::new(model.params().method, model.packed_active());
-        Ok(Simulation {
+        Simulation {
             model,
             x,
             t: t0,
@@ -218,7 +223,7 @@ impl Simulation {
             // communication step, costs fewer evaluations than the starting-step guess
             // (measured: 25727 against 26123 rhs at 1e-4 s).
             restarted: true,
-        })
+        }
     }
 
     /// Relative tolerance.

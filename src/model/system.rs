@@ -8,11 +8,11 @@
 //! — a function of the arm's states only — as an input; the Arm takes S'' as an input.
 
 use super::arm::{Modal, MAX_MODES};
-use super::motion::Command;
+use super::motion::{Command, ShaperMode};
 use super::params::{ParamError, Params, ServoControl, SupplyMode};
 use super::scalar::Scalar;
 use super::servo::{self, Action, Gains, Measured, Reference};
-use super::{pmsm, screw, supply};
+use super::{pmsm, screw, supply, tuning};
 
 /// Number of states: two independent phase currents, screw twist, rotor speed, slider position
 /// and speed, the servo's three integrators, then MAX_MODES modal coordinates and MAX_MODES
@@ -230,8 +230,20 @@ pub struct Model {
 }
 
 impl Model {
-    /// A model of `variant` with parameters `params`, checked.
+    /// A model of `variant` with parameters `params`, checked; the servo's shaper tuned as
+    /// `servo.shaper_tuning` says (the closed-loop tuning linearizes the system once here).
     pub fn new(variant: Variant, params: Params) -> Result<Model, ParamError> {
+        params.validate()?;
+        let mode = tuning::shaper_mode(variant, &params)?;
+        Model::with_shaper_mode(variant, params, mode)
+    }
+
+    /// A model of `variant` with parameters `params`, checked, its shaper tuned to `mode`.
+    pub(crate) fn with_shaper_mode(
+        variant: Variant,
+        params: Params,
+        mode: ShaperMode,
+    ) -> Result<Model, ParamError> {
         params.validate()?;
         let modal = Modal::new(&params.arm);
         let (m_eff, m_rigid) = match variant {
@@ -248,7 +260,7 @@ impl Model {
         let x0 = params.motor.theta0 / params.screw_ratio();
         Ok(Model {
             gains: Gains::new(&params, m_rigid),
-            command: Command::new(&params.servo, &modal, x0),
+            command: Command::new(&params.servo, mode, x0),
             variant,
             l_s: params.l_s(),
             j_total: params.j_total(),
