@@ -150,7 +150,13 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     let system = fmus.join("RPSystem.fmu");
     let drive = fmus.join("RPDrive.fmu");
     let arm = fmus.join("FlexibleArm.fmu");
-    let total = 3 * 3 + RAMP_TIMES.len() + 2 + 4 + crate::servo_study::E_RATIOS.len();
+    let total = 3 * 3
+        + RAMP_TIMES.len()
+        + 2
+        + 4
+        + crate::servo_study::E_RATIOS.len()
+        + 1
+        + crate::servo_study::WIDTHS.len();
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;

@@ -87,7 +87,26 @@ fn experiments_reproduce_the_study_numbers_and_write_every_figure() {
     for name in ["S-curve", "trapezoid + ZV", "trapezoid + ZVD"] {
         assert!(residual(name) < 0.2 * trapezoid, "{name}");
     }
-    for fig in ["servo_moves_tip", "servo_shaper_robustness"] {
+    // The shaper tunings: where the drive couples strongly (lead 40 mm, arm 0.8 m wide), ZV
+    // tuned to the closed loop leaves a fraction of the arm-mode amplitude the clamped tuning
+    // leaves (third number of a cell: peak / RMS / arm-mode amplitude, in um).
+    let line = summary
+        .lines()
+        .find(|l| l.starts_with("| 40 mm | 0.80 m |"))
+        .unwrap_or_else(|| panic!("no tuning row in\n{summary}"));
+    let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+    let amplitude = |cell: &str| cell.split(" / ").nth(2).unwrap().parse::<f64>().unwrap();
+    let (zv_clamped, zv_closed) = (amplitude(cells[7]), amplitude(cells[8]));
+    let unshaped = amplitude(cells[6]);
+    assert!(
+        zv_clamped > 0.01 * unshaped && zv_closed < 0.1 * zv_clamped,
+        "{line}"
+    );
+    for fig in [
+        "servo_moves_tip",
+        "servo_shaper_robustness",
+        "servo_shaper_tuning",
+    ] {
         let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
         assert!(svg.contains("<polyline"), "{fig}");
     }
