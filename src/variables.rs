@@ -8,6 +8,7 @@
 use crate::model::arm::MAX_MODES;
 use crate::model::solver::Method;
 use crate::model::system::{ix, NX};
+use crate::model::tuning;
 use crate::model::{
     Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, ShaperTuning, Simulation,
     SupplyMode, Variant,
@@ -1275,6 +1276,12 @@ pub fn set_parameter(params: &mut Params, slot: Slot, v: f64) -> Result<(), Stri
         _ => return Err("not a parameter".to_string()),
     }
     p.validate().map_err(|e| e.to_string())?;
+    // The closed-loop tuning relates the servo, the drive train and the arm: checked (one
+    // linearization) at the set that makes the relation, so that building the model with
+    // these parameters cannot fail later. Only RPSystem has servo.shaper_tuning.
+    if p.servo.shaper_tuning == ShaperTuning::ClosedLoop {
+        tuning::shaper_mode(Variant::System, &p).map_err(|e| e.to_string())?;
+    }
     *params = p;
     Ok(())
 }

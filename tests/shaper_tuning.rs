@@ -123,18 +123,18 @@ fn closed_loop_is_refused_for_the_drive_and_bad_values_are_refused() {
     let fmu = common::Fmu::new(ModelKind::RpSystem);
     assert_eq!(fmu.set_int("servo.shaper_tuning", 3), fmi2Error);
     fmu.expect_log("servo.shaper_tuning");
-    // The unstable standstill: the error of the call that builds the model, with the reason.
+    // The unstable standstill: refused at the set that makes it, the parameters unchanged.
     let fmu = common::Fmu::new(ModelKind::RpSystem);
     assert_eq!(fmu.set_int("servo.shaper_tuning", 2), fmi2OK);
-    assert_eq!(fmu.set("servo.f_position", 1000.0), fmi2OK);
     assert_eq!(fmu.set("servo.f_speed", 10.0), fmi2OK);
-    // SAFETY: a live FMI 2.0 instance, the initialization calling sequence.
-    unsafe {
-        use rp_fmu::fmi2::exports::*;
-        assert_eq!(fmi2SetupExperiment(fmu.c, 1, 1e-6, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(fmi2EnterInitializationMode(fmu.c), fmi2Error);
-    }
+    assert_eq!(fmu.set("servo.f_position", 1000.0), fmi2Error);
     fmu.expect_log("not stable at standstill");
+    let mut p = closed_loop();
+    p.servo.f_speed = 10.0;
+    let before = p.clone();
+    let err = variables::set_parameter(&mut p, Slot::ServoFPosition, 1000.0).unwrap_err();
+    assert!(err.contains("servo.shaper_tuning"), "{err}");
+    assert_eq!(p, before, "a refused value changes nothing");
 }
 
 #[test]

@@ -544,7 +544,7 @@ impl Run<'_> {
                                 Slot::ServoControl | Slot::ServoProfile | Slot::ServoShaper => {
                                     (1..=3).contains(v)
                                 }
-                                Slot::SolverMethod => (1..=2).contains(v),
+                                Slot::SolverMethod | Slot::ServoShaperTuning => (1..=2).contains(v),
                                 _ => false,
                             }
                     });
@@ -552,6 +552,13 @@ impl Run<'_> {
                     unsure |= good
                         && *v == 5
                         && self.var(vr).is_some_and(|var| var.slot == Slot::SupplyMode);
+                    // The closed-loop tuning needs a stable standstill of the parameters as
+                    // they are: refused when random ones do not hold it.
+                    unsure |= good
+                        && *v == 2
+                        && self
+                            .var(vr)
+                            .is_some_and(|var| var.slot == Slot::ServoShaperTuning);
                     bad |= !good;
                     vrs.push(vr);
                     vals.push(*v);
