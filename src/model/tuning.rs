@@ -5,7 +5,9 @@
 //! The data flow stays one way: the closed-loop mode is found on a model built with the
 //! clamped tuning (the standstill equilibrium and its Jacobian do not depend on the shaper:
 //! before the move the command is its start position whatever the shaper), and
-//! [`Model::new`] then builds the model whose command uses that mode.
+//! [`Model::new`] then builds the model whose command uses that mode. A caller that checks
+//! parameters as they change runs [`shaper_mode`] too (the variable table does), so that a
+//! closed-loop tuning the parameters cannot have is refused there, not when the model is built.
 
 use super::arm::{clamped_free_root, Modal};
 use super::linear::{self, Part};
