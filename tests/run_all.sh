@@ -118,6 +118,11 @@ stage_end
 
 stage_begin clippy
 cargo clippy --all-targets --workspace -- -D warnings
+# Each packaged binary is built with one standard's feature alone: lint those builds too (an
+# item only the other standard's exports use is dead code there).
+for standard in fmi2 fmi3; do
+    cargo clippy --lib --no-default-features --features "$standard" -- -D warnings
+done
 stage_end
 
 stage_begin build

@@ -215,6 +215,7 @@ impl Instance {
     }
 
     /// Moves to `state` (the exports' DoStep loop enters and leaves Intermediate Update Mode).
+    #[cfg(feature = "fmi3")]
     pub(crate) fn set_state(&mut self, state: State) {
         self.state = state;
     }
