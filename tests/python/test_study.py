@@ -244,9 +244,11 @@ def _wait_rows(path: str, n: int, proc=None) -> int:
     raise AssertionError(f"{path} never reached {n} rows")
 
 
-# The longer study of the kill and resume tests: 1e-4 s steps, one sample per task.
+# The longer study of the kill and resume tests: 1e-4 s steps, one sample per task, 1 s each
+# (~40 ms a sample with the Runner's direct loop): the study must still be running when the
+# test has seen its first rows, polling every 20 ms (0.25 s runs let it finish in between).
 LONG = ["--vary", "motor.theta0=uniform:0:1.5707963", "--vary", "screw.K=uniform:60:95", "--samples", "24",
-        "--seed", "9", "--output", "arm.w_tip", "--output", "motor.speed", "--stop", "0.25", "--step", "1e-4", "--batch", "1"]
+        "--seed", "9", "--output", "arm.w_tip", "--output", "motor.speed", "--stop", "1.0", "--step", "1e-4", "--batch", "1"]
 
 
 def test_a_worker_killed_in_the_middle_loses_no_sample(system, tmp_path):
@@ -270,7 +272,7 @@ def test_a_worker_killed_in_the_middle_loses_no_sample(system, tmp_path):
         rows = read(out)
         assert [int(x["sample"]) for x in rows] == list(range(24))
         assert all(x["status"] == "OK" for x in rows)
-        assert_rows_equal_serial(system, rows, ["motor.theta0", "screw.K"], 0.25, 1e-4)
+        assert_rows_equal_serial(system, rows, ["motor.theta0", "screw.K"], 1.0, 1e-4)
     finally:
         c.stop()
 
@@ -308,7 +310,7 @@ def test_an_interrupted_study_resumes_without_rerunning_what_it_wrote(system, cl
     # Resuming a finished study runs nothing.
     r = rpstudy("sweep", "--fmu", system, *LONG, "--scheduler", cluster.address, "--out", str(out), "--resume")
     assert r.returncode == 0 and "(0 run, 24 resumed" in r.stdout, r.stdout
-    assert_rows_equal_serial(system, rows[::8], ["motor.theta0", "screw.K"], 0.25, 1e-4)
+    assert_rows_equal_serial(system, rows[::8], ["motor.theta0", "screw.K"], 1.0, 1e-4)
 
 
 def _parquet(path) -> tuple[dict[str, str], list[dict]]:
