@@ -1101,25 +1101,36 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
 /// Outputs and state derivatives, each computed at most once for a batch of reads.
 #[derive(Default)]
 pub struct Evaluated {
-    outputs: Option<Outputs>,
-    /// `outputs` holds the kinematic ones only (see [`Simulation::kinematic_outputs`]).
-    kinematic: bool,
+    /// The outputs, as far as `have` says.
+    outputs: Outputs,
+    have: Have,
     derivatives: Option<crate::model::State>,
+}
+
+/// How much of [`Evaluated::outputs`] is computed.
+#[derive(Clone, Copy, Default, PartialEq, PartialOrd)]
+enum Have {
+    #[default]
+    Nothing,
+    /// The kinematic outputs (see [`Simulation::kinematic_outputs`]).
+    Kinematic,
+    All,
 }
 
 impl Evaluated {
     /// The outputs at `sim`'s time, all of them if `rotor_frame`, else at least the
-    /// kinematic ones; each set computed at most once.
+    /// kinematic ones; each set computed at most once, in place.
     fn outputs(&mut self, sim: &Simulation, rotor_frame: bool) -> &Outputs {
-        if self.outputs.is_none() || (rotor_frame && self.kinematic) {
-            self.kinematic = !rotor_frame;
-            self.outputs = Some(if rotor_frame {
-                sim.outputs()
-            } else {
-                sim.kinematic_outputs()
-            });
+        let want = if rotor_frame {
+            Have::All
+        } else {
+            Have::Kinematic
+        };
+        if self.have < want {
+            sim.outputs_into(rotor_frame, &mut self.outputs);
+            self.have = want;
         }
-        self.outputs.get_or_insert_with(|| sim.outputs())
+        &self.outputs
     }
 }
 

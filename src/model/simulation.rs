@@ -5,7 +5,7 @@ use super::codec::{get_params, put_params, Dec, Enc};
 use super::params::{ParamError, Params};
 use super::scalar::Dual;
 use super::solver::{first_non_finite, Dop853, Dopri5, Method, SolverError, Stats, Tolerance};
-use super::system::{pack, unpack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX};
+use super::system::{pack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX, PUBLIC_INDEX};
 
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration, servo position, speed
 /// and q-current commands.
@@ -112,16 +112,19 @@ impl Integrator {
         })
     }
 
-    /// The integrator's state at `t` (packed order): its own if it stands there, else from the
-    /// last step's dense output.
-    fn state_at(&self, t: f64) -> State {
+    /// Writes the integrator's state at `t` into `x` (public order): its own if it stands
+    /// there, else from the last step's dense output. Only the active states are written: the
+    /// others are held at the values `x` had at the last restart, so they are in `x` already,
+    /// and the 1e-5 s loop saves the copy and reordering of the whole vector each call.
+    fn write_state_at(&self, t: f64, x: &mut State) {
         with!(self, s => {
             if s.time() == t {
-                *s.state()
+                let state = s.state();
+                for i in s.active() {
+                    x[PUBLIC_INDEX[i]] = state[i];
+                }
             } else {
-                let mut x = [0.0; NX];
-                s.interpolate(t, &mut x);
-                x
+                s.interpolate_each(t, |i, v| x[PUBLIC_INDEX[i]] = v);
             }
         })
     }
@@ -148,6 +151,9 @@ pub struct Simulation {
     /// Time derivatives of the inputs at `t`, orders 1..=MAX_INPUT_ORDER: over a step the
     /// inputs follow their Taylor polynomial.
     input_derivatives: [[f64; MAX_INPUT_ORDER]; N_INPUTS],
+    /// Some input derivative is not zero (kept with `input_derivatives`, so that each call
+    /// asks one flag instead of comparing all of them).
+    derivatives_set: bool,
     /// Tolerances in the packed state order the integrator works in.
     tol: Tolerance<NX>,
     integrator: Integrator,
@@ -178,6 +184,7 @@ impl Simulation {
             t: t0,
             inputs: Inputs::default(),
             input_derivatives: [[0.0; MAX_INPUT_ORDER]; N_INPUTS],
+            derivatives_set: false,
             tol: Tolerance::from_nominals(rtol, &pack(&NOMINALS)),
             integrator,
             ahead: false,
@@ -230,6 +237,7 @@ impl Simulation {
     pub fn set_input_derivative(&mut self, i: usize, order: usize, value: f64) {
         self.ahead = false;
         self.input_derivatives[i][order - 1] = value;
+        self.derivatives_set = any_nonzero(&self.input_derivatives);
     }
 
     /// The `order`-th time derivative of input `i`.
@@ -238,7 +246,7 @@ impl Simulation {
     }
 
     fn has_input_derivatives(&self) -> bool {
-        self.input_derivatives.iter().flatten().any(|d| *d != 0.0)
+        self.derivatives_set
     }
 
     /// Whether the next [`Simulation::advance_to`] continues the integrator's trajectory
@@ -303,18 +311,19 @@ impl Simulation {
         self.restarted = !resume;
         match result {
             Ok(()) => {
-                self.x = unpack(&self.integrator.state_at(t_end));
+                self.integrator.write_state_at(t_end, &mut self.x);
                 self.t = t_end;
             }
             Err(_) => {
                 self.t = self.integrator.time();
-                self.x = unpack(&self.integrator.state_at(self.t));
+                self.integrator.write_state_at(self.t, &mut self.x);
             }
         }
         if derivatives {
             // Re-base the input polynomials at the time reached.
             (self.inputs, self.input_derivatives) =
                 extrapolate(&self.inputs, &self.input_derivatives, self.t - t0);
+            self.derivatives_set = any_nonzero(&self.input_derivatives);
         } else {
             self.ahead = result.is_ok();
         }
@@ -347,6 +356,13 @@ impl Simulation {
     /// (see [`Model::kinematic_outputs`]).
     pub fn kinematic_outputs(&self) -> Outputs {
         self.model.kinematic_outputs(self.t, &self.x, &self.inputs)
+    }
+
+    /// Outputs at the current time written into `o`, the rotor-frame ones only if
+    /// `rotor_frame` (see [`Model::outputs_into`]).
+    pub fn outputs_into(&self, rotor_frame: bool, o: &mut Outputs) {
+        self.model
+            .outputs_into(self.t, &self.x, &self.inputs, rotor_frame, o)
     }
 
     /// State derivatives at the current time.
@@ -454,6 +470,7 @@ impl Simulation {
         sim.x = x;
         sim.inputs = inputs;
         sim.input_derivatives = input_derivatives;
+        sim.derivatives_set = any_nonzero(&input_derivatives);
         with!(&mut sim.integrator, s => s.load(d))?;
         let continues = match d.u8()? {
             0 => false,
@@ -476,6 +493,10 @@ impl Simulation {
         };
         Ok(sim)
     }
+}
+
+fn any_nonzero(d: &[[f64; MAX_INPUT_ORDER]; N_INPUTS]) -> bool {
+    d.iter().flatten().any(|v| *v != 0.0)
 }
 
 /// Inputs and their derivatives `dt` later, by the Taylor polynomial of each input.

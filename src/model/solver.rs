@@ -800,15 +800,24 @@ impl<const N: usize> Dopri5<N> {
 
     /// The state at `t` inside the last step (after [`Dopri5::dense_output`]), into `out`.
     pub fn interpolate(&self, t: f64, out: &mut [f64; N]) {
+        *out = self.track.x;
+        self.interpolate_each(t, |i, v| out[i] = v);
+    }
+
+    /// Like [`Dopri5::interpolate`], but hands each active component `i` and its value to
+    /// `put` (the others are held at their values of the last restart).
+    #[inline(always)]
+    pub fn interpolate_each(&self, t: f64, mut put: impl FnMut(usize, f64)) {
         let (lo, hi) = (self.track.lo, self.track.hi);
         let s = self.track.theta(t);
         let s1 = 1.0 - s;
-        *out = self.track.x;
         let n = hi - lo;
         let [x0, r1, r2, r3, r4] = self.dense.each_ref().map(|r| &r[lo..hi][..n]);
-        let out = &mut out[lo..hi][..n];
         for i in 0..n {
-            out[i] = x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * r4[i])));
+            put(
+                lo + i,
+                x0[i] + s * (r1[i] + s1 * (r2[i] + s * (r3[i] + s1 * r4[i]))),
+            );
         }
     }
 

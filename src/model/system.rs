@@ -86,17 +86,33 @@ pub(crate) struct Packed;
 impl Layout for Packed {
     #[inline(always)]
     fn at(i: usize) -> usize {
-        if i < ix::Z_D {
-            i + 3
-        } else if i < ix::Q {
-            i - ix::Z_D
-        } else if i < ix::QD {
-            ix::Q + 2 * (i - ix::Q)
-        } else {
-            ix::Q + 2 * (i - ix::QD) + 1
-        }
+        packed_index(i)
     }
 }
+
+/// Index in the packed order ([`Packed`]) of the state whose public index is `i`.
+const fn packed_index(i: usize) -> usize {
+    if i < ix::Z_D {
+        i + 3
+    } else if i < ix::Q {
+        i - ix::Z_D
+    } else if i < ix::QD {
+        ix::Q + 2 * (i - ix::Q)
+    } else {
+        ix::Q + 2 * (i - ix::QD) + 1
+    }
+}
+
+/// Public index of each packed position: `PUBLIC_INDEX[Packed::at(i)] == i`.
+pub(crate) const PUBLIC_INDEX: [usize; NX] = {
+    let mut p = [0; NX];
+    let mut i = 0;
+    while i < NX {
+        p[packed_index(i)] = i;
+        i += 1;
+    }
+    p
+};
 
 /// `x` (public order) in the packed order.
 pub(crate) fn pack(x: &State) -> State {
@@ -105,11 +121,6 @@ pub(crate) fn pack(x: &State) -> State {
         p[Packed::at(i)] = *v;
     }
     p
-}
-
-/// `p` (packed order) in the public order.
-pub(crate) fn unpack(p: &State) -> State {
-    std::array::from_fn(|i| p[Packed::at(i)])
 }
 
 /// Typical magnitudes of the states, for absolute tolerances and model-exchange nominals.
@@ -634,10 +645,26 @@ impl Model {
         inputs: &Inputs<T>,
         rotor_frame: bool,
     ) -> Outputs<T> {
+        let mut o = Outputs::<T>::default();
+        self.outputs_into(t, x, inputs, rotor_frame, &mut o);
+        o
+    }
+
+    /// The outputs at (`t`, `x`) with `inputs` written into `o`, those of the rotor frame
+    /// ([`Model::kinematic_outputs`]) only if `rotor_frame` (the others left 0). In place, so
+    /// that a cache of outputs is filled without moving the whole struct.
+    pub fn outputs_into<T: Scalar + Default>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        rotor_frame: bool,
+        o: &mut Outputs<T>,
+    ) {
         // What every GetReal batch computes, so kept lean: the slider acceleration is the
         // right-hand side's expression without the supply and the current derivatives (it
         // depends on neither, nor on the time), and one sin_cos serves torque and Park.
-        let mut o = Outputs::<T>::default();
+        *o = Outputs::<T>::default();
         let f_base = self.arm_force::<T, Public>(x);
         if self.has_drive() {
             o.speed = x[ix::OMEGA];
@@ -681,7 +708,6 @@ impl Model {
         if let Some(f) = f_base {
             o.f_base = f;
         }
-        o
     }
 
     /// Stored energy [J]: magnetic + kinetic + elastic (screw and arm).
