@@ -6,8 +6,13 @@
 # freed with their instance), under valgrind, and fails on any memcheck error or any byte
 # definitely lost.
 #
-#   tests/valgrind.sh            # 10 000 cycles
-#   CYCLES=500 tests/valgrind.sh # fewer
+#   tests/valgrind.sh                     # 10 000 cycles
+#   CYCLES=500 tests/valgrind.sh          # fewer
+#   TRACK_ORIGINS=yes tests/valgrind.sh   # name where an uninitialised value came from
+#
+# The three runs go side by side (memcheck is single-threaded: on two cores that halves the
+# stage), and --track-origins is off unless asked for: it finds no more errors, only explains
+# them, at about 1.5 x the time (8.5 against 5.8 s for 1 000 cycles here).
 #
 # Installs valgrind with apt-get when it is missing and this runs as root.
 set -euo pipefail
@@ -26,11 +31,13 @@ if ! command -v valgrind >/dev/null 2>&1; then
     fi
 fi
 
-# Runs test `$2` of test binary `$1` under memcheck; `$3` is a line only a complete run prints.
-memcheck() {
-    local test="$1" name="$2" proof="$3"
-    # Build the test binary and find it in cargo's JSON messages.
-    local exe
+track_origins="${TRACK_ORIGINS:-no}"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+# The executable of test binary `$1`, built if needed (found in cargo's JSON messages).
+test_exe() {
+    local test="$1" exe
     exe="$(cargo test --release --test "$test" --no-run --message-format=json 2>/dev/null \
         | grep '"reason":"compiler-artifact"' \
         | grep "\"name\":\"$test\"" \
@@ -40,18 +47,29 @@ memcheck() {
         echo "valgrind.sh: could not build or find the $test test binary" >&2
         exit 1
     fi
-    local log
-    log="$(mktemp)"
+    echo "$exe"
+}
+
+# Runs test `$2` of executable `$1` under memcheck, its output in $work/`$3`.log and its exit
+# status in $work/`$3`.status.
+run_memcheck() {
+    local exe="$1" name="$2" tag="$3" status=0
     echo "valgrind.sh: $cycles cycles of $exe $name under memcheck" >&2
-    local status=0
     RP_FMU_VALGRIND_CYCLES="$cycles" valgrind \
         --error-exitcode=1 \
         --leak-check=full \
         --errors-for-leak-kinds=definite \
         --show-leak-kinds=definite \
-        --track-origins=yes \
+        --track-origins="$track_origins" \
         "$exe" --ignored --exact "$name" --test-threads=1 --nocapture \
-        >"$log" 2>&1 || status=$?
+        >"$work/$tag.log" 2>&1 || status=$?
+    echo "$status" >"$work/$tag.status"
+}
+
+# Prints run `$2`'s log and fails unless it is clean; `$3` is a line only a complete run prints.
+check_memcheck() {
+    local name="$1" tag="$2" proof="$3" log="$work/$2.log" status
+    status="$(cat "$work/$tag.status")"
     cat "$log"
     # Belt and braces: the exit code, the summary lines, and proof that the workload ran.
     local failed=""
@@ -65,7 +83,6 @@ memcheck() {
         || ! grep -q "test result: ok. 1 passed" "$log"; then
         failed="the workload did not run to the end"
     fi
-    rm -f "$log"
     if [ -n "$failed" ]; then
         echo "valgrind.sh: FAILED ($name): $failed" >&2
         exit 1
@@ -73,9 +90,15 @@ memcheck() {
     echo "valgrind.sh: OK ($name): $cycles cycles, 0 errors, 0 bytes definitely lost"
 }
 
-memcheck reliability valgrind_workload "valgrind workload: $cycles cycles done"
-memcheck fmi3 valgrind_workload_fmi3 "valgrind workload (FMI 3.0): $cycles cycles done"
+reliability="$(test_exe reliability)"
+fmi3="$(test_exe fmi3)"
+run_memcheck "$reliability" valgrind_workload fmi2 &
+run_memcheck "$fmi3" valgrind_workload_fmi3 fmi3 &
 # Finding F5: an FMU state the importer does not free must not outlive fmi2FreeInstance (FMI 2.0
 # §2.1.5). Only memcheck can see the leak, so the test runs here.
-memcheck reliability finding_f5_free_instance_leaves_no_fmu_state_behind \
+run_memcheck "$reliability" finding_f5_free_instance_leaves_no_fmu_state_behind f5 &
+wait
+check_memcheck valgrind_workload fmi2 "valgrind workload: $cycles cycles done"
+check_memcheck valgrind_workload_fmi3 fmi3 "valgrind workload (FMI 3.0): $cycles cycles done"
+check_memcheck finding_f5_free_instance_leaves_no_fmu_state_behind f5 \
     "F5: instance freed with a state held"
