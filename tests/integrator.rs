@@ -120,6 +120,54 @@ fn dop853_meets_its_tolerance_and_lands_on_the_end_time() {
     }
 }
 
+/// A step toward a point the caller will read: DOP853 lands on it when the natural step
+/// would pass it by less than a quarter of itself (its dense output's 3 extra stages cost a
+/// quarter of a step), and passes it otherwise; DOPRI5, whose dense output is free, always
+/// takes its natural step.
+#[test]
+fn dop853_lands_on_a_point_its_step_would_barely_pass() {
+    let mut osc = |_t: f64, x: &[f64; 2], dx: &mut [f64; 2]| {
+        dx[0] = x[1];
+        dx[1] = -100.0 * x[0];
+    };
+    let tol = Tolerance::from_nominals(1e-8, &[1.0, 10.0]);
+    let none = f64::INFINITY;
+    let mut d8 = Dop853::<2>::new();
+    d8.restart(0.0, &[1.0, 0.0]);
+    for _ in 0..20 {
+        d8.step(&mut osc, none, none, &tol, &mut 0).unwrap();
+    }
+    for (fraction, lands) in [(0.9, true), (0.76, true), (0.7, false), (0.3, false)] {
+        let (t, h, rejected) = (d8.time(), d8.next_step_size(), d8.stats().rejected);
+        d8.step(&mut osc, none, t + fraction * h, &tol, &mut 0)
+            .unwrap();
+        assert_eq!(
+            d8.stats().rejected,
+            rejected,
+            "the premise: the try is accepted"
+        );
+        let expected = if lands { t + fraction * h } else { t + h };
+        assert_eq!(
+            d8.time(),
+            expected,
+            "DOP853, point at {fraction} of the step"
+        );
+    }
+    let mut d5 = Dopri5::<2>::new();
+    d5.restart(0.0, &[1.0, 0.0]);
+    for _ in 0..20 {
+        d5.step(&mut osc, none, none, &tol, &mut 0).unwrap();
+    }
+    let (t, h, rejected) = (d5.time(), d5.next_step_size(), d5.stats().rejected);
+    d5.step(&mut osc, none, t + 0.9 * h, &tol, &mut 0).unwrap();
+    assert_eq!(
+        d5.stats().rejected,
+        rejected,
+        "the premise: the try is accepted"
+    );
+    assert_eq!(d5.time(), t + h, "DOPRI5 takes its natural step");
+}
+
 fn params(f: f64, method: Method) -> Params {
     let mut p = Params::default();
     p.supply.f = f;

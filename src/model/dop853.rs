@@ -53,6 +53,9 @@ const CONTROL8: Control = Control {
     fac_min: 0.333,
     fac_max: 6.0,
     order: 8.0,
+    // The dense output costs 3 more stages, a quarter of a 12-stage step: landing on a point
+    // in the step's last quarter costs less than interpolating there.
+    land_within: 0.25,
 };
 
 /// Index of the stage slot that holds f(t, x) at the end of an accepted step.

@@ -98,7 +98,10 @@ impl Integrator {
                 if let Some(b) = breakpoint {
                     limit = limit.min(b);
                 }
-                s.step(f, limit, tol, &mut steps)?;
+                // While spanning, t_end is where the state will be read: a step passing it
+                // just barely lands there instead (cheaper than DOP853's dense output).
+                let point = if land { f64::INFINITY } else { t_end };
+                s.step(f, limit, point, tol, &mut steps)?;
                 if Some(s.time()) == breakpoint {
                     // The right-hand side may jump there: the next step starts from its value
                     // after the breakpoint.

@@ -124,6 +124,10 @@ pub(crate) struct Control {
     pub fac_max: f64,
     /// Order used by the starting-step heuristic.
     pub order: f64,
+    /// A step that would pass the point the caller reads by less than this fraction of
+    /// itself lands on it instead: the extra stages of the dense output cost that much of a
+    /// step, more than the shortened step loses (see [`Track::plan`]).
+    pub land_within: f64,
 }
 
 impl Control {
@@ -230,7 +234,17 @@ impl<const N: usize> Track<N> {
 
     /// Counts one try against `steps` and plans a step toward `limit`: the natural size, or
     /// the rest up to the limit when that is at most 1 % longer (rather than leave a sliver).
-    pub fn plan(&self, limit: f64, steps: &mut u64) -> Result<Plan, SolverError> {
+    /// `point` is a time the caller will read the state at (a communication point; infinite
+    /// for none): a step that would pass it by less than `land_within` of its size lands on
+    /// it, so that the state there is the step's own, not its dense output's. With the limit
+    /// at infinity and `land_within` 0 the steps are the controller's alone.
+    pub fn plan(
+        &self,
+        limit: f64,
+        point: f64,
+        land_within: f64,
+        steps: &mut u64,
+    ) -> Result<Plan, SolverError> {
         if *steps >= self.max_steps {
             return Err(SolverError::StepBudget {
                 t: self.t,
@@ -239,6 +253,15 @@ impl<const N: usize> Track<N> {
         }
         *steps += 1;
         let h_natural = self.h.min(self.h_max);
+        let to_point = point - self.t;
+        let limit = if point < limit
+            && to_point <= h_natural * 1.01
+            && to_point >= h_natural * (1.0 - land_within)
+        {
+            point
+        } else {
+            limit
+        };
         let remaining = limit - self.t;
         let landing = h_natural * 1.01 >= remaining;
         let h = if landing { remaining } else { h_natural };
@@ -575,13 +598,16 @@ macro_rules! shared_methods {
             }
 
             /// Takes one accepted step from [`Self::time`] of the controller's size, or shorter to
-            /// land exactly on `limit` [s] (which must lie ahead); rejected tries are repeated. Every
-            /// try counts against `steps`, which may not pass the step budget. On error the
+            /// land exactly on `limit` [s] (which must lie ahead) or, when that is cheaper than
+            /// its dense output, on `point` [s], where the caller will read the state
+            /// (infinite: none; see `Track::plan`); rejected tries are repeated. Every try
+            /// counts against `steps`, which may not pass the step budget. On error the
             /// integrator stays where it was.
             pub fn step<F>(
                 &mut self,
                 f: &mut F,
                 limit: f64,
+                point: f64,
                 tol: &Tolerance<N>,
                 steps: &mut u64,
             ) -> Result<(), SolverError>
@@ -611,7 +637,7 @@ macro_rules! shared_methods {
                 }
                 let mut rejected = false;
                 loop {
-                    let p = self.track.plan(limit, steps)?;
+                    let p = self.track.plan(limit, point, $control.land_within, steps)?;
                     self.stages(f, p.h, p.t_new);
                     let err = self.error_norm(p.h, tol);
                     if err <= 1.0 {
@@ -649,7 +675,7 @@ macro_rules! shared_methods {
                 let mut result = first_non_finite(x)
                     .map_or(Ok(()), |index| Err(SolverError::NonFinite { t: *t, index }));
                 while result.is_ok() && self.track.t < t_end {
-                    result = self.step(&mut f, t_end, tol, &mut steps);
+                    result = self.step(&mut f, t_end, f64::INFINITY, tol, &mut steps);
                 }
                 *t = self.track.t;
                 *x = self.track.x;
@@ -744,6 +770,8 @@ const CONTROL5: Control = Control {
     fac_min: 0.2,
     fac_max: 10.0,
     order: 5.0,
+    // The continuous extension reuses the step's stages: passing a point costs nothing.
+    land_within: 0.0,
 };
 
 /// Dormand–Prince 5(4) with its 4th-order continuous extension. Copying it copies everything
