@@ -298,11 +298,32 @@ impl Drop for Instance {
     }
 }
 
-/// Row 1 through the FMI 3.0 binary: the same loop with fmi3DoStep and fmi3GetFloat64
-/// (instantiate, supply.f, initialization and free included, as in row 1); the whole run is
-/// recorded into `rec`.
-fn run_fmu3(fmu: &Path, vr_f: u32, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
-    use rp_fmu::fmi3::types::*;
+/// The FMI 3.0 binary of RPSystem, unzipped and opened once (as row 1's [`Loaded`] is), with
+/// the exports row 1" calls.
+struct Loaded3 {
+    instantiate: rp_fmu::fmi3::types::fmi3InstantiateCoSimulationTYPE,
+    enter: rp_fmu::fmi3::types::fmi3EnterInitializationModeTYPE,
+    exit: rp_fmu::fmi3::types::fmi3InstanceTYPE,
+    set: SetFloat64,
+    get: rp_fmu::fmi3::types::fmi3GetFloat64TYPE,
+    do_step: rp_fmu::fmi3::types::fmi3DoStepTYPE,
+    free: rp_fmu::fmi3::types::fmi3FreeInstanceTYPE,
+    token: CString,
+    vr_f: u32,
+    _lib: Library,
+    _dir: tempfile::TempDir,
+}
+
+type SetFloat64 = unsafe extern "C" fn(
+    rp_fmu::fmi3::types::fmi3Instance,
+    *const u32,
+    usize,
+    *const f64,
+    usize,
+) -> rp_fmu::fmi3::types::fmi3Status;
+
+/// Unzips the FMI 3.0 FMU `fmu` and opens its binary; `vr_f` is supply.f's value reference.
+fn load3(fmu: &Path, vr_f: u32) -> Loaded3 {
     let file = std::fs::File::open(fmu).unwrap_or_else(|e| panic!("{}: {e}", fmu.display()));
     let dir = tempfile::Builder::new()
         .prefix("rp-bench3-")
@@ -320,32 +341,40 @@ fn run_fmu3(fmu: &Path, vr_f: u32, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration 
         .expect("opening the FMI 3.0 RPSystem.so");
     macro_rules! sym {
         ($name:literal) => {
-            // SAFETY: fmi3Functions.h gives the symbol this type; `lib` outlives every use.
+            // SAFETY: fmi3Functions.h gives the symbol this type; `lib` lives in the result,
+            // as long as every copy of the pointer.
             *unsafe { lib.get($name) }.expect(concat!("the binary exports ", $name))
         };
     }
-    let instantiate: fmi3InstantiateCoSimulationTYPE = sym!("fmi3InstantiateCoSimulation");
-    let enter: fmi3EnterInitializationModeTYPE = sym!("fmi3EnterInitializationMode");
-    let exit: fmi3InstanceTYPE = sym!("fmi3ExitInitializationMode");
-    let set: unsafe extern "C" fn(
-        fmi3Instance,
-        *const u32,
-        usize,
-        *const f64,
-        usize,
-    ) -> fmi3Status = sym!("fmi3SetFloat64");
-    let get: fmi3GetFloat64TYPE = sym!("fmi3GetFloat64");
-    let do_step: fmi3DoStepTYPE = sym!("fmi3DoStep");
-    let free: fmi3FreeInstanceTYPE = sym!("fmi3FreeInstance");
+    Loaded3 {
+        instantiate: sym!("fmi3InstantiateCoSimulation"),
+        enter: sym!("fmi3EnterInitializationMode"),
+        exit: sym!("fmi3ExitInitializationMode"),
+        set: sym!("fmi3SetFloat64"),
+        get: sym!("fmi3GetFloat64"),
+        do_step: sym!("fmi3DoStep"),
+        free: sym!("fmi3FreeInstance"),
+        token,
+        vr_f,
+        _lib: lib,
+        _dir: dir,
+    }
+}
+
+/// Row 1 through the FMI 3.0 binary: the same loop with fmi3DoStep and fmi3GetFloat64
+/// (instantiate, supply.f, initialization and free included, as in row 1); the whole run is
+/// recorded into `rec`.
+fn run_fmu3(l: &Loaded3, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    use rp_fmu::fmi3::types::*;
     rec.clear();
     let vrs = [200u32, 220u32];
     let t0 = Instant::now();
     // SAFETY: the FMI 3.0 calling sequence on one live instance; every array holds what its
     // length says.
     unsafe {
-        let c = instantiate(
+        let c = (l.instantiate)(
             c"bench".as_ptr(),
-            token.as_ptr(),
+            l.token.as_ptr(),
             std::ptr::null(),
             0,
             0,
@@ -359,20 +388,20 @@ fn run_fmu3(fmu: &Path, vr_f: u32, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration 
         );
         assert!(!c.is_null(), "fmi3InstantiateCoSimulation");
         let f = F_SUPPLY;
-        assert_eq!(set(c, &vr_f, 1, &f, 1), fmi3OK);
-        assert_eq!(enter(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
-        assert_eq!(exit(c), fmi3OK);
+        assert_eq!((l.set)(c, &l.vr_f, 1, &f, 1), fmi3OK);
+        assert_eq!((l.enter)(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
+        assert_eq!((l.exit)(c), fmi3OK);
         let mut v = [0.0; 2];
         let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-        assert_eq!(get(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+        assert_eq!((l.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
         rec.push(v);
         for k in 0..n_steps(h) {
-            let st = do_step(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
+            let st = (l.do_step)(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
             assert_eq!(st, fmi3OK, "fmi3DoStep");
-            assert_eq!(get(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+            assert_eq!((l.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
             rec.push(v);
         }
-        free(c);
+        (l.free)(c);
     }
     t0.elapsed()
 }
@@ -707,9 +736,8 @@ fn profile_abi(h: f64, fmu_dir: &Path) {
     let l = load(&fmu_dir.join("RPSystem.fmu"));
     let mut rec = Vec::with_capacity(n_steps(h) + 1);
     let t2 = repeat(21, || run_fmu(&l, TOL, h, &mut rec));
-    let t3 = repeat(21, || {
-        run_fmu3(&fmu_dir.join("fmi3/RPSystem.fmu"), l.vr_f, h, &mut rec)
-    });
+    let l3 = load3(&fmu_dir.join("fmi3/RPSystem.fmu"), l.vr_f);
+    let t3 = repeat(21, || run_fmu3(&l3, h, &mut rec));
     let n = n_steps(h) as f64;
     println!(
         "step {h:e}: row 1 {:.3} ms ({:.1} ns per DoStep + GetReal), row 1\" {:.3} ms ({:.1} ns)",
@@ -911,11 +939,11 @@ fn main() {
 
     // Row 1 through the FMI 3.0 FMU: the same results, bit for bit, and the time.
     json.push_str(", \"fmi3\": [");
-    let fmu3 = fmu_dir.join("fmi3/RPSystem.fmu");
+    let l3 = load3(&fmu_dir.join("fmi3/RPSystem.fmu"), l.vr_f);
     for (i, &h) in STEPS.iter().enumerate() {
         let (mut rec2, mut rec3) = (Vec::new(), Vec::with_capacity(n_steps(h) + 1));
         run_fmu(&l, TOL, h, &mut rec2);
-        let t3 = repeat(21, || run_fmu3(&fmu3, l.vr_f, h, &mut rec3));
+        let t3 = repeat(21, || run_fmu3(&l3, h, &mut rec3));
         assert!(rec2 == rec3, "FMI 3.0 and FMI 2.0 runs differ at step {h}");
         println!(
             "FMI 3.0, step {h:e}: {:.3} ms (same results as row 1)",
