@@ -138,7 +138,7 @@ ls -l "$FMU_DIR"
 stage_end
 
 stage_begin cargo-test
-RP_FMU_DIR=$FMU_DIR cargo test --workspace --release
+RP_FMU_DIR=$FMU_DIR cargo test --workspace --profile suite
 stage_end
 
 stage_begin valgrind

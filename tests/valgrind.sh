@@ -35,10 +35,11 @@ track_origins="${TRACK_ORIGINS:-no}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-# The executable of test binary `$1`, built if needed (found in cargo's JSON messages).
+# The executable of test binary `$1`, built if needed with the suite's profile (the cargo-test
+# stage has built it already; found in cargo's JSON messages).
 test_exe() {
     local test="$1" exe
-    exe="$(cargo test --release --test "$test" --no-run --message-format=json 2>/dev/null \
+    exe="$(cargo test --profile suite --test "$test" --no-run --message-format=json 2>/dev/null \
         | grep '"reason":"compiler-artifact"' \
         | grep "\"name\":\"$test\"" \
         | grep -o '"executable":"[^"]*"' \
