@@ -298,9 +298,10 @@ impl Drop for Instance {
     }
 }
 
-/// The FMI 3.0 binary of RPSystem, unzipped and opened once (as row 1's [`Loaded`] is), with
-/// the exports row 1" calls.
-struct Loaded3 {
+/// The FMI 3.0 exports row 1" calls, from the packaged binary ([`load3`]) or from this
+/// process ([`Exports3::in_process`], for a profiler): one loop, [`run_fmu3`], drives both.
+#[derive(Clone, Copy)]
+struct Exports3 {
     instantiate: rp_fmu::fmi3::types::fmi3InstantiateCoSimulationTYPE,
     enter: rp_fmu::fmi3::types::fmi3EnterInitializationModeTYPE,
     exit: rp_fmu::fmi3::types::fmi3InstanceTYPE,
@@ -308,6 +309,27 @@ struct Loaded3 {
     get: rp_fmu::fmi3::types::fmi3GetFloat64TYPE,
     do_step: rp_fmu::fmi3::types::fmi3DoStepTYPE,
     free: rp_fmu::fmi3::types::fmi3FreeInstanceTYPE,
+}
+
+impl Exports3 {
+    /// The FMI 3.0 exports compiled into this process (symbols a profiler can name).
+    fn in_process() -> Exports3 {
+        use rp_fmu::fmi3::exports::*;
+        Exports3 {
+            instantiate: fmi3InstantiateCoSimulation,
+            enter: fmi3EnterInitializationMode,
+            exit: fmi3ExitInitializationMode,
+            set: fmi3SetFloat64,
+            get: fmi3GetFloat64,
+            do_step: fmi3DoStep,
+            free: fmi3FreeInstance,
+        }
+    }
+}
+
+/// The FMI 3.0 binary of RPSystem, unzipped and opened once (as row 1's [`Loaded`] is).
+struct Loaded3 {
+    api: Exports3,
     token: CString,
     vr_f: u32,
     _lib: Library,
@@ -346,7 +368,7 @@ fn load3(fmu: &Path, vr_f: u32) -> Loaded3 {
             *unsafe { lib.get($name) }.expect(concat!("the binary exports ", $name))
         };
     }
-    Loaded3 {
+    let api = Exports3 {
         instantiate: sym!("fmi3InstantiateCoSimulation"),
         enter: sym!("fmi3EnterInitializationMode"),
         exit: sym!("fmi3ExitInitializationMode"),
@@ -354,6 +376,9 @@ fn load3(fmu: &Path, vr_f: u32) -> Loaded3 {
         get: sym!("fmi3GetFloat64"),
         do_step: sym!("fmi3DoStep"),
         free: sym!("fmi3FreeInstance"),
+    };
+    Loaded3 {
+        api,
         token,
         vr_f,
         _lib: lib,
@@ -361,10 +386,17 @@ fn load3(fmu: &Path, vr_f: u32) -> Loaded3 {
     }
 }
 
-/// Row 1 through the FMI 3.0 binary: the same loop with fmi3DoStep and fmi3GetFloat64
-/// (instantiate, supply.f, initialization and free included, as in row 1); the whole run is
-/// recorded into `rec`.
-fn run_fmu3(l: &Loaded3, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+/// Row 1 through the FMI 3.0 exports `api`: the same loop with fmi3DoStep and fmi3GetFloat64
+/// (instantiate with `token`, supply.f (value reference `vr_f`), initialization and free
+/// included, as in row 1); the whole run is recorded into `rec`. Returns the time of the
+/// whole run and of the DoStep + GetFloat64 loop alone.
+fn run_fmu3(
+    api: &Exports3,
+    token: &CString,
+    vr_f: u32,
+    h: f64,
+    rec: &mut Vec<[f64; 2]>,
+) -> (Duration, Duration) {
     use rp_fmu::fmi3::types::*;
     rec.clear();
     let vrs = [200u32, 220u32];
@@ -372,9 +404,9 @@ fn run_fmu3(l: &Loaded3, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
     // SAFETY: the FMI 3.0 calling sequence on one live instance; every array holds what its
     // length says.
     unsafe {
-        let c = (l.instantiate)(
+        let c = (api.instantiate)(
             c"bench".as_ptr(),
-            l.token.as_ptr(),
+            token.as_ptr(),
             std::ptr::null(),
             0,
             0,
@@ -388,22 +420,29 @@ fn run_fmu3(l: &Loaded3, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
         );
         assert!(!c.is_null(), "fmi3InstantiateCoSimulation");
         let f = F_SUPPLY;
-        assert_eq!((l.set)(c, &l.vr_f, 1, &f, 1), fmi3OK);
-        assert_eq!((l.enter)(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
-        assert_eq!((l.exit)(c), fmi3OK);
+        assert_eq!((api.set)(c, &vr_f, 1, &f, 1), fmi3OK);
+        assert_eq!((api.enter)(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
+        assert_eq!((api.exit)(c), fmi3OK);
         let mut v = [0.0; 2];
         let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-        assert_eq!((l.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+        assert_eq!((api.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
         rec.push(v);
+        let t_loop = Instant::now();
         for k in 0..n_steps(h) {
-            let st = (l.do_step)(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
+            let st = (api.do_step)(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
             assert_eq!(st, fmi3OK, "fmi3DoStep");
-            assert_eq!((l.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
+            assert_eq!((api.get)(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2), fmi3OK);
             rec.push(v);
         }
-        (l.free)(c);
+        let loop_time = t_loop.elapsed();
+        (api.free)(c);
+        (t0.elapsed(), loop_time)
     }
-    t0.elapsed()
+}
+
+/// [`run_fmu3`] on the packaged binary `l`: the whole run's time.
+fn run_loaded3(l: &Loaded3, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    run_fmu3(&l.api, &l.token, l.vr_f, h, rec).0
 }
 
 fn n_steps(h: f64) -> usize {
@@ -643,52 +682,17 @@ fn in_process_calls(h: f64) -> (Duration, u64, u64) {
 }
 
 /// [`in_process_calls`] through the FMI 3.0 exports: fmi3DoStep + fmi3GetFloat64(speed, tip)
-/// at step `h`, the loop's time (for `perf record` of the FMI 3.0 per-call path).
+/// at step `h`, the loop's time (for `perf record` of the FMI 3.0 per-call path): [`run_fmu3`]
+/// on the exports compiled into this process.
 fn in_process_calls3(h: f64) -> Duration {
-    use rp_fmu::fmi3::exports::*;
-    use rp_fmu::fmi3::types::*;
     let kind = rp_fmu::variables::ModelKind::RpSystem;
     let token = CString::new(rp_fmu::fmi3::description::token(kind)).expect("no NUL");
     let vr_f = rp_fmu::variables::variables(kind)
         .find(|v| v.name == "supply.f")
         .expect("supply.f")
         .vr;
-    let vrs = [200u32, 220u32];
-    // SAFETY: the FMI 3.0 calling sequence with valid arguments; the instance is freed.
-    unsafe {
-        let c = fmi3InstantiateCoSimulation(
-            c"calls".as_ptr(),
-            token.as_ptr(),
-            std::ptr::null(),
-            0,
-            0,
-            0,
-            0,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            None,
-            None,
-        );
-        assert!(!c.is_null(), "fmi3InstantiateCoSimulation in process");
-        assert_eq!(fmi3SetFloat64(c, &vr_f, 1, &F_SUPPLY, 1), fmi3OK);
-        assert_eq!(fmi3EnterInitializationMode(c, 1, TOL, 0.0, 1, STOP), fmi3OK);
-        assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
-        let mut v = [0.0; 2];
-        let (mut e, mut t, mut early, mut last) = (0u8, 0u8, 0u8, 0.0);
-        let t0 = Instant::now();
-        for k in 0..n_steps(h) {
-            let st = fmi3DoStep(c, k as f64 * h, h, 1, &mut e, &mut t, &mut early, &mut last);
-            assert_eq!(st, fmi3OK, "fmi3DoStep");
-            assert_eq!(
-                fmi3GetFloat64(c, vrs.as_ptr(), 2, v.as_mut_ptr(), 2),
-                fmi3OK
-            );
-        }
-        let elapsed = t0.elapsed();
-        fmi3FreeInstance(c);
-        elapsed
-    }
+    let mut rec = Vec::with_capacity(n_steps(h) + 1);
+    run_fmu3(&Exports3::in_process(), &token, vr_f, h, &mut rec).1
 }
 
 /// The fastest of `n` runs: on a machine shared with other work, the run least disturbed.
@@ -737,7 +741,7 @@ fn profile_abi(h: f64, fmu_dir: &Path) {
     let mut rec = Vec::with_capacity(n_steps(h) + 1);
     let t2 = repeat(21, || run_fmu(&l, TOL, h, &mut rec));
     let l3 = load3(&fmu_dir.join("fmi3/RPSystem.fmu"), l.vr_f);
-    let t3 = repeat(21, || run_fmu3(&l3, h, &mut rec));
+    let t3 = repeat(21, || run_loaded3(&l3, h, &mut rec));
     let n = n_steps(h) as f64;
     println!(
         "step {h:e}: row 1 {:.3} ms ({:.1} ns per DoStep + GetReal), row 1\" {:.3} ms ({:.1} ns)",
@@ -943,7 +947,7 @@ fn main() {
     for (i, &h) in STEPS.iter().enumerate() {
         let (mut rec2, mut rec3) = (Vec::new(), Vec::with_capacity(n_steps(h) + 1));
         run_fmu(&l, TOL, h, &mut rec2);
-        let t3 = repeat(21, || run_fmu3(&l3, h, &mut rec3));
+        let t3 = repeat(21, || run_loaded3(&l3, h, &mut rec3));
         assert!(rec2 == rec3, "FMI 3.0 and FMI 2.0 runs differ at step {h}");
         println!(
             "FMI 3.0, step {h:e}: {:.3} ms (same results as row 1)",
