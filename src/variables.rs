@@ -7,7 +7,7 @@
 
 use crate::model::arm::MAX_MODES;
 use crate::model::solver::Method;
-use crate::model::system::{ix, NX};
+use crate::model::system::{ix, Kinematic, NX};
 use crate::model::tuning;
 use crate::model::{
     Inputs, MoveProfile, Outputs, Params, ServoControl, ShaperKind, ShaperTuning, Simulation,
@@ -1098,40 +1098,31 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
     })
 }
 
-/// Outputs and state derivatives, each computed at most once for a batch of reads.
+/// The full outputs and the state derivatives, each computed at most once for a batch of reads
+/// (the kinematic outputs are computed one by one, see [`get`]).
 #[derive(Default)]
 pub struct Evaluated {
-    /// The outputs, as far as `have` says.
-    outputs: Outputs,
-    have: Have,
+    outputs: Option<Outputs>,
     derivatives: Option<crate::model::State>,
 }
 
-/// How much of [`Evaluated::outputs`] is computed.
-#[derive(Clone, Copy, Default, PartialEq, PartialOrd)]
-enum Have {
-    #[default]
-    Nothing,
-    /// The kinematic outputs (see [`Simulation::kinematic_outputs`]).
-    Kinematic,
-    All,
-}
-
-impl Evaluated {
-    /// The outputs at `sim`'s time, all of them if `rotor_frame`, else at least the
-    /// kinematic ones; each set computed at most once, in place.
-    fn outputs(&mut self, sim: &Simulation, rotor_frame: bool) -> &Outputs {
-        let want = if rotor_frame {
-            Have::All
-        } else {
-            Have::Kinematic
-        };
-        if self.have < want {
-            sim.outputs_into(rotor_frame, &mut self.outputs);
-            self.have = want;
-        }
-        &self.outputs
-    }
+/// The kinematic output `slot` names, if it names one (see [`Kinematic`]).
+fn kinematic(slot: Slot) -> Option<Kinematic> {
+    Some(match slot {
+        Slot::Speed => Kinematic::Speed,
+        Slot::Theta => Kinematic::Theta,
+        Slot::CurrentA => Kinematic::Current(0),
+        Slot::CurrentB => Kinematic::Current(1),
+        Slot::CurrentC => Kinematic::Current(2),
+        Slot::SliderX => Kinematic::SliderX,
+        Slot::SliderV => Kinematic::SliderV,
+        Slot::TipDeflection => Kinematic::TipDeflection,
+        Slot::ModeDeflection(i) => Kinematic::ModeDeflection(i),
+        Slot::BaseForce => Kinematic::BaseForce,
+        Slot::ServoCommand => Kinematic::ServoCommand,
+        Slot::ServoError => Kinematic::ServoError,
+        _ => return None,
+    })
 }
 
 /// Current value of `slot` in `sim`; `ev` caches what a batch of reads shares.
@@ -1162,37 +1153,20 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         Slot::State(i) => return sim.x()[i],
         _ => {}
     }
-    // The rotor-frame outputs and the slider acceleration cost a sin_cos that the others
-    // do not need.
-    let rotor_frame = matches!(
-        slot,
-        Slot::CurrentD
-            | Slot::CurrentQ
-            | Slot::VoltageD
-            | Slot::VoltageQ
-            | Slot::Torque
-            | Slot::SliderA
-    );
-    let o = ev.outputs(sim, rotor_frame);
+    // What a co-simulation step reads (speeds, positions, currents, deflections, the base
+    // force): each value alone, interpolating only the states it depends on.
+    if let Some(k) = kinematic(slot) {
+        return sim.kinematic_output(k);
+    }
+    // The rotor-frame outputs and the slider acceleration: the full set, once per batch.
+    let o = ev.outputs.get_or_insert_with(|| sim.outputs());
     match slot {
         Slot::CurrentD => o.i_d,
         Slot::CurrentQ => o.i_q,
         Slot::VoltageD => o.u_d,
         Slot::VoltageQ => o.u_q,
-        Slot::ServoCommand => o.x_cmd,
-        Slot::ServoError => o.error,
-        Slot::Speed => o.speed,
-        Slot::Theta => o.theta,
-        Slot::CurrentA => o.i[0],
-        Slot::CurrentB => o.i[1],
-        Slot::CurrentC => o.i[2],
         Slot::Torque => o.torque,
-        Slot::SliderX => o.x,
-        Slot::SliderV => o.v,
         Slot::SliderA => o.a,
-        Slot::TipDeflection => o.w_tip,
-        Slot::ModeDeflection(i) => o.w_mode.get(i).copied().unwrap_or(0.0),
-        Slot::BaseForce => o.f_base,
         // Parameters were answered above.
         _ => f64::NAN,
     }

@@ -154,7 +154,7 @@ fn start_values_are_the_model_defaults_and_the_instance_serves_them() {
 fn kinematic_outputs_are_the_full_outputs_less_the_rotor_frame() {
     use rp_fmu::model::SupplyMode;
     for kind in ModelKind::ALL {
-        for mode in [SupplyMode::Direct, SupplyMode::Servo] {
+        for mode in [SupplyMode::Direct, SupplyMode::Ideal, SupplyMode::Servo] {
             let mut p = Params::default();
             p.supply.mode = mode;
             let Ok(mut sim) = Simulation::new(kind.variant(), p, 0.0, 1e-6) else {
@@ -184,6 +184,10 @@ fn kinematic_outputs_are_the_full_outputs_less_the_rotor_frame() {
                     "{}",
                     v.name
                 );
+                // Each kinematic output is computed alone (Model::kinematic_output): the full
+                // evaluation's field, bit for bit.
+                let field = variables::output_value(&full, v.slot).expect("an output");
+                assert_eq!(c.to_bits(), field.to_bits(), "{kind:?} {mode:?} {}", v.name);
             }
         }
     }

@@ -5,7 +5,9 @@ use super::codec::{get_params, put_params, Dec, Enc};
 use super::params::{ParamError, Params};
 use super::scalar::Dual;
 use super::solver::{first_non_finite, Dop853, Dopri5, Method, SolverError, Stats, Tolerance};
-use super::system::{pack, Inputs, Model, Outputs, State, Variant, NOMINALS, NX, PUBLIC_INDEX};
+use super::system::{
+    pack, Inputs, Kinematic, Model, Outputs, State, Variant, NOMINALS, NX, PUBLIC_INDEX,
+};
 
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration, servo position, speed
 /// and q-current commands.
@@ -361,11 +363,10 @@ impl Simulation {
         self.model.kinematic_outputs(self.t, &self.x, &self.inputs)
     }
 
-    /// Outputs at the current time written into `o`, the rotor-frame ones only if
-    /// `rotor_frame` (see [`Model::outputs_into`]).
-    pub fn outputs_into(&self, rotor_frame: bool, o: &mut Outputs) {
+    /// The output `k` at the current time (see [`Model::kinematic_output`]).
+    pub fn kinematic_output(&self, k: Kinematic) -> f64 {
         self.model
-            .outputs_into(self.t, &self.x, &self.inputs, rotor_frame, o)
+            .kinematic_output(k, self.t, &self.inputs, |i| self.x[i])
     }
 
     /// State derivatives at the current time.

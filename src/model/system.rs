@@ -207,6 +207,24 @@ pub struct Outputs<T = f64> {
     pub error: T,
 }
 
+/// The outputs that need no trigonometry, each a function of a few states (and of the servo's
+/// command): what a co-simulation step reads ([`Model::kinematic_output`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kinematic {
+    Speed,
+    Theta,
+    /// Phase current 0, 1, 2 (a, b, c).
+    Current(usize),
+    SliderX,
+    SliderV,
+    TipDeflection,
+    /// The tip deflection of mode i (0-based).
+    ModeDeflection(usize),
+    BaseForce,
+    ServoCommand,
+    ServoError,
+}
+
 /// Power flows at one instant [W].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Power {
@@ -408,12 +426,14 @@ impl Model {
     }
 
     /// Sum of Gamma_i (2 zeta w_i q_i' + w_i^2 q_i): the modes' force on the base [N].
-    fn modal_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> T {
+    /// `q(i)` and `qd(i)` give q_i and q_i'.
+    #[inline(always)]
+    fn modal_force<T: Scalar>(&self, q: impl Fn(usize) -> T, qd: impl Fn(usize) -> T) -> T {
         let m = &self.modal;
         let mut f = T::cst(0.0);
         for i in 0..m.n {
             let w = m.omega[i];
-            f += x[L::qd(i)] * (m.gamma[i] * 2.0 * m.zeta * w) + x[L::q(i)] * (m.gamma[i] * w * w);
+            f += qd(i) * (m.gamma[i] * 2.0 * m.zeta * w) + q(i) * (m.gamma[i] * w * w);
         }
         f
     }
@@ -548,7 +568,8 @@ impl Model {
     /// The modes' force on the base where there are modes (System), else None.
     #[inline(always)]
     fn arm_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> Option<T> {
-        self.has_arm().then(|| self.modal_force::<T, L>(x))
+        self.has_arm()
+            .then(|| self.modal_force(|i| x[L::q(i)], |i| x[L::qd(i)]))
     }
 
     /// Drive states' derivatives; returns the slider acceleration.
@@ -645,68 +666,82 @@ impl Model {
         inputs: &Inputs<T>,
         rotor_frame: bool,
     ) -> Outputs<T> {
+        // The slider acceleration is the right-hand side's expression without the supply and
+        // the current derivatives (it depends on neither, nor on the time), and one sin_cos
+        // serves torque and Park.
         let mut o = Outputs::<T>::default();
-        self.outputs_into(t, x, inputs, rotor_frame, &mut o);
+        let state = |i: usize| x[i];
+        let value = |k| self.kinematic_output(k, t, inputs, state);
+        o.speed = value(Kinematic::Speed);
+        o.theta = value(Kinematic::Theta);
+        o.x = value(Kinematic::SliderX);
+        o.v = value(Kinematic::SliderV);
+        o.i = [0, 1, 2].map(|k| value(Kinematic::Current(k)));
+        o.x_cmd = value(Kinematic::ServoCommand);
+        o.error = value(Kinematic::ServoError);
+        for i in 0..self.modal.n {
+            o.w_mode[i] = value(Kinematic::ModeDeflection(i));
+        }
+        o.w_tip = value(Kinematic::TipDeflection);
+        o.f_base = value(Kinematic::BaseForce);
+        if !self.has_drive() {
+            o.a = inputs.base_a;
+        } else if !self.ideal() && rotor_frame {
+            o.a = self.slider_acceleration::<T, Public>(x, inputs, self.arm_force::<T, Public>(x));
+            let pp = f64::from(self.params.motor.p);
+            let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
+            o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
+            let (u_d, u_q) = if self.servo() {
+                let act = self.servo_action::<T, Public>(t, x, inputs, o.i, sin_k, cos_k);
+                (act.u_d, act.u_q)
+            } else {
+                let p = &self.params;
+                let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
+                servo::park(&u, &sin_k, &cos_k)
+            };
+            (o.i_d, o.i_q) = servo::park(&o.i, &sin_k, &cos_k);
+            (o.u_d, o.u_q) = (u_d, u_q);
+        }
         o
     }
 
-    /// The outputs at (`t`, `x`) with `inputs` written into `o`, those of the rotor frame
-    /// ([`Model::kinematic_outputs`]) only if `rotor_frame` (the others left 0). In place, so
-    /// that a cache of outputs is filled without moving the whole struct.
-    pub fn outputs_into<T: Scalar + Default>(
+    /// The output `k` at `t` with `inputs`, from the states `x` gives by public index (see
+    /// [`ix`]): the field of [`Model::outputs`] it names, bit for bit, computed alone (a
+    /// co-simulation read of two outputs computes those two, not the whole set). 0 where the
+    /// model has no such quantity.
+    #[inline(always)]
+    pub fn kinematic_output<T: Scalar>(
         &self,
+        k: Kinematic,
         t: f64,
-        x: &[T; NX],
         inputs: &Inputs<T>,
-        rotor_frame: bool,
-        o: &mut Outputs<T>,
-    ) {
-        // What every GetReal batch computes, so kept lean: the slider acceleration is the
-        // right-hand side's expression without the supply and the current derivatives (it
-        // depends on neither, nor on the time), and one sin_cos serves torque and Park.
-        *o = Outputs::<T>::default();
-        let f_base = self.arm_force::<T, Public>(x);
-        if self.has_drive() {
-            o.speed = x[ix::OMEGA];
-            o.theta = self.rotor_angle::<T, Public>(x);
-            o.x = x[ix::X];
-            o.v = x[ix::V];
-            if !self.ideal() {
-                o.i = Self::currents::<T, Public>(x);
+        x: impl Fn(usize) -> T,
+    ) -> T {
+        let drive = self.has_drive();
+        let currents = drive && !self.ideal();
+        let commanded = self.servo() && self.gains.control == ServoControl::Position;
+        let arm = self.has_arm();
+        let m = &self.modal;
+        match k {
+            Kinematic::Speed if drive => x(ix::OMEGA),
+            Kinematic::Theta if drive => x(ix::TWIST) + x(ix::X) * self.ratio,
+            Kinematic::SliderX if drive => x(ix::X),
+            Kinematic::SliderV if drive => x(ix::V),
+            Kinematic::Current(0) if currents => x(ix::I_A),
+            Kinematic::Current(1) if currents => x(ix::I_B),
+            Kinematic::Current(2) if currents => -x(ix::I_A) - x(ix::I_B),
+            Kinematic::ServoCommand if commanded => self.position_command(t, inputs).0,
+            Kinematic::ServoError if commanded => self.position_command(t, inputs).0 - x(ix::X),
+            Kinematic::ModeDeflection(i) if arm && i < m.n => x(ix::Q + i) * m.phi_tip[i],
+            Kinematic::TipDeflection if arm => {
+                let mut w = T::cst(0.0);
+                for i in 0..m.n {
+                    w += x(ix::Q + i) * m.phi_tip[i];
+                }
+                w
             }
-            if !self.ideal() && rotor_frame {
-                o.a = self.slider_acceleration::<T, Public>(x, inputs, f_base);
-                let pp = f64::from(self.params.motor.p);
-                let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
-                o.torque = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &sin_k);
-                let (u_d, u_q) = if self.servo() {
-                    let act = self.servo_action::<T, Public>(t, x, inputs, o.i, sin_k, cos_k);
-                    (act.u_d, act.u_q)
-                } else {
-                    let p = &self.params;
-                    let u =
-                        supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
-                    servo::park(&u, &sin_k, &cos_k)
-                };
-                (o.i_d, o.i_q) = servo::park(&o.i, &sin_k, &cos_k);
-                (o.u_d, o.u_q) = (u_d, u_q);
-            }
-            if self.servo() && self.gains.control == ServoControl::Position {
-                o.x_cmd = self.position_command(t, inputs).0;
-                o.error = o.x_cmd - o.x;
-            }
-        } else {
-            o.a = inputs.base_a;
-        }
-        if self.has_arm() {
-            let m = &self.modal;
-            for i in 0..m.n {
-                o.w_mode[i] = x[ix::Q + i] * m.phi_tip[i];
-                o.w_tip += o.w_mode[i];
-            }
-        }
-        if let Some(f) = f_base {
-            o.f_base = f;
+            Kinematic::BaseForce if arm => self.modal_force(|i| x(ix::Q + i), |i| x(ix::QD + i)),
+            _ => T::cst(0.0),
         }
     }
 
