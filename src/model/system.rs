@@ -211,17 +211,25 @@ pub struct Outputs<T = f64> {
 /// command): what a co-simulation step reads ([`Model::kinematic_output`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kinematic {
+    /// Rotor speed [rad/s] ([`Outputs::speed`]).
     Speed,
+    /// Rotor angle [rad].
     Theta,
-    /// Phase current 0, 1, 2 (a, b, c).
+    /// Phase current 0, 1, 2 (a, b, c) [A].
     Current(usize),
+    /// Slider position [m].
     SliderX,
+    /// Slider speed [m/s].
     SliderV,
+    /// Tip deflection relative to the base [m].
     TipDeflection,
-    /// The tip deflection of mode i (0-based).
+    /// The tip deflection of mode i (0-based) [m].
     ModeDeflection(usize),
+    /// The arm's modes' force on the base [N].
     BaseForce,
+    /// The servo's position command after shaping [m].
     ServoCommand,
+    /// The servo's following error [m].
     ServoError,
 }
 
@@ -652,8 +660,7 @@ impl Model {
 
     /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d` and
     /// `u_q` (the slider acceleration and what is computed in the rotor frame), which are
-    /// left 0. A GetReal of speeds, positions, currents or deflections, the common
-    /// co-simulation read, pays for no sin_cos.
+    /// left 0. (GetReal computes such outputs one by one, [`Model::kinematic_output`].)
     pub fn kinematic_outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
         self.outputs_in(t, x, inputs, false)
     }
