@@ -1154,22 +1154,14 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         _ => {}
     }
     // What a co-simulation step reads (speeds, positions, currents, deflections, the base
-    // force): each value alone, interpolating only the states it depends on.
+    // force): each value alone.
     if let Some(k) = kinematic(slot) {
         return sim.kinematic_output(k);
     }
     // The rotor-frame outputs and the slider acceleration: the full set, once per batch.
+    // Parameters were answered above, so anything else is not a value here.
     let o = ev.outputs.get_or_insert_with(|| sim.outputs());
-    match slot {
-        Slot::CurrentD => o.i_d,
-        Slot::CurrentQ => o.i_q,
-        Slot::VoltageD => o.u_d,
-        Slot::VoltageQ => o.u_q,
-        Slot::Torque => o.torque,
-        Slot::SliderA => o.a,
-        // Parameters were answered above.
-        _ => f64::NAN,
-    }
+    output_value(o, slot).unwrap_or(f64::NAN)
 }
 
 /// The servo's computed gain `k` (see [`Slot::ServoGain`]).

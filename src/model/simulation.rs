@@ -366,7 +366,7 @@ impl Simulation {
     /// The output `k` at the current time (see [`Model::kinematic_output`]).
     pub fn kinematic_output(&self, k: Kinematic) -> f64 {
         self.model
-            .kinematic_output(k, self.t, &self.inputs, |i| self.x[i])
+            .kinematic_output(k, self.t, &self.x, &self.inputs)
     }
 
     /// State derivatives at the current time.

@@ -434,14 +434,12 @@ impl Model {
     }
 
     /// Sum of Gamma_i (2 zeta w_i q_i' + w_i^2 q_i): the modes' force on the base [N].
-    /// `q(i)` and `qd(i)` give q_i and q_i'.
-    #[inline(always)]
-    fn modal_force<T: Scalar>(&self, q: impl Fn(usize) -> T, qd: impl Fn(usize) -> T) -> T {
+    fn modal_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> T {
         let m = &self.modal;
         let mut f = T::cst(0.0);
         for i in 0..m.n {
             let w = m.omega[i];
-            f += qd(i) * (m.gamma[i] * 2.0 * m.zeta * w) + q(i) * (m.gamma[i] * w * w);
+            f += x[L::qd(i)] * (m.gamma[i] * 2.0 * m.zeta * w) + x[L::q(i)] * (m.gamma[i] * w * w);
         }
         f
     }
@@ -576,8 +574,7 @@ impl Model {
     /// The modes' force on the base where there are modes (System), else None.
     #[inline(always)]
     fn arm_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> Option<T> {
-        self.has_arm()
-            .then(|| self.modal_force(|i| x[L::q(i)], |i| x[L::qd(i)]))
+        self.has_arm().then(|| self.modal_force::<T, L>(x))
     }
 
     /// Drive states' derivatives; returns the slider acceleration.
@@ -677,8 +674,7 @@ impl Model {
         // the current derivatives (it depends on neither, nor on the time), and one sin_cos
         // serves torque and Park.
         let mut o = Outputs::<T>::default();
-        let state = |i: usize| x[i];
-        let value = |k| self.kinematic_output(k, t, inputs, state);
+        let value = |k| self.kinematic_output(k, t, x, inputs);
         o.speed = value(Kinematic::Speed);
         o.theta = value(Kinematic::Theta);
         o.x = value(Kinematic::SliderX);
@@ -712,17 +708,16 @@ impl Model {
         o
     }
 
-    /// The output `k` at `t` with `inputs`, from the states `x` gives by public index (see
-    /// [`ix`]): the field of [`Model::outputs`] it names, bit for bit, computed alone (a
-    /// co-simulation read of two outputs computes those two, not the whole set). 0 where the
-    /// model has no such quantity.
+    /// The output `k` at (`t`, `x`) with `inputs`: the field of [`Model::outputs`] it names,
+    /// bit for bit, computed alone (a co-simulation read of two outputs computes those two, not
+    /// the whole set). 0 where the model has no such quantity.
     #[inline(always)]
     pub fn kinematic_output<T: Scalar>(
         &self,
         k: Kinematic,
         t: f64,
+        x: &[T; NX],
         inputs: &Inputs<T>,
-        x: impl Fn(usize) -> T,
     ) -> T {
         let drive = self.has_drive();
         let currents = drive && !self.ideal();
@@ -730,24 +725,22 @@ impl Model {
         let arm = self.has_arm();
         let m = &self.modal;
         match k {
-            Kinematic::Speed if drive => x(ix::OMEGA),
-            Kinematic::Theta if drive => x(ix::TWIST) + x(ix::X) * self.ratio,
-            Kinematic::SliderX if drive => x(ix::X),
-            Kinematic::SliderV if drive => x(ix::V),
-            Kinematic::Current(0) if currents => x(ix::I_A),
-            Kinematic::Current(1) if currents => x(ix::I_B),
-            Kinematic::Current(2) if currents => -x(ix::I_A) - x(ix::I_B),
+            Kinematic::Speed if drive => x[ix::OMEGA],
+            Kinematic::Theta if drive => self.rotor_angle::<T, Public>(x),
+            Kinematic::SliderX if drive => x[ix::X],
+            Kinematic::SliderV if drive => x[ix::V],
+            Kinematic::Current(k) if currents && k < 3 => Self::currents::<T, Public>(x)[k],
             Kinematic::ServoCommand if commanded => self.position_command(t, inputs).0,
-            Kinematic::ServoError if commanded => self.position_command(t, inputs).0 - x(ix::X),
-            Kinematic::ModeDeflection(i) if arm && i < m.n => x(ix::Q + i) * m.phi_tip[i],
+            Kinematic::ServoError if commanded => self.position_command(t, inputs).0 - x[ix::X],
+            Kinematic::ModeDeflection(i) if arm && i < m.n => x[ix::Q + i] * m.phi_tip[i],
             Kinematic::TipDeflection if arm => {
                 let mut w = T::cst(0.0);
                 for i in 0..m.n {
-                    w += x(ix::Q + i) * m.phi_tip[i];
+                    w += x[ix::Q + i] * m.phi_tip[i];
                 }
                 w
             }
-            Kinematic::BaseForce if arm => self.modal_force(|i| x(ix::Q + i), |i| x(ix::QD + i)),
+            Kinematic::BaseForce if arm => self.modal_force::<T, Public>(x),
             _ => T::cst(0.0),
         }
     }
