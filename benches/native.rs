@@ -752,40 +752,38 @@ fn profile_abi(h: f64, fmu_dir: &Path) {
     );
 }
 
+/// An in-process DoStep + get loop at a communication step: its time.
+type CallsLoop = fn(f64) -> Duration;
+
 fn main() {
     if std::env::var_os("RP_BENCH_PROFILE").is_some() {
         return profile();
     }
-    if let Some(h) = std::env::var("RP_BENCH_CALLS")
-        .ok()
-        .and_then(|h| h.parse().ok())
-    {
-        let t = repeat(51, || in_process_calls(h).0);
-        let n = n_steps(h) as f64;
-        println!(
-            "step {h:e}: {:.3} ms for {n} fmi2DoStep + fmi2GetReal in process, {:.1} ns a pair",
-            secs(t) * 1e3,
-            secs(t) * 1e9 / n
-        );
-        return;
+    let step_of = |name: &str| std::env::var(name).ok().and_then(|h| h.parse::<f64>().ok());
+    // The in-process loops of either standard, the best of 51 runs.
+    let calls: [(&str, &str, CallsLoop); 2] = [
+        ("RP_BENCH_CALLS", "fmi2DoStep + fmi2GetReal", |h| {
+            in_process_calls(h).0
+        }),
+        (
+            "RP_BENCH_CALLS3",
+            "fmi3DoStep + fmi3GetFloat64",
+            in_process_calls3,
+        ),
+    ];
+    for (var, what, run) in calls {
+        if let Some(h) = step_of(var) {
+            let t = repeat(51, || run(h));
+            let n = n_steps(h) as f64;
+            println!(
+                "step {h:e}: {:.3} ms for {n} {what} in process, {:.1} ns a pair",
+                secs(t) * 1e3,
+                secs(t) * 1e9 / n
+            );
+            return;
+        }
     }
-    if let Some(h) = std::env::var("RP_BENCH_CALLS3")
-        .ok()
-        .and_then(|h| h.parse().ok())
-    {
-        let t = repeat(51, || in_process_calls3(h));
-        let n = n_steps(h) as f64;
-        println!(
-            "step {h:e}: {:.3} ms for {n} fmi3DoStep + fmi3GetFloat64 in process, {:.1} ns a pair",
-            secs(t) * 1e3,
-            secs(t) * 1e9 / n
-        );
-        return;
-    }
-    if let Some(h) = std::env::var("RP_BENCH_ABI")
-        .ok()
-        .and_then(|h| h.parse().ok())
-    {
+    if let Some(h) = step_of("RP_BENCH_ABI") {
         let dir = std::env::var_os("RP_FMU_DIR").map_or_else(
             || Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmus"),
             PathBuf::from,
