@@ -553,10 +553,35 @@ def task_container(drive: str, arm: str, f: float, m_residual: float, workdir: s
             "patched_connections": len(patched), "fmu": str(fixed)}
 
 
+def _pythonfmu_models(kwargs: dict) -> list[str]:
+    """The FMUs among the task's models that PythonFMU generated."""
+    found = []
+    for uri in (kwargs.get("models") or {}).values():
+        try:
+            with zipfile.ZipFile(uri) as z:
+                head = z.read("modelDescription.xml")[:1000]
+        except (OSError, KeyError, zipfile.BadZipFile):
+            continue  # a proxyfmu URI, or not an FMU file
+        if b'generationTool="PythonFMU' in head:
+            found.append(uri)
+    return found
+
+
 def _main() -> None:
     task, kwargs, out = sys.argv[1], json.loads(sys.argv[2]), sys.argv[3]
     result = globals()[f"task_{task}"](**kwargs)
     np.savez(out, **{k: np.asarray(v) for k, v in result.items()})
+    if _pythonfmu_models(kwargs):
+        # PythonFMU 0.7.0's binary reads freed memory while the process exits: its
+        # finalizePythonInterpreter, run by the loader's fini pass, reads a block the exit
+        # handlers have already freed (valgrind: "Invalid read ... inside a block free'd", in
+        # VfController.so, nothing in the RP FMU). Now and then glibc then aborts ("corrupted
+        # double-linked list", signal 6) after the run is done and saved. The engine and its
+        # instances went with the task function (ecos's `with sim`, libcosim's execution with
+        # its last reference), so only the loader's teardown is left: skip it.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
 
 
 if __name__ == "__main__":

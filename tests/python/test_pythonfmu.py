@@ -26,7 +26,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from cosim_engines import retype_supply_mode, shared
+from cosim_engines import _pythonfmu_models, retype_supply_mode, shared
 from rp_helpers import result_of, start_simulation
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -76,6 +76,15 @@ def test_controller_is_a_pythonfmu_fmu(controller):
     assert 'generationTool="PythonFMU' in md
     assert "binaries/linux64/VfController.so" in names
     assert "resources/VfController.py" in names
+
+
+def test_the_children_know_which_models_are_pythonfmu_ones(controller, drive):
+    """The engine children leave without the exit handlers exactly when a PythonFMU model is
+    loaded (its binary reads freed memory at exit; cosim_engines._main)."""
+    models = {"ctrl": str(controller), "drive": str(drive), "remote": "proxyfmu://localhost:1?file=x.fmu"}
+    assert _pythonfmu_models({"models": models}) == [str(controller)]
+    assert _pythonfmu_models({"models": {"drive": str(drive)}}) == []
+    assert _pythonfmu_models({"ssp": "x.ssp"}) == []
 
 
 @pytest.mark.parametrize("engine", ["ecos", "libcosim"])
