@@ -21,8 +21,8 @@
 //! The results go to stdout and, with `--json PATH`, to a file that compare.py reads (series
 //! included, for the accuracy columns).
 
+use fmi_sys::fmi2::*;
 use libloading::Library;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::model::{Inputs, Model, Params, Simulation, State, Variant};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::ffi::{c_char, c_void, CStr, CString};
@@ -302,13 +302,13 @@ impl Drop for Instance {
 /// process ([`Exports3::in_process`], for a profiler): one loop, [`run_fmu3`], drives both.
 #[derive(Clone, Copy)]
 struct Exports3 {
-    instantiate: rp_fmu::fmi3::types::fmi3InstantiateCoSimulationTYPE,
-    enter: rp_fmu::fmi3::types::fmi3EnterInitializationModeTYPE,
-    exit: rp_fmu::fmi3::types::fmi3InstanceTYPE,
+    instantiate: fmi_sys::fmi3::fmi3InstantiateCoSimulationTYPE,
+    enter: fmi_sys::fmi3::fmi3EnterInitializationModeTYPE,
+    exit: fmi_sys::fmi3::fmi3InstanceTYPE,
     set: SetFloat64,
-    get: rp_fmu::fmi3::types::fmi3GetFloat64TYPE,
-    do_step: rp_fmu::fmi3::types::fmi3DoStepTYPE,
-    free: rp_fmu::fmi3::types::fmi3FreeInstanceTYPE,
+    get: fmi_sys::fmi3::fmi3GetFloat64TYPE,
+    do_step: fmi_sys::fmi3::fmi3DoStepTYPE,
+    free: fmi_sys::fmi3::fmi3FreeInstanceTYPE,
 }
 
 impl Exports3 {
@@ -337,12 +337,12 @@ struct Loaded3 {
 }
 
 type SetFloat64 = unsafe extern "C" fn(
-    rp_fmu::fmi3::types::fmi3Instance,
+    fmi_sys::fmi3::fmi3Instance,
     *const u32,
     usize,
     *const f64,
     usize,
-) -> rp_fmu::fmi3::types::fmi3Status;
+) -> fmi_sys::fmi3::fmi3Status;
 
 /// Unzips the FMI 3.0 FMU `fmu` and opens its binary; `vr_f` is supply.f's value reference.
 fn load3(fmu: &Path, vr_f: u32) -> Loaded3 {
@@ -397,7 +397,7 @@ fn run_fmu3(
     h: f64,
     rec: &mut Vec<[f64; 2]>,
 ) -> (Duration, Duration) {
-    use rp_fmu::fmi3::types::*;
+    use fmi_sys::fmi3::*;
     rec.clear();
     let vrs = [200u32, 220u32];
     let t0 = Instant::now();

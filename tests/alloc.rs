@@ -10,8 +10,8 @@
 mod common;
 
 use common::Fmu;
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::ModelKind;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -170,8 +170,8 @@ mod harness;
 
 #[test]
 fn fmi3_do_step_and_get_float64_allocate_nothing_after_initialization() {
+    use fmi_sys::fmi3::fmi3OK;
     use rp_fmu::fmi3::exports::{fmi3DoStep, fmi3GetFloat64};
-    use rp_fmu::fmi3::types::fmi3OK;
     for kind in ModelKind::ALL {
         // Logging off: an importer that logs pays for the messages it asked for.
         let fmu = harness::Fmu3::cs_with(kind, harness::CsOptions::default());

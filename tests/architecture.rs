@@ -1,10 +1,19 @@
-//! The architecture, checked from the sources: no import circle between the modules of `src/`
-//! or of `fmu-build/src/`, and every import between parts runs down their floors: in `src/`
-//! the physics (`model`) knows nothing above it, the variable table knows only the physics,
-//! the standard-neutral runtime (`fmu`) knows those two and neither standard, and the two FFI
-//! layers know everything below them but not each other; nothing in `src/` knows
-//! `fmu-build`. In `fmu-build/src/`: `plot` at the bottom, then `build`, `host`, then
-//! `analysis` and `ssp`, then `study`, and `main` on top.
+//! The architecture, checked from the sources and the manifests.
+//!
+//! The crates and the directions they may use each other in: `fmi-sys` (the C surface of both
+//! standards) at the floor, using nothing; `rp-fmu` (the model and its FFI layers) and
+//! `fmu-host` (the importer) each on `fmi-sys` alone, neither knowing the other; `fmu-build`
+//! (packaging, analyses, studies, the CLI) on all three; the fuzz crate on `rp-fmu`,
+//! `fmu-host` and `fmi-sys`. Checked twice: the path dependencies of every manifest, and the
+//! crate names each crate's code uses.
+//!
+//! Inside each crate, no import circle between its modules, and every import between parts
+//! runs down their floors: in `src/` the physics (`model`) knows nothing above it and no FMI
+//! (not even `fmi-sys`), the variable table knows only the physics, the standard-neutral
+//! runtime (`fmu`) knows those two and neither standard, and the two FFI layers know
+//! everything below them but not each other. In `fmu-host/src/` the modules follow the order
+//! its crate documentation gives. In `fmu-build/src/`: `plot` and `coupling` at the bottom,
+//! then `packaging`, then `analysis` and `ssp`, then `study`, and `main` on top.
 //!
 //! A module is a file (`mod.rs` is its folder's module); an import is a `use` or a path through
 //! `crate::` or `super::` in code (comments and strings left out) that names another module or
@@ -464,19 +473,145 @@ fn the_checker_finds_a_circle_and_a_break_it_is_shown() {
     assert_eq!(breaks, ["model::b imports fmi2"]);
 }
 
+/// The circles of the crate at `src`, as names, for an assertion message.
+fn circle_names(edges: &BTreeMap<ModPath, BTreeSet<ModPath>>) -> Vec<Vec<String>> {
+    circles(edges)
+        .iter()
+        .map(|m| m.iter().map(name).collect())
+        .collect()
+}
+
+/// The Rust files under `dir` (or the file `dir`) whose code names the crate `krate`, comments
+/// and strings left out.
+fn files_naming(dir: &Path, krate: &str) -> Vec<String> {
+    let mut files = Vec::new();
+    if dir.is_file() {
+        files.push(dir.to_path_buf());
+    } else {
+        rust_files(dir, &mut files);
+    }
+    files
+        .into_iter()
+        .filter(|f| {
+            let code = code_only(&std::fs::read_to_string(f).expect("source file"));
+            code.match_indices(krate).any(|(i, _)| {
+                let before = code[..i].chars().next_back();
+                let after = code[i + krate.len()..].chars().next();
+                !before.is_some_and(|c| is_ident(c) || c == ':') && !after.is_some_and(is_ident)
+            })
+        })
+        .map(|f| f.display().to_string())
+        .collect()
+}
+
+/// The path dependencies of the manifest at `manifest` (normal, dev and build), by package
+/// name, as their folders relative to the workspace root.
+fn path_dependencies(manifest: &Path) -> BTreeSet<String> {
+    let text = std::fs::read_to_string(manifest).expect("manifest");
+    let dir = manifest.parent().expect("manifest folder");
+    let mut out = BTreeSet::new();
+    let mut in_deps = false;
+    for line in text.lines() {
+        let line = line.trim();
+        if line.starts_with('[') {
+            in_deps = line.ends_with("dependencies]");
+            continue;
+        }
+        if !in_deps || line.starts_with('#') {
+            continue;
+        }
+        if let Some(at) = line.find("path = \"") {
+            let rest = &line[at + 8..];
+            let rel = &rest[..rest.find('"').expect("closing quote")];
+            let folder = std::fs::canonicalize(dir.join(rel)).expect("dependency folder");
+            let root = std::fs::canonicalize(root()).expect("root");
+            let rel = folder.strip_prefix(&root).expect("inside the workspace");
+            out.insert(if rel.as_os_str().is_empty() {
+                ".".to_string()
+            } else {
+                rel.display().to_string()
+            });
+        }
+    }
+    out
+}
+
+/// The crates of the workspace: folder, crate name in code, the folders it may depend on.
+const CRATES: &[(&str, &str, &[&str])] = &[
+    ("fmi-sys", "fmi_sys", &[]),
+    (".", "rp_fmu", &["fmi-sys"]),
+    ("fmu-host", "fmu_host", &["fmi-sys"]),
+    ("fmu-build", "fmu_build", &[".", "fmu-host", "fmi-sys"]),
+    ("fuzz", "rp_fmu_fuzz", &[".", "fmu-host", "fmi-sys"]),
+];
+
+/// The source folders of a crate's folder: its `src/` (and, for the root crate, nothing of the
+/// other crates' folders, which live beside `src/`).
+fn sources(folder: &str) -> PathBuf {
+    root().join(folder).join("src")
+}
+
+#[test]
+fn the_crates_depend_on_each_other_only_downwards() {
+    for (folder, _, may) in CRATES {
+        let deps = path_dependencies(&root().join(folder).join("Cargo.toml"));
+        let extra: Vec<_> = deps.iter().filter(|d| !may.contains(&d.as_str())).collect();
+        assert!(
+            extra.is_empty(),
+            "{folder}/Cargo.toml depends on {extra:?}; it may depend on {may:?} only"
+        );
+    }
+    // The same directions in the code: a crate names no crate it may not depend on.
+    for (folder, _, may) in CRATES {
+        for (other, krate, _) in CRATES {
+            if other == folder || may.contains(other) {
+                continue;
+            }
+            let named = files_naming(&sources(folder), krate);
+            assert!(named.is_empty(), "{folder} names {krate}: {named:?}");
+        }
+    }
+    // The physics knows no FMI, and the standard-neutral runtime neither standard's C types.
+    for part in ["model", "variables.rs", "fmu"] {
+        let named = files_naming(&root().join("src").join(part), "fmi_sys");
+        assert!(named.is_empty(), "src/{part} names fmi_sys: {named:?}");
+    }
+    // The manifests list exactly these crates as the workspace's members (with fuzz apart).
+    let workspace = std::fs::read_to_string(root().join("Cargo.toml")).expect("manifest");
+    for (folder, _, _) in CRATES.iter().filter(|(f, _, _)| *f != "fuzz") {
+        assert!(
+            workspace.contains(&format!("\"{folder}\"")),
+            "{folder} is not a workspace member"
+        );
+    }
+}
+
+#[test]
+fn the_file_scan_sees_a_named_crate_and_ignores_comments() {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    std::fs::write(
+        dir.path().join("a.rs"),
+        "// rp_fmu::x\nlet s = \"rp_fmu\";\n",
+    )
+    .unwrap();
+    std::fs::write(dir.path().join("b.rs"), "use rp_fmu::variables;\n").unwrap();
+    std::fs::write(
+        dir.path().join("c.rs"),
+        "use my_rp_fmu::x; rp_fmu_fuzz::y();\n",
+    )
+    .unwrap();
+    let named = files_naming(dir.path(), "rp_fmu");
+    assert_eq!(named.len(), 1, "{named:?}");
+    assert!(named[0].ends_with("b.rs"));
+}
+
 #[test]
 fn src_has_no_import_circle_and_its_parts_import_downwards_only() {
     let (modules, edges) = graph(&root().join("src"));
     println!("src/\n{}", layout(&root().join("src"), &edges));
     assert!(modules.len() > 20, "found {} modules", modules.len());
-    let c = circles(&edges);
-    assert!(
-        c.is_empty(),
-        "import circles in src/: {:?}",
-        c.iter()
-            .map(|m| m.iter().map(name).collect::<Vec<_>>())
-            .collect::<Vec<_>>()
-    );
+    let c = circle_names(&edges);
+    assert!(c.is_empty(), "import circles in src/: {c:?}");
     let breaks = layering_breaks(
         &edges,
         &[
@@ -488,44 +623,64 @@ fn src_has_no_import_circle_and_its_parts_import_downwards_only() {
         ],
     );
     assert!(breaks.is_empty(), "imports against the floors: {breaks:#?}");
-    // The crate does not know the tool that builds it.
-    let mut files = Vec::new();
-    rust_files(&root().join("src"), &mut files);
-    for f in files {
-        let code = code_only(&std::fs::read_to_string(&f).unwrap());
-        assert!(
-            !code.contains("fmu_build"),
-            "{} names fmu_build",
-            f.display()
-        );
-    }
+}
+
+#[test]
+fn fmu_host_has_no_import_circle_and_its_modules_import_downwards_only() {
+    let src = root().join("fmu-host/src");
+    let (modules, edges) = graph(&src);
+    println!("fmu-host/src/\n{}", layout(&src, &edges));
+    assert!(modules.len() >= 9, "found {} modules", modules.len());
+    let c = circle_names(&edges);
+    assert!(c.is_empty(), "import circles in fmu-host/src/: {c:?}");
+    let breaks = layering_breaks(
+        &edges,
+        &[
+            ("standard", &[]),
+            ("archive", &[]),
+            ("description", &["standard"]),
+            ("log", &["standard"]),
+            ("library", &["description", "log", "standard"]),
+            ("instance", &["description", "library", "log", "standard"]),
+            ("run", &["description", "instance", "standard"]),
+            (
+                "importer",
+                &[
+                    "archive",
+                    "description",
+                    "instance",
+                    "library",
+                    "log",
+                    "run",
+                    "standard",
+                ],
+            ),
+            ("cosim", &["importer"]),
+        ],
+    );
+    assert!(breaks.is_empty(), "imports against the floors: {breaks:#?}");
 }
 
 #[test]
 fn fmu_build_has_no_import_circle_and_its_parts_import_downwards_only() {
-    let (modules, edges) = graph(&root().join("fmu-build/src"));
-    println!(
-        "fmu-build/src/\n{}",
-        layout(&root().join("fmu-build/src"), &edges)
-    );
+    let src = root().join("fmu-build/src");
+    let (modules, edges) = graph(&src);
+    println!("fmu-build/src/\n{}", layout(&src, &edges));
     assert!(modules.len() > 15, "found {} modules", modules.len());
-    let c = circles(&edges);
-    assert!(
-        c.is_empty(),
-        "import circles in fmu-build/src/: {:?}",
-        c.iter()
-            .map(|m| m.iter().map(name).collect::<Vec<_>>())
-            .collect::<Vec<_>>()
-    );
+    let c = circle_names(&edges);
+    assert!(c.is_empty(), "import circles in fmu-build/src/: {c:?}");
     let breaks = layering_breaks(
         &edges,
         &[
             ("plot", &[]),
-            ("build", &["plot"]),
-            ("host", &["build", "plot"]),
-            ("analysis", &["host", "build", "plot"]),
-            ("ssp", &["host", "build", "plot"]),
-            ("study", &["analysis", "ssp", "host", "build", "plot"]),
+            ("coupling", &[]),
+            ("packaging", &["plot"]),
+            ("analysis", &["packaging", "plot"]),
+            ("ssp", &["coupling", "packaging", "plot"]),
+            (
+                "study",
+                &["analysis", "ssp", "coupling", "packaging", "plot"],
+            ),
         ],
     );
     assert!(breaks.is_empty(), "imports against the floors: {breaks:#?}");

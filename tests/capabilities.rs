@@ -4,8 +4,8 @@
 mod common;
 
 use common::{deserialize, get_state, serialize, Fmu};
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, Causality, ModelKind};
 use std::ptr;
 

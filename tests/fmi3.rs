@@ -6,9 +6,9 @@ mod common;
 #[path = "fmi3/harness.rs"]
 mod harness;
 
+use fmi_sys::fmi3::*;
 use harness::{get_state, serialize, CsOptions, Fmu3};
 use rp_fmu::fmi3::exports::*;
-use rp_fmu::fmi3::types::*;
 use rp_fmu::variables::ModelKind;
 use std::ffi::c_void;
 use std::ptr;

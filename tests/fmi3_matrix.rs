@@ -7,9 +7,9 @@
 #[path = "fmi3/harness.rs"]
 mod harness;
 
+use fmi_sys::fmi3::*;
 use harness::{CsOptions, Fmu3};
 use rp_fmu::fmi3::exports::*;
-use rp_fmu::fmi3::types::*;
 use rp_fmu::variables::ModelKind;
 use std::ptr;
 

@@ -12,13 +12,13 @@
 #[path = "fmi3/harness.rs"]
 mod harness;
 
+use fmi_sys::fmi3::*;
 use harness::{CsOptions, Fmu3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use rp_fmu::fmi3::arrays::{by_vr3, variables3};
 use rp_fmu::fmi3::exports::*;
 use rp_fmu::fmi3::instance::{Instance, State};
-use rp_fmu::fmi3::types::*;
 use rp_fmu::variables::{ModelKind, Type};
 use std::ptr;
 

@@ -4,9 +4,9 @@
 mod common;
 
 use common::{callbacks, Fmu, Log};
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::ModelKind;
 use std::ffi::CString;
 use std::ptr;

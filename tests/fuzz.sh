@@ -10,7 +10,7 @@
 #   tests/fuzz.sh calls_fmi3 fmu_state   # some targets
 #
 # cargo-fuzz (pinned) is installed from crates.io into target/tools on first use, as the
-# portable linker is (fmu-build/src/build/portable.rs). The stable toolchain builds the targets:
+# portable linker is (fmu-build/src/packaging/portable.rs). The stable toolchain builds the targets:
 # RUSTC_BOOTSTRAP=1 lets it take the sanitizer flags, and the ASan runtime ships with it
 # (lib/rustlib/x86_64-unknown-linux-gnu/lib/librustc-stable_rt.asan.a). New inputs go to
 # target/fuzz-corpus/<target>/ (kept between runs, never committed), reports to

@@ -4,7 +4,7 @@
 //! fuzz targets run (fuzz/src/), with the same checks: no panic, statuses the standard has, a
 //! message for every non-OK status, finite values with OK, a serialized state that reads back,
 //! and fmi2Reset/fmi3Reset working at the end. The findings have a test each below.
-//! fmu-build/tests/hostile_archives.rs does the same for the two reader targets.
+//! fmu-host/tests/hostile_archives.rs does the same for the two reader targets.
 
 #[path = "../fuzz/src/abi.rs"]
 mod abi;

@@ -42,11 +42,11 @@ mod matrix;
 mod sequences;
 
 use common::{callbacks, Fmu, Log};
+use fmi_sys::fmi2::*;
 use harness::*;
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::State;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, ModelKind};
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};

@@ -3,8 +3,8 @@
 
 mod common;
 
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::model::arm::Modal;
 use rp_fmu::model::build;
 use rp_fmu::model::params::MAX_MODES;

@@ -8,7 +8,7 @@
 #
 # Needs Rust (cargo with rustfmt and clippy), Python 3.11 with pip, and gcc. The build stage
 # installs the portable linker (ziglang from PyPI, cargo-zigbuild from crates.io) into
-# target/tools on first use (fmu-build/src/build/portable.rs), the fuzz stage cargo-fuzz
+# target/tools on first use (fmu-build/src/packaging/portable.rs), the fuzz stage cargo-fuzz
 # (tests/fuzz.sh). The Python tools are
 # installed into .venv at the repository root, from tests/requirements.txt; .venv is reused while
 # the stamp file in it holds the sha256 of tests/requirements.txt, and rebuilt from nothing

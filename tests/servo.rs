@@ -6,8 +6,8 @@
 
 mod common;
 
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::model::build;
 use rp_fmu::model::motion::{Move, Shaper};
 use rp_fmu::model::scalar::Dual;

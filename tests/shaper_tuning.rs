@@ -7,8 +7,8 @@ mod common;
 #[path = "fmi3/harness.rs"]
 mod harness;
 
-use rp_fmu::fmi2::types::*;
-use rp_fmu::fmi3::types::*;
+use fmi_sys::fmi2::*;
+use fmi_sys::fmi3::*;
 use rp_fmu::model::build;
 use rp_fmu::model::linear::{self, Mode, Part};
 use rp_fmu::model::{Params, ShaperKind, ShaperTuning, SupplyMode, Variant};

@@ -3,7 +3,7 @@
 mod common;
 
 use common::Fmu;
-use rp_fmu::fmi2::types::fmi2OK;
+use fmi_sys::fmi2::fmi2OK;
 use rp_fmu::model::build;
 use rp_fmu::model::Params;
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, UNITS};

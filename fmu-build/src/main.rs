@@ -5,15 +5,16 @@ use clap::{Parser, Subcommand};
 use fmu_build::analysis::campbell;
 use fmu_build::analysis::crosscheck;
 use fmu_build::analysis::modes;
-use fmu_build::build::dependencies;
-use fmu_build::build::pipeline::{self, BuildOptions};
-use fmu_build::build::portable::Linking;
-use fmu_build::build::symbols;
-use fmu_build::host::cosim::{self, CosimOptions};
-use fmu_build::host::importer::{self, number, SimOptions, Table};
-use fmu_build::host::sweep;
+use fmu_build::coupling;
+use fmu_build::packaging::dependencies;
+use fmu_build::packaging::pipeline::{self, BuildOptions};
+use fmu_build::packaging::portable::Linking;
+use fmu_build::packaging::symbols;
 use fmu_build::ssp;
 use fmu_build::study::experiments;
+use fmu_build::study::sweep;
+use fmu_host::cosim::CosimOptions;
+use fmu_host::importer::{self, number, SimOptions, Table};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -466,7 +467,7 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 arm_start_values: set_arm,
                 logging: log,
             };
-            let table = cosim::cosimulate(&drive, &arm, &opts).with_context(|| {
+            let table = coupling::cosimulate(&drive, &arm, &opts).with_context(|| {
                 format!("co-simulating {} with {}", drive.display(), arm.display())
             })?;
             summary(&table);
@@ -629,17 +630,17 @@ fn run(cli: Cli) -> Result<ExitCode> {
             println!("wrote {}", out.display());
         }
         Cmd::Docs { out, guide } => {
-            let reference = fmu_build::build::reference::write(&out)?;
-            let chapters = fmu_build::build::reference::write_chapters(&guide)?;
+            let reference = fmu_build::packaging::reference::write(&out)?;
+            let chapters = fmu_build::packaging::reference::write_chapters(&guide)?;
             for path in reference.iter().chain(&chapters) {
                 println!("wrote {}", path.display());
             }
         }
         Cmd::Check { so, fmi3 } => {
             let standard = if fmi3 {
-                symbols::Standard::Fmi3
+                fmu_host::Standard::Fmi3
             } else {
-                symbols::Standard::Fmi2
+                fmu_host::Standard::Fmi2
             };
             // Both checks run and report before either fails the command.
             let deps = dependencies::check(&so);

@@ -17,10 +17,11 @@
 //! initialized with that name) and needs the step size from its caller. Both match element
 //! names with their `ssd:`/`ssc:`/`ssv:` prefixes literally, so the writer uses exactly those.
 
-use crate::build::symbols::Standard;
-use crate::host::cosim::{Coupling, ARM_RESIDUAL_MASS, DRIVE_PAYLOAD};
-use crate::host::importer::{self, Fmu, ModelDescription, StartValues, VarType};
+use crate::coupling::{self, ARM_RESIDUAL_MASS, DRIVE_PAYLOAD};
 use anyhow::{bail, ensure, Context, Result};
+use fmu_host::cosim::Coupling;
+use fmu_host::importer::{self, Fmu, ModelDescription, StartValues, VarType};
+use fmu_host::Standard;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 use std::fs::File;
@@ -173,7 +174,7 @@ fn put(list: &mut Vec<Parameter>, p: Parameter) {
 /// The arm's residual mass: the FMU is instantiated with `arm_values` set and asked for
 /// `arm.m_residual` in initialization mode, where a calculated parameter is known.
 pub fn residual_mass(arm: &Fmu, arm_values: &[(String, f64)]) -> Result<f64> {
-    let payload = payload_values(arm, &Coupling::translational(), arm_values)?;
+    let payload = payload_values(arm, &coupling::translational(), arm_values)?;
     Ok(payload[0].1)
 }
 
@@ -212,7 +213,7 @@ pub fn system_spec(
     system_spec_with(
         drive,
         arm,
-        &Coupling::translational(),
+        &coupling::translational(),
         &[(DRIVE_PAYLOAD.to_string(), m_residual)],
         opts,
     )
@@ -553,7 +554,7 @@ pub struct SspOutput {
 /// Writes the SSP package `out` from the drive's FMU (`RPDrive.fmu`, or `RPAxes.fmu` as
 /// `opts.drive` says) and `FlexibleArm.fmu` in `fmu_dir`.
 pub fn write_ssp(fmu_dir: &Path, out: &Path, opts: &SspOptions) -> Result<SspOutput> {
-    let coupling = Coupling::for_drive(&opts.drive)?;
+    let coupling = coupling::for_drive(&opts.drive)?;
     let paths: Vec<PathBuf> = [opts.drive.as_str(), COMPONENTS[1].1]
         .iter()
         .map(|id| fmu_dir.join(format!("{id}.fmu")))

@@ -64,6 +64,27 @@ fn a_missing_fmu_is_named() {
 }
 
 #[test]
+fn the_analyses_open_fmus_through_the_hardened_reader() {
+    // fmu-host's archive reader refuses what is not an FMU before anything of it is read;
+    // `modes` and `linearize` open their FMU through it (fmu-host/tests/hostile_archives.rs has
+    // the whole set of hostile archives).
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("script.fmu");
+    std::fs::write(&path, b"#!/bin/sh\necho not a zip\n").unwrap();
+    let err = format!(
+        "{:#}",
+        fmu_build::analysis::modes::model_of(&path).expect_err("refused")
+    );
+    assert!(
+        err.contains("refusing") && err.contains("not a zip archive"),
+        "{err}"
+    );
+    let o = fmu_build(&["modes", path.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("not a zip archive"), "{}", stderr(&o));
+}
+
+#[test]
 fn check_names_the_missing_functions() {
     // The CLI binary itself exports no FMI function.
     let o = fmu_build(&["check", env!("CARGO_BIN_EXE_fmu-build")]);
@@ -117,11 +138,11 @@ fn a_native_link_is_reported_and_check_names_the_versions_above_the_floor() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("(Native link)"), "{}", stdout(&o));
     let so = extract_binary(&out.path().join("RPSystem.fmu"), "RPSystem", out.path());
-    let deps = fmu_build::build::dependencies::read(&std::fs::read(&so).unwrap()).unwrap();
+    let deps = fmu_build::packaging::dependencies::read(&std::fs::read(&so).unwrap()).unwrap();
     let c = fmu_build(&["check", so.to_str().unwrap()]);
     assert!(stdout(&c).contains("exactly the 44"), "{}", stdout(&c));
     match deps.max_glibc() {
-        Some(max) if max > fmu_build::build::dependencies::GLIBC_FLOOR => {
+        Some(max) if max > fmu_build::packaging::dependencies::GLIBC_FLOOR => {
             assert!(
                 stderr(&o).contains("warning (native link)"),
                 "{}",
@@ -223,8 +244,8 @@ fn docs_writes_the_reference_tables_and_the_chapters_sections() {
     std::fs::create_dir_all(&guide).unwrap();
     let marked = format!(
         "# A chapter\n\n{}arm. -->\n{}\n",
-        fmu_build::build::reference::BEGIN,
-        fmu_build::build::reference::END
+        fmu_build::packaging::reference::BEGIN,
+        fmu_build::packaging::reference::END
     );
     std::fs::write(guide.join("chapter.md"), &marked).unwrap();
     std::fs::write(guide.join("plain.md"), "# No table\n").unwrap();

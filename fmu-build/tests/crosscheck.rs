@@ -4,7 +4,7 @@
 mod common;
 
 use fmu_build::analysis::crosscheck::{self, CrossCheckOptions, MAX_CSV_BYTES, TOOL, VERSION};
-use fmu_build::host::importer::{simulate, SimOptions};
+use fmu_host::importer::{simulate, SimOptions};
 use rp_fmu::variables::ModelKind;
 use std::process::Command;
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use fmu_build::build::xml::{model_description, FIXED_DATE};
+use fmu_build::packaging::xml::{model_description, FIXED_DATE};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
 use rp_fmu::fmi2::description;
@@ -492,7 +492,7 @@ fn input_dependencies_agree_with_the_stated_feedthrough() {
     // master orders the coupling by it, so they must agree.
     for kind in ModelKind::ALL {
         let vars: Vec<&variables::Variable> = variables::variables(kind).collect();
-        for u in fmu_build::build::xml::output_unknowns(kind) {
+        for u in fmu_build::packaging::xml::output_unknowns(kind) {
             let out = vars[u.index - 1];
             let inputs: Vec<&str> = u
                 .dependencies
@@ -516,7 +516,7 @@ fn input_dependencies_agree_with_the_stated_feedthrough() {
         .map(|v| v.name.clone())
         .collect();
     let idx = |n: &str| drive.iter().position(|x| x == n).unwrap() + 1;
-    let a = fmu_build::build::xml::output_unknowns(ModelKind::RpDrive)
+    let a = fmu_build::packaging::xml::output_unknowns(ModelKind::RpDrive)
         .into_iter()
         .find(|u| u.index == idx("slider.a"))
         .unwrap();
@@ -526,7 +526,7 @@ fn input_dependencies_agree_with_the_stated_feedthrough() {
 #[test]
 fn every_derivative_depends_on_something() {
     for kind in ModelKind::ALL {
-        for d in fmu_build::build::xml::derivative_unknowns(kind) {
+        for d in fmu_build::packaging::xml::derivative_unknowns(kind) {
             assert!(
                 !d.dependencies.is_empty(),
                 "{kind:?}: derivative {} depends on nothing (the probe failed?)",
@@ -577,8 +577,9 @@ fn the_date_changes_the_file_but_not_the_guid() {
 
 #[test]
 fn documentation_lists_every_variable() {
-    use fmu_build::build::documentation::{page, Standard};
-    use fmu_build::build::related;
+    use fmu_build::packaging::documentation::page;
+    use fmu_build::packaging::related;
+    use fmu_host::Standard;
     for kind in ModelKind::ALL {
         let runs = related::runs(kind).unwrap();
         let html = page(kind, Standard::Fmi2, &description::guid(kind), &runs);
@@ -599,7 +600,7 @@ fn documentation_lists_every_variable() {
         for v in variables::variables(kind) {
             let cell = format!(
                 "<code>{}</code>",
-                fmu_build::build::package::escape_html(&v.name)
+                fmu_build::packaging::package::escape_html(&v.name)
             );
             assert!(html.contains(&cell), "{kind:?}: {} missing", v.name);
         }

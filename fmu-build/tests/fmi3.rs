@@ -5,10 +5,11 @@
 
 mod common;
 
-use fmu_build::build::package;
-use fmu_build::build::symbols::{self, Standard};
-use fmu_build::build::xml::FIXED_DATE;
-use fmu_build::build::xml3::{model_description, state_derivatives};
+use fmu_build::packaging::package;
+use fmu_build::packaging::symbols;
+use fmu_build::packaging::xml::FIXED_DATE;
+use fmu_build::packaging::xml3::{model_description, state_derivatives};
+use fmu_host::Standard;
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi3::arrays::variables3;
 use rp_fmu::fmi3::description::token;
@@ -128,7 +129,7 @@ fn fmi3_archives_hold_description_binary_and_documentation() {
             .nth(1)
             .and_then(|s| s.split('"').next())
             .expect("a generation date");
-        let expected = package::files(kind, package::Standard::Fmi3, date).unwrap();
+        let expected = package::files(kind, fmu_host::Standard::Fmi3, date).unwrap();
         let mut expected_names: Vec<String> = expected.iter().map(|f| f.0.clone()).collect();
         expected_names.insert(1, format!("binaries/x86_64-linux/{id}.so"));
         assert_eq!(names, expected_names, "{id}: archive entries");

@@ -3,10 +3,11 @@
 
 mod common;
 
-use fmu_build::build::xml::model_description;
-use fmu_build::build::{dependencies, package, symbols};
-use fmu_build::host::cosim::{cosimulate, CosimOptions};
-use fmu_build::host::importer::{simulate, Fmu, SimOptions, Status, Table};
+use fmu_build::coupling::cosimulate;
+use fmu_build::packaging::xml::model_description;
+use fmu_build::packaging::{dependencies, package, symbols};
+use fmu_host::cosim::CosimOptions;
+use fmu_host::importer::{simulate, Fmu, SimOptions, Status, Table};
 use rp_fmu::variables::ModelKind;
 use std::f64::consts::PI;
 use std::fs::File;
@@ -39,7 +40,7 @@ fn archives_hold_exactly_description_binary_documentation_and_related_files() {
             .nth(1)
             .and_then(|s| s.split('"').next())
             .expect("a generation date");
-        let expected = package::files(kind, package::Standard::Fmi2, date).unwrap();
+        let expected = package::files(kind, fmu_host::Standard::Fmi2, date).unwrap();
         let mut expected_names: Vec<String> = expected.iter().map(|f| f.0.clone()).collect();
         expected_names.insert(1, format!("binaries/linux64/{id}.so"));
         assert_eq!(names, expected_names, "{id}: archive entries");
@@ -85,7 +86,7 @@ fn archives_hold_exactly_description_binary_documentation_and_related_files() {
 fn binaries_export_exactly_the_fmi2_api() {
     for kind in ModelKind::ALL {
         let e = entries(kind);
-        let report = symbols::report(&e[1].2, symbols::Standard::Fmi2).unwrap();
+        let report = symbols::report(&e[1].2, fmu_host::Standard::Fmi2).unwrap();
         assert!(
             report.is_ok(),
             "{}: missing {:?}, extra {:?}, foreign {:?}",
@@ -337,7 +338,7 @@ fn calls_out_of_sequence_are_errors_with_a_message() {
 fn reset_gives_the_same_run_again() {
     let fmu = Fmu::load(&common::fmu("RPSystem")).unwrap();
     let mut inst = fmu.instantiate("reset", false).unwrap();
-    let run = |inst: &mut fmu_build::host::importer::Instance| {
+    let run = |inst: &mut fmu_host::importer::Instance| {
         inst.setup_experiment(Some(1e-6), 0.0, Some(0.01)).unwrap();
         inst.set_real("supply.f", 50.0).unwrap();
         inst.enter_initialization_mode().unwrap();

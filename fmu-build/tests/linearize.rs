@@ -6,7 +6,7 @@
 mod common;
 
 use fmu_build::analysis::modes;
-use fmu_build::host::importer::{Fmu, Instance};
+use fmu_host::importer::{Fmu, Instance};
 use nalgebra::{Complex, DMatrix};
 use rp_fmu::model::build;
 use rp_fmu::model::linear::{self, Mode, Part};

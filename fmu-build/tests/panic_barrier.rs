@@ -4,11 +4,11 @@
 //! as fmi2Error with a message, and the instance must stay usable after fmi2Reset. A panic that
 //! escaped would abort this process: this binary holds only this test, so the abort fails it.
 
-use fmu_build::build::pipeline::{self, CompileOptions};
-use fmu_build::build::portable::Linking;
-use fmu_build::build::symbols::Standard;
-use fmu_build::build::{dependencies, package};
-use fmu_build::host::importer::{FmiError, Fmu, Status};
+use fmu_build::packaging::pipeline::{self, CompileOptions};
+use fmu_build::packaging::portable::Linking;
+use fmu_build::packaging::{dependencies, package};
+use fmu_host::importer::{FmiError, Fmu, Status};
+use fmu_host::Standard;
 use rp_fmu::variables::ModelKind;
 
 #[test]
@@ -29,7 +29,7 @@ fn a_panic_inside_an_export_of_the_portable_build_returns_fmi2error() {
     let fmu = package::package(ModelKind::RpSystem, &so, dir.path()).unwrap();
     let fmu = Fmu::load(&fmu).unwrap();
     let mut inst = fmu.instantiate("probe", false).unwrap();
-    let init = |inst: &mut fmu_build::host::importer::Instance| {
+    let init = |inst: &mut fmu_host::importer::Instance| {
         inst.setup_experiment(None, 0.0, None).unwrap();
         inst.enter_initialization_mode().unwrap();
         inst.exit_initialization_mode().unwrap();

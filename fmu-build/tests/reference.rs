@@ -5,7 +5,7 @@
 
 mod common;
 
-use fmu_build::build::reference;
+use fmu_build::packaging::reference;
 use rp_fmu::variables::{self, Causality, ModelKind, Type, UNITS};
 
 #[test]

@@ -3,8 +3,8 @@
 
 mod common;
 
-use fmu_build::host::importer::Fmu;
 use fmu_build::ssp::{self, SspOptions, PARAMETER_SET};
+use fmu_host::importer::Fmu;
 use std::io::Read;
 use std::process::Command;
 

@@ -9,8 +9,8 @@
 
 mod common;
 
-use fmu_build::build::symbols::Standard;
-use fmu_build::host::importer::{Fmu, Status};
+use fmu_host::importer::{Fmu, Status};
+use fmu_host::Standard;
 use rp_fmu::variables::ModelKind;
 use std::path::{Path, PathBuf};
 use std::process::Command;

@@ -67,8 +67,8 @@ unsafe extern "C" fn record2(
 }
 
 /// The FMI 2.0 callback functions logging into `log`.
-pub fn callbacks2(log: &Log) -> rp_fmu::fmi2::types::fmi2CallbackFunctions {
-    use rp_fmu::fmi2::types::*;
+pub fn callbacks2(log: &Log) -> fmi_sys::fmi2::fmi2CallbackFunctions {
+    use fmi_sys::fmi2::*;
     type Fixed = unsafe extern "C" fn(
         *mut c_void,
         *const c_char,

@@ -8,10 +8,10 @@
 use crate::abi::{callbacks2, check, Log};
 use crate::args::*;
 use arbitrary::Arbitrary;
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::description::{guid, LOG_CATEGORIES};
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::Instance;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, ModelKind};
 use std::ffi::CString;
 use std::ptr::{null, null_mut};

@@ -11,11 +11,11 @@
 use crate::abi::{check, record3, Log};
 use crate::args::*;
 use arbitrary::Arbitrary;
+use fmi_sys::fmi3::*;
 use rp_fmu::fmi3::arrays::by_vr3;
 use rp_fmu::fmi3::description::{token, LOG_CATEGORIES};
 use rp_fmu::fmi3::exports::*;
 use rp_fmu::fmi3::instance::Instance;
-use rp_fmu::fmi3::types::*;
 use rp_fmu::variables::{self, ModelKind};
 use std::cell::{Cell, RefCell};
 use std::ffi::{c_void, CString};

@@ -5,8 +5,8 @@
 //! bound (libFuzzer's timeout and RSS limit watch those); the unpacked tree holds only plain
 //! files and folders, inside the folder it was given, within the size limits.
 
-use fmu_build::host::archive::{check_fmu, extract, scan_description, Limits};
-use fmu_build::host::importer::ModelDescription;
+use fmu_host::archive::{check_fmu, extract, scan_description, Limits};
+use fmu_host::importer::ModelDescription;
 use std::io::Cursor;
 use std::path::Path;
 

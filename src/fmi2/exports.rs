@@ -8,12 +8,12 @@
 use super::description;
 use super::instance::{status_not_available, CallResult, Fail, Function, Instance};
 use super::logger::{log_raw, Category, Logger};
-use super::types::*;
 use crate::fmu::ffi::{
     c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
     slice_mut,
 };
 use crate::variables::{ModelKind, Type};
+use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;

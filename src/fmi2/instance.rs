@@ -7,13 +7,13 @@
 
 use super::description;
 use super::logger::{Category, Logger};
-use super::types::*;
 use crate::fmu::core::wrong_type;
 use crate::fmu::serial::Interface;
 use crate::fmu::store::{Framing, Snapshot, Store};
 use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{ModelKind, Type, Variable};
+use fmi_sys::fmi2::*;
 use std::fmt;
 
 pub use crate::fmu::{CallResult, Fail};

@@ -1,7 +1,7 @@
 //! Logging through the importer's variadic `fmi2CallbackLogger`, with log categories.
 
 use super::description::LOG_CATEGORIES;
-use super::types::*;
+use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CStr, CString};
 
 /// A log category: an index into [`LOG_CATEGORIES`].

@@ -13,13 +13,13 @@ use super::instance::{
     CallResult, Fail, Function, Instance, IntermediateUpdate, State, StepEnd, Type3,
 };
 use super::logger::{Category, Logger};
-use super::types::*;
 use crate::fmu::core::wrong_type;
 use crate::fmu::ffi::{
     c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
     slice_mut,
 };
 use crate::variables::ModelKind;
+use fmi_sys::fmi3::*;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::ptr;

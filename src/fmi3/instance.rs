@@ -9,13 +9,13 @@
 use super::arrays::{by_vr3, of_row, Variable3};
 use super::description::token;
 use super::logger::{Category, Logger};
-use super::types::*;
 use crate::fmu::core::wrong_type;
 use crate::fmu::serial::Interface;
 use crate::fmu::store::{Framing, Snapshot, Store};
 use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{self, Causality, ModelKind, Type, Variable};
+use fmi_sys::fmi3::*;
 use std::fmt;
 
 pub use crate::fmu::{CallResult, Fail};

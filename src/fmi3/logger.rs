@@ -2,7 +2,7 @@
 //! at all while logging is off (FMI 3.0 §2.3.1: `loggingOn = false` forbids every call).
 
 use super::description::LOG_CATEGORIES;
-use super::types::*;
+use fmi_sys::fmi3::*;
 use std::ffi::{CStr, CString};
 
 /// A log category: an index into [`LOG_CATEGORIES`].

@@ -2,9 +2,9 @@
 //! every message.
 #![allow(dead_code)]
 
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, ModelKind};
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;

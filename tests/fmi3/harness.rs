@@ -1,9 +1,9 @@
 //! Calls the FMI 3.0 exports through their C ABI, with a logger that records every message.
 #![allow(dead_code)]
 
+use fmi_sys::fmi3::*;
 use rp_fmu::fmi3::description::token;
 use rp_fmu::fmi3::exports::*;
-use rp_fmu::fmi3::types::*;
 use rp_fmu::variables::ModelKind;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr;

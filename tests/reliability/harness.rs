@@ -7,9 +7,9 @@
 
 pub use crate::common::{deserialize, free_state, get_state, serialize};
 use crate::common::{Fmu, Message};
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::{Instance, State};
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
 
 /// The exported functions that take an instance (fmi2Instantiate, fmi2FreeInstance,

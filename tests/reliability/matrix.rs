@@ -5,9 +5,9 @@
 
 use crate::common::Fmu;
 use crate::harness::*;
+use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::State;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::variables::{Causality, ModelKind, Slot, Type, Variability, Variable};
 use std::collections::BTreeMap;
 use std::ptr::{null, null_mut};

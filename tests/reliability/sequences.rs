@@ -10,12 +10,12 @@
 
 use crate::common::{callbacks, Fmu, Log};
 use crate::harness::*;
+use fmi_sys::fmi2::*;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed, TestCaseError, TestRunner};
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::State;
-use rp_fmu::fmi2::types::*;
 use rp_fmu::model::params::MAX_MODES;
 use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type, Variable};
 use std::cell::Cell;

@@ -11,9 +11,9 @@
 //! The torque input is the load torque `motor.T_load` with its sign turned (a motor torque).
 
 use super::modes::{self, where_it_lives, Named};
-use crate::host::importer::number;
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{bail, Context, Result};
+use fmu_host::importer::number;
 use nalgebra::DVector;
 use rp_fmu::model::linear::{self, Mode};
 use rp_fmu::variables::ModelKind;

@@ -29,9 +29,9 @@
 //! the two importers integrate the same steps and FMPy reproduces `_ref.csv` to the rounding
 //! of its interpolated inputs.
 
-use crate::build::symbols::Standard;
-use crate::host::importer::{self, grid, number, Fmu, ModelDescription, Recorder, Table};
 use anyhow::{ensure, Context, Result};
+use fmu_host::importer::{self, grid, number, Fmu, ModelDescription, Recorder, Table};
+use fmu_host::Standard;
 use rp_fmu::variables::ModelKind;
 use std::path::{Path, PathBuf};
 
@@ -327,7 +327,7 @@ pub fn model_dir(out: &Path, kind: ModelKind, standard: Standard) -> PathBuf {
     out.join("fmus")
         .join(version)
         .join("cs")
-        .join(crate::build::package::PLATFORM)
+        .join(fmu_host::standard::PLATFORM2)
         .join(TOOL)
         .join(VERSION)
         .join(kind.identifier())

@@ -7,9 +7,9 @@
 //! ([`rp_fmu::model::linear`]), whose Jacobian is the one fmi2GetDirectionalDerivative serves
 //! (fmu-build/tests/linearize.rs compares them through the C ABI).
 
-use crate::host::importer::{number, ModelDescription};
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{bail, Context, Result};
+use fmu_host::importer::{number, ModelDescription};
 use rp_fmu::model::build;
 use rp_fmu::model::linear::{self, Coord, Frame, Linear, Mode, Part, PARTS};
 use rp_fmu::model::{Inputs, Params};
@@ -23,7 +23,7 @@ use zip::{CompressionMethod, ZipWriter};
 /// The model an FMU holds, from the modelIdentifier of its modelDescription.xml (FMI 2.0 or
 /// FMI 3.0: both standards' FMUs of a model name the same model).
 pub fn model_of(fmu: &Path) -> Result<ModelKind> {
-    let dir = crate::host::archive::unpack(fmu)?;
+    let dir = fmu_host::archive::unpack(fmu)?;
     let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
         .context("reading modelDescription.xml")?;
     let md = ModelDescription::parse(&xml)?;

@@ -5,10 +5,11 @@
 
 use super::output::{col, peak, save_csv, save_svg, scaled};
 use super::signal::{frequency_after, mean_after, settling_time};
-use crate::host::cosim::{self, CosimOptions};
-use crate::host::importer::{self, SimOptions, Table};
+use crate::coupling;
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{Context, Result};
+use fmu_host::cosim::CosimOptions;
+use fmu_host::importer::{self, SimOptions, Table};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -241,7 +242,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         ..CosimOptions::default()
     };
     let co =
-        cosim::cosimulate(&drive, &arm, &opts).context("co-simulating RPDrive + FlexibleArm")?;
+        coupling::cosimulate(&drive, &arm, &opts).context("co-simulating RPDrive + FlexibleArm")?;
     save_csv(out, "cosim_RPDrive_FlexibleArm_30Hz.csv", &co, &mut files)?;
     tick("RPDrive + FlexibleArm co-simulation");
     let ideal_arm = {

@@ -1,6 +1,6 @@
 //! The study's experiments run through the packaged FMUs: the start-up transients, the
 //! servo moves and their shapers, the whole robot's axes, with their figures and summary
-//! table.
+//! table; and parameter sweeps of any FMU on every core.
 
 pub mod experiments;
 pub mod output;
@@ -8,3 +8,4 @@ pub mod ripple;
 pub mod robot;
 pub mod servo_study;
 pub mod signal;
+pub mod sweep;

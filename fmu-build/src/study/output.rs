@@ -1,9 +1,9 @@
 //! What every study does with a result table: read a column, scale it, take its peak, and
 //! write its figures and tables into the output folder, keeping the list of files written.
 
-use crate::host::importer::Table;
 use crate::plot::Figure;
 use anyhow::{Context, Result};
+use fmu_host::importer::Table;
 use std::path::{Path, PathBuf};
 
 /// The column `name` of `t`, or an error that names it.

@@ -16,9 +16,9 @@
 use super::output::{col, peak};
 use crate::analysis::campbell::{self, Campbell, Crossing, Diagram};
 use crate::analysis::modes;
-use crate::host::importer::{self, SimOptions, Table};
 use crate::plot::{Figure, HeatMap, Panel, Series};
 use anyhow::{Context, Result};
+use fmu_host::importer::{self, SimOptions, Table};
 use rp_fmu::variables::ModelKind;
 use rustfft::num_complex::Complex;
 use rustfft::FftPlanner;

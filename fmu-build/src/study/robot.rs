@@ -12,10 +12,11 @@
 use super::output::{col, peak, save_csv, save_svg, scaled};
 use super::signal::{frequency_after, mean_after, settling_time};
 use crate::analysis::modes;
-use crate::host::cosim::{self, CosimOptions};
-use crate::host::importer::{self, SimOptions, Table};
+use crate::coupling;
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{Context, Result};
+use fmu_host::cosim::CosimOptions;
+use fmu_host::importer::{self, SimOptions, Table};
 use rp_fmu::model::linear;
 use rp_fmu::variables::ModelKind;
 use std::f64::consts::PI;
@@ -330,7 +331,7 @@ pub fn run(fmus: &Path, out: &Path, tick: Tick) -> Result<RobotReport> {
             drive_start_values: axis.values(30.0),
             ..CosimOptions::default()
         };
-        let co = cosim::cosimulate(&axes, &arm, &opts).with_context(|| {
+        let co = coupling::cosimulate(&axes, &arm, &opts).with_context(|| {
             format!("co-simulating RPAxes + FlexibleArm, {} start", axis.name())
         })?;
         save_csv(

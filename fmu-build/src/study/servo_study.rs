@@ -7,9 +7,9 @@
 //! couples strongly.
 
 use super::output::{col, peak};
-use crate::host::importer::{self, SimOptions, Table};
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{Context, Result};
+use fmu_host::importer::{self, SimOptions, Table};
 use rp_fmu::model::arm::Modal;
 use rp_fmu::model::motion::ShaperMode;
 use rp_fmu::model::{tuning, Params, SupplyMode, Variant};

@@ -1,8 +1,8 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)] // each test binary uses a different subset
 
-use fmu_build::build::pipeline;
-use fmu_build::host::importer::FmiError;
+use fmu_build::packaging::pipeline;
+use fmu_host::importer::FmiError;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;

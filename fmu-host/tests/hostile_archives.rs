@@ -1,5 +1,5 @@
 //! FMUs from strangers (issue 25): a set of hostile archives, each made here, each refused by
-//! `fmu_build::host::archive::unpack` (which `Fmu::load` and `modes::model_of` go through)
+//! `fmu_host::archive::unpack` (which `Fmu::load` and fmu-build's `modes::model_of` go through)
 //! with a message naming the problem, nothing left in or written outside the temporary
 //! folder, in bounded time. Run with `--nocapture` for the table docs/hardening.md shows.
 //! Also replays the committed fuzz corpora of the `model_description` and `fmu_archive`
@@ -8,7 +8,7 @@
 #[path = "../../fuzz/src/foreign.rs"]
 mod foreign;
 
-use fmu_build::host::archive::{check_fmu, extract, unpack, Limits};
+use fmu_host::archive::{check_fmu, extract, unpack, Limits};
 use std::io::{Cursor, Write};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -459,18 +459,13 @@ fn hostile_archives_are_refused_with_their_reason() {
             .replace('|', "\\|");
         println!("| {what} | {shown} | {:.0} ms |", took * 1e3);
     }
-    // The importer and the analysis refuse through the same checks, before any dlopen.
+    // The importer refuses through the same checks, before any dlopen.
     let path = inbox.join("script.fmu");
     std::fs::write(&path, fmu_with("M", b"#!/bin/sh\n".repeat(8), vec![])).unwrap();
-    let Err(err) = fmu_build::host::importer::Fmu::load(&path) else {
+    let Err(err) = fmu_host::importer::Fmu::load(&path) else {
         panic!("Fmu::load accepted a shell script as the binary");
     };
     let err = format!("{err:#}");
-    assert!(err.contains("is not a shared library"), "{err}");
-    let err = format!(
-        "{:#}",
-        fmu_build::analysis::modes::model_of(&path).expect_err("refused")
-    );
     assert!(err.contains("is not a shared library"), "{err}");
     // A well-formed FMU with a huge (4 MiB) attribute, subfolders and empty folders unpacks.
     let big = description("M").replace(

@@ -11,6 +11,19 @@ pub const HEIGHT: f64 = 220.0;
 
 const INK: &str = "#333";
 
+/// Where the rotation axis stands, right of the screw.
+const AXIS: f64 = 624.0;
+
+/// The width the drawing of `parts` needs: the rotation axis and its labels stand right of
+/// the translational axis.
+fn width(parts: &[Part]) -> f64 {
+    if parts.contains(&Part::Rotation) {
+        WIDTH + 260.0
+    } else {
+        WIDTH
+    }
+}
+
 fn arrow(x1: f64, y1: f64, x2: f64, y2: f64, color: &str) -> String {
     format!(
         "<line x1=\"{x1}\" y1=\"{y1}\" x2=\"{x2}\" y2=\"{y2}\" stroke=\"{color}\" stroke-width=\"2.5\" \
@@ -115,6 +128,35 @@ fn part(p: Part, text: bool) -> String {
                 s += &label(360.0, 160.0, "middle", "moving base");
             }
         }
+        Part::Rotation => {
+            // The frame (dashed) carries the screw and its motor and turns about the vertical
+            // axis at x = AXIS, driven by motor 1 through the reducer below it.
+            s += &format!(
+                "<rect x=\"-56\" y=\"66\" width=\"648\" height=\"126\" rx=\"8\" fill=\"none\" stroke=\"#17becf\" stroke-width=\"2\" stroke-dasharray=\"8 5\"/>\
+                 <line x1=\"{AXIS}\" y1=\"8\" x2=\"{AXIS}\" y2=\"214\" stroke=\"{INK}\" stroke-width=\"1.5\" stroke-dasharray=\"12 4 2 4\"/>\
+                 <line x1=\"592\" y1=\"136\" x2=\"{AXIS}\" y2=\"136\" stroke=\"#17becf\" stroke-width=\"4\"/>\
+                 <rect x=\"{}\" y=\"144\" width=\"28\" height=\"22\" fill=\"#ddd\" stroke=\"{INK}\" stroke-width=\"2\"/>\
+                 <rect x=\"{}\" y=\"172\" width=\"40\" height=\"40\" rx=\"5\" fill=\"#d8e8f8\" stroke=\"{INK}\" stroke-width=\"2\"/>\
+                 <circle cx=\"{AXIS}\" cy=\"192\" r=\"12\" fill=\"#fff\" stroke=\"{INK}\" stroke-width=\"2\"/>\
+                 <path d=\"M {} 44 A 22 8 0 1 0 {} 44\" fill=\"none\" stroke=\"#17becf\" stroke-width=\"2.5\" marker-end=\"url(#head)\"/>",
+                AXIS - 14.0,
+                AXIS - 20.0,
+                AXIS - 16.0,
+                AXIS + 16.0,
+            );
+            for (k, y) in [180.0, 192.0, 204.0].into_iter().enumerate() {
+                s += &arrow(AXIS + 76.0, y, AXIS + 24.0, y, "#1f77b4");
+                if text {
+                    s += &label(AXIS + 80.0, y + 4.0, "start", ["a", "b", "c"][k]);
+                }
+            }
+            if text {
+                s += &label(AXIS + 28.0, 40.0, "start", "frame φ: rot.phi, rot.omega");
+                s += &label(AXIS + 20.0, 160.0, "start", "reducer rot.gear.ratio");
+                s += &label(AXIS + 92.0, 196.0, "start", "motor 1: rot.supply.u_a/b/c");
+                s += &label(592.0, 206.0, "end", "turning frame, rot.frame.J");
+            }
+        }
         Part::Arm => {
             s += "<path d=\"M 360 98 Q 360 44 384 14\" fill=\"none\" stroke=\"#8c564b\" stroke-width=\"7\" stroke-linecap=\"round\"/>";
             s += "<circle cx=\"384\" cy=\"14\" r=\"5\" fill=\"#d62728\"/>";
@@ -136,10 +178,11 @@ fn defs() -> &'static str {
 
 /// The schematic of `parts` with the variables' names, for the documentation page.
 pub fn svg(parts: &[Part], title: &str) -> String {
+    let w = width(parts);
     let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{WIDTH}\" height=\"{HEIGHT}\" \
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{HEIGHT}\" \
          viewBox=\"-60 0 {} {HEIGHT}\" role=\"img\" aria-label=\"{title}\">",
-        WIDTH + 60.0
+        w + 60.0
     );
     s += defs();
     for p in parts {
@@ -151,8 +194,13 @@ pub fn svg(parts: &[Part], title: &str) -> String {
 
 /// The icon: the schematic of `parts` without text, on a square canvas of `size` pixels.
 pub fn icon(parts: &[Part], size: u32) -> String {
-    // The drawing spans about x 0..600, y 0..220: a square around it, centred.
-    let side = WIDTH;
+    // The drawing spans about x 0..600 (0..700 with the rotation axis), y 0..220: a square
+    // around it, centred.
+    let side = if parts.contains(&Part::Rotation) {
+        WIDTH + 80.0
+    } else {
+        WIDTH
+    };
     let mut s = format!(
         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{size}\" height=\"{size}\" \
          viewBox=\"0 {} {side} {side}\">",
@@ -170,4 +218,45 @@ pub fn icon(parts: &[Part], size: u32) -> String {
     }
     s += "</svg>";
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_robot_schematic_shows_the_rotation_axis_beside_the_screw() {
+        let translational = [
+            Part::Supply,
+            Part::Motor,
+            Part::Screw,
+            Part::Slider,
+            Part::Arm,
+        ];
+        let robot = [
+            Part::Supply,
+            Part::Motor,
+            Part::Screw,
+            Part::Slider,
+            Part::Arm,
+            Part::Rotation,
+        ];
+        let plain = svg(&translational, "t");
+        let with = svg(&robot, "r");
+        if let Ok(path) = std::env::var("RP_SCHEMATIC_SVG") {
+            std::fs::write(path, &with).expect("writing the schematic");
+        }
+        assert!(!plain.contains("rot."), "{plain}");
+        for name in [
+            "motor 1",
+            "rot.supply.u_a/b/c",
+            "rot.gear.ratio",
+            "rot.omega",
+        ] {
+            assert!(with.contains(name), "no {name}");
+        }
+        assert!(with.contains(&format!("width=\"{}\"", WIDTH + 260.0)));
+        // The icon keeps the axis inside its square.
+        assert!(icon(&robot, 64).contains(&format!(" {} {}\"", WIDTH + 80.0, WIDTH + 80.0)));
+    }
 }

@@ -17,12 +17,12 @@
 //! update: it drives Step Mode only, like FMPy's default.
 
 use super::description::{Element, ModelDescription, VarType};
-use super::library::{fmi3GetTYPE, fmi3SetTYPE, Api, Api2, Api3, Shared};
-use super::log::{fmu_build_logger, log_message3, FmiError, LogMessage, LogSink, Status};
-use crate::build::symbols::Standard;
+use super::library::{Api, Api2, Api3, Shared};
+use super::log::{fmu_host_logger, log_message3, FmiError, LogMessage, LogSink, Status};
+use crate::standard::Standard;
 use anyhow::{anyhow, bail, ensure, Context, Result};
-use rp_fmu::fmi2::types::*;
-use rp_fmu::fmi3::types::*;
+use fmi_sys::fmi2::*;
+use fmi_sys::fmi3::*;
 use std::ffi::{c_int, c_void, CString};
 use std::fmt;
 use std::sync::Arc;
@@ -141,7 +141,7 @@ impl Instance {
         let ptr = match &shared.api {
             Api::Fmi2(api) => {
                 let cb = Box::new(fmi2CallbackFunctions {
-                    logger: Some(fmu_build_logger),
+                    logger: Some(fmu_host_logger),
                     allocateMemory: Some(calloc),
                     freeMemory: Some(free),
                     stepFinished: None,

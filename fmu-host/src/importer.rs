@@ -34,7 +34,7 @@ impl Fmu {
     /// `binaries/linux64/<modelIdentifier>.so` (FMI 2.0) or
     /// `binaries/x86_64-linux/<modelIdentifier>.so` (FMI 3.0).
     pub fn load(path: &Path) -> Result<Fmu> {
-        let dir = crate::host::archive::unpack(path)?;
+        let dir = crate::archive::unpack(path)?;
         let md_path = dir.path().join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path)
             .with_context(|| format!("{} has no modelDescription.xml", path.display()))?;

@@ -5,10 +5,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-void fmu_build_log_sink(void *env, const char *instance, int status, const char *category,
+void fmu_host_log_sink(void *env, const char *instance, int status, const char *category,
                         const char *text);
 
-void fmu_build_logger(void *env, const char *instance, int status, const char *category,
+void fmu_host_logger(void *env, const char *instance, int status, const char *category,
                       const char *message, ...) {
     char small[1024];
     char *text = small;
@@ -16,7 +16,7 @@ void fmu_build_logger(void *env, const char *instance, int status, const char *c
     int n;
 
     if (message == NULL) {
-        fmu_build_log_sink(env, instance, status, category, "(NULL message)");
+        fmu_host_log_sink(env, instance, status, category, "(NULL message)");
         return;
     }
     va_start(args, message);
@@ -24,7 +24,7 @@ void fmu_build_logger(void *env, const char *instance, int status, const char *c
     va_end(args);
     if (n < 0) {
         /* A broken format: pass it on unformatted rather than lose the message. */
-        fmu_build_log_sink(env, instance, status, category, message);
+        fmu_host_log_sink(env, instance, status, category, message);
         return;
     }
     if ((size_t)n >= sizeof small) {
@@ -37,7 +37,7 @@ void fmu_build_logger(void *env, const char *instance, int status, const char *c
         }
         /* Out of memory: the truncated text in `small` is still worth sending. */
     }
-    fmu_build_log_sink(env, instance, status, category, text);
+    fmu_host_log_sink(env, instance, status, category, text);
     if (text != small) {
         free(text);
     }

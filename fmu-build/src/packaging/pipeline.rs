@@ -2,9 +2,9 @@
 //! write the model descriptions into the workspace and pack the three FMUs of each standard.
 
 use super::{dependencies, package, symbols, xml, xml3};
-use crate::build::portable::{self, Linking};
-use crate::build::symbols::Standard;
+use crate::packaging::portable::{self, Linking};
 use anyhow::{bail, ensure, Context, Result};
+use fmu_host::Standard;
 use rp_fmu::variables::ModelKind;
 use std::fs::File;
 use std::io::BufRead;

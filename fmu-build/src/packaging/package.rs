@@ -1,10 +1,11 @@
 //! The `.fmu` archive (FMI 2.0 §2.3, FMI 3.0 §2.5): model description, binary,
 //! documentation, the FMI-LS-REF related files and (FMI 3.0) the terminals and icons.
 
-pub use super::documentation::Standard;
 pub use super::markup::escape_html;
 use super::{documentation, related, terminals, xml, xml3};
 use anyhow::{Context, Result};
+use fmu_host::standard::{PLATFORM2, PLATFORM3};
+use fmu_host::Standard;
 use rp_fmu::variables::ModelKind;
 use std::fs::File;
 use std::io::{BufWriter, Write};
@@ -12,16 +13,10 @@ use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
-/// The platform folder of the binary inside the archive.
-pub const PLATFORM: &str = "linux64";
-
-/// The platform folder of the binary inside an FMI 3.0 archive (§2.5.1.4).
-pub const PLATFORM3: &str = "x86_64-linux";
-
 /// Path of the binary inside the archive of `kind`: named after the modelIdentifier, without
 /// a `lib` prefix, as the standard requires.
 pub fn binary_entry(kind: ModelKind) -> String {
-    format!("binaries/{PLATFORM}/{}.so", kind.identifier())
+    format!("binaries/{PLATFORM2}/{}.so", kind.identifier())
 }
 
 /// Every file of the archive of `kind` for `standard` but the binary, in the order they are

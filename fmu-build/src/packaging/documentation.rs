@@ -9,17 +9,9 @@ pub use super::markup::escape_html;
 use super::related::{self, Run};
 use super::{schematic, terminals, xml};
 use crate::plot::{Figure, Panel, Series};
+use fmu_host::Standard;
 use rp_fmu::fmu::{Core, DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variable};
-
-/// Which standard a page documents.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Standard {
-    /// FMI 2.0: GUID, no terminals.
-    Fmi2,
-    /// FMI 3.0: instantiation token, terminals and icon.
-    Fmi3,
-}
 
 /// The type column.
 pub fn type_name(ty: Type) -> String {

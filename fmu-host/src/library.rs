@@ -1,74 +1,16 @@
 //! The loaded binary of an FMU: the FMI functions the host calls, resolved by their C names
-//! with the types of the standard's headers, as one of two tables chosen by the model
-//! description's version. The C types come from the crate's FFI layers
-//! ([`rp_fmu::fmi2::types`], [`rp_fmu::fmi3::types`]), so each is written down once; the
-//! function types the crate's FMU side does not name are written here after
-//! `fmi2FunctionTypes.h` and `fmi3FunctionTypes.h`.
-#![allow(non_camel_case_types)] // the C names of the function types
+//! with the types of the standard's headers ([`fmi_sys::fmi2`], [`fmi_sys::fmi3`]), as one of
+//! two tables chosen by the model description's version.
 
 use super::description::ModelDescription;
 use super::log::text;
-use crate::build::symbols::Standard;
+use crate::standard::Standard;
 use anyhow::{ensure, Context, Result};
+use fmi_sys::fmi2::*;
+use fmi_sys::fmi3::*;
 use libloading::Library;
-use rp_fmu::fmi2::types::*;
-use rp_fmu::fmi3::types::*;
-use std::ffi::{c_char, CString};
+use std::ffi::CString;
 use std::path::Path;
-
-/// fmi2GetStatus (FMI 2.0 §4.2.3).
-pub type fmi2GetStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
-
-/// fmi2GetDirectionalDerivative (FMI 2.0 §2.1.9).
-pub type fmi2GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Real,
-    *mut fmi2Real,
-) -> fmi2Status;
-
-/// fmi3GetVersion (FMI 3.0 §2.2.5).
-pub type fmi3GetVersionTYPE = unsafe extern "C" fn() -> *const c_char;
-
-/// fmi3SetDebugLogging (FMI 3.0 §2.3.1).
-pub type fmi3SetDebugLoggingTYPE =
-    unsafe extern "C" fn(fmi3Instance, fmi3Boolean, usize, *const fmi3String) -> fmi3Status;
-
-/// fmi3Get{Int32,Int64,Boolean} (FMI 3.0 §2.2.7.2): values, then nValues.
-pub type fmi3GetTYPE<T> = unsafe extern "C" fn(
-    fmi3Instance,
-    *const fmi3ValueReference,
-    usize,
-    *mut T,
-    usize,
-) -> fmi3Status;
-
-/// fmi3Set{Float64,Int32,Int64,Boolean} (FMI 3.0 §2.2.7.2): values, then nValues.
-pub type fmi3SetTYPE<T> = unsafe extern "C" fn(
-    fmi3Instance,
-    *const fmi3ValueReference,
-    usize,
-    *const T,
-    usize,
-) -> fmi3Status;
-
-/// fmi3GetDirectionalDerivative (FMI 3.0 §2.2.12): unknowns, knowns, seed[nSeed],
-/// sensitivity[nSensitivity].
-pub type fmi3GetDirectionalDerivativeTYPE = unsafe extern "C" fn(
-    fmi3Instance,
-    *const fmi3ValueReference,
-    usize,
-    *const fmi3ValueReference,
-    usize,
-    *const fmi3Float64,
-    usize,
-    *mut fmi3Float64,
-    usize,
-) -> fmi3Status;
 
 macro_rules! api {
     ($name:ident, $standard:literal, $($field:ident : $ty:ty = $sym:literal),* $(,)?) => {
@@ -131,13 +73,13 @@ api! {
     terminate: fmi3InstanceTYPE = "fmi3Terminate",
     reset: fmi3InstanceTYPE = "fmi3Reset",
     get_float64: fmi3GetFloat64TYPE = "fmi3GetFloat64",
-    get_int32: fmi3GetTYPE<fmi3Int32> = "fmi3GetInt32",
-    get_int64: fmi3GetTYPE<fmi3Int64> = "fmi3GetInt64",
-    get_boolean: fmi3GetTYPE<fmi3Boolean> = "fmi3GetBoolean",
-    set_float64: fmi3SetTYPE<fmi3Float64> = "fmi3SetFloat64",
-    set_int32: fmi3SetTYPE<fmi3Int32> = "fmi3SetInt32",
-    set_int64: fmi3SetTYPE<fmi3Int64> = "fmi3SetInt64",
-    set_boolean: fmi3SetTYPE<fmi3Boolean> = "fmi3SetBoolean",
+    get_int32: fmi3GetInt32TYPE = "fmi3GetInt32",
+    get_int64: fmi3GetInt64TYPE = "fmi3GetInt64",
+    get_boolean: fmi3GetBooleanTYPE = "fmi3GetBoolean",
+    set_float64: fmi3SetFloat64TYPE = "fmi3SetFloat64",
+    set_int32: fmi3SetInt32TYPE = "fmi3SetInt32",
+    set_int64: fmi3SetInt64TYPE = "fmi3SetInt64",
+    set_boolean: fmi3SetBooleanTYPE = "fmi3SetBoolean",
     do_step: fmi3DoStepTYPE = "fmi3DoStep",
     get_directional_derivative: fmi3GetDirectionalDerivativeTYPE = "fmi3GetDirectionalDerivative",
 }
@@ -168,10 +110,7 @@ pub struct Shared {
 
 /// The binary of an extracted FMU, for the platform of its standard.
 pub fn binary(dir: &Path, model: &ModelDescription) -> (String, std::path::PathBuf) {
-    let platform = match model.standard {
-        Standard::Fmi2 => crate::build::package::PLATFORM,
-        Standard::Fmi3 => crate::build::package::PLATFORM3,
-    };
+    let platform = model.standard.platform();
     let rel = format!("binaries/{platform}/{}.so", model.model_identifier);
     let path = dir.join(&rel);
     (rel, path)

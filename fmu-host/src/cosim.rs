@@ -1,26 +1,9 @@
-//! RPDrive (or RPAxes) and FlexibleArm co-simulated through the C ABI, the way a master would
-//! couple them.
-//!
-//! The coupling is the one place where variable names are stated outside the variable table:
-//! they are the contract between the two FMUs ([`Coupling::translational`] for RPDrive,
-//! [`Coupling::robot`] for RPAxes).
+//! Two FMUs, a drive and the arm it carries, co-simulated through the C ABI by a fixed-step
+//! master, the way any master would couple them: the connections are data ([`Coupling`]),
+//! named by the caller; this module knows no model.
 
-use crate::host::importer::{self, Fmu, Instance, Recorder, StartValues, Table};
+use crate::importer::{self, Fmu, Instance, Recorder, StartValues, Table};
 use anyhow::{Context, Result};
-use std::path::Path;
-
-/// Arm output: the force of the arm on its base.
-pub const ARM_FORCE: &str = "arm.F_base";
-/// Drive input that takes [`ARM_FORCE`].
-pub const DRIVE_FORCE: &str = "slider.F_arm";
-/// Drive output: the slider acceleration (direct feedthrough of [`DRIVE_FORCE`]).
-pub const DRIVE_ACCEL: &str = "slider.a";
-/// Arm input that takes [`DRIVE_ACCEL`].
-pub const ARM_ACCEL: &str = "base.a";
-/// Arm calculated parameter: the mass that moves rigidly with the base.
-pub const ARM_RESIDUAL_MASS: &str = "arm.m_residual";
-/// Drive parameter that takes [`ARM_RESIDUAL_MASS`].
-pub const DRIVE_PAYLOAD: &str = "slider.m_payload";
 
 /// How a drive and the arm are connected: (from, to) pairs of variable names.
 #[derive(Clone, Debug)]
@@ -36,61 +19,6 @@ pub struct Coupling {
     /// The arm's calculated parameters to the drive's payload parameters (in initialization
     /// mode).
     pub parameters: &'static [(&'static str, &'static str)],
-}
-
-impl Coupling {
-    /// RPDrive and FlexibleArm: the arm's base force to the slider, the slider's acceleration
-    /// to the arm's base, the arm's residual mass as the payload.
-    pub fn translational() -> Coupling {
-        Coupling {
-            to_arm_first: &[],
-            to_drive: &[(ARM_FORCE, DRIVE_FORCE)],
-            to_arm: &[(DRIVE_ACCEL, ARM_ACCEL)],
-            parameters: &[(ARM_RESIDUAL_MASS, DRIVE_PAYLOAD)],
-        }
-    }
-
-    /// RPAxes and FlexibleArm (docs/robot.md): the frame's rate to the arm; the arm's
-    /// reaction on its root (force along and across the arm, moment, the state-dependent
-    /// inertia) to the drive; the base's accelerations in the turning frame to the arm; the
-    /// arm's rigid share as the payload.
-    pub fn robot() -> Coupling {
-        Coupling {
-            to_arm_first: &[("rot.omega", "base.omega")],
-            to_drive: &[
-                (ARM_FORCE, DRIVE_FORCE),
-                ("arm.F_axial", "slider.F_arm_y"),
-                ("arm.M_base", "rot.M_arm"),
-                ("arm.I_xy", "payload.I_xy"),
-                ("arm.I_yy", "payload.I_yy"),
-                ("arm.I_xa", "payload.I_xa"),
-                ("arm.I_ya", "payload.I_ya"),
-                ("arm.I_aa", "payload.I_aa"),
-            ],
-            to_arm: &[
-                ("slider.a_x", ARM_ACCEL),
-                ("slider.a_y", "base.a_y"),
-                ("rot.alpha", "base.alpha"),
-            ],
-            parameters: &[
-                (ARM_RESIDUAL_MASS, DRIVE_PAYLOAD),
-                ("arm.m", "payload.m"),
-                ("arm.s_residual", "payload.s"),
-                ("arm.J_residual", "payload.J"),
-            ],
-        }
-    }
-
-    /// The coupling of the drive model `identifier` with the arm.
-    pub fn for_drive(identifier: &str) -> Result<Coupling> {
-        match identifier {
-            "RPDrive" => Ok(Coupling::translational()),
-            "RPAxes" => Ok(Coupling::robot()),
-            other => anyhow::bail!(
-                "{other} cannot be coupled as the drive of FlexibleArm: the drive is RPDrive or RPAxes"
-            ),
-        }
-    }
 }
 
 /// Options of [`cosimulate`]; None takes the drive's DefaultExperiment.
@@ -153,15 +81,17 @@ fn exchange(c: &Coupling, drive: &mut Instance, arm: &mut Instance) -> Result<()
     Ok(())
 }
 
-/// Co-simulates the drive FMU at `drive_path` (RPDrive or RPAxes) with the arm FMU at
-/// `arm_path` as [`Coupling::for_drive`] connects them: the drive's payload is the arm's
-/// rigid share, the arm's reaction drives the slider (and the frame) and the base's
-/// accelerations drive the arm. Records every output of both at the start and after each
-/// communication step (columns prefixed `drive.`/`arm.` only if their names clash).
-pub fn cosimulate(drive_path: &Path, arm_path: &Path, opts: &CosimOptions) -> Result<Table> {
-    let drive_fmu = Fmu::load(drive_path).context("loading the drive FMU")?;
-    let arm_fmu = Fmu::load(arm_path).context("loading the arm FMU")?;
-    let coupling = Coupling::for_drive(&drive_fmu.model().model_identifier)?;
+/// Co-simulates the `drive` FMU with the `arm` FMU as `coupling` connects them: the arm's
+/// calculated parameters go to the drive in initialization mode, then at every communication
+/// point the three groups of connections in their order. Records every output of both at the
+/// start and after each communication step (columns prefixed `drive.`/`arm.` only if their
+/// names clash).
+pub fn cosimulate(
+    drive_fmu: &Fmu,
+    arm_fmu: &Fmu,
+    coupling: &Coupling,
+    opts: &CosimOptions,
+) -> Result<Table> {
     let pairs = coupling
         .to_arm_first
         .iter()
@@ -189,7 +119,7 @@ pub fn cosimulate(drive_path: &Path, arm_path: &Path, opts: &CosimOptions) -> Re
         opts.tolerance,
     );
     let steps = importer::grid(start, stop, h)?;
-    let (drive_values, arm_values) = share_parameters(&drive_fmu, &arm_fmu, opts);
+    let (drive_values, arm_values) = share_parameters(drive_fmu, arm_fmu, opts);
 
     let drive_out: Vec<String> = drive_fmu
         .model()
@@ -231,7 +161,7 @@ pub fn cosimulate(drive_path: &Path, arm_path: &Path, opts: &CosimOptions) -> Re
             .set_real(*to, v)
             .with_context(|| format!("passing the arm's {from} to the drive's {to}"))?;
     }
-    exchange(&coupling, &mut drive, &mut arm).context("coupling at initialization")?;
+    exchange(coupling, &mut drive, &mut arm).context("coupling at initialization")?;
     drive.exit_initialization_mode()?;
     arm.exit_initialization_mode()?;
 
@@ -243,8 +173,7 @@ pub fn cosimulate(drive_path: &Path, arm_path: &Path, opts: &CosimOptions) -> Re
         Ok(())
     };
     for (k, (t, step)) in steps.iter().enumerate() {
-        exchange(&coupling, &mut drive, &mut arm)
-            .with_context(|| format!("coupling at t = {t}"))?;
+        exchange(coupling, &mut drive, &mut arm).with_context(|| format!("coupling at t = {t}"))?;
         record(*t, &mut drive, &mut arm)?;
         drive
             .do_step(*t, *step)
@@ -252,7 +181,7 @@ pub fn cosimulate(drive_path: &Path, arm_path: &Path, opts: &CosimOptions) -> Re
         arm.do_step(*t, *step)
             .with_context(|| format!("arm, communication step {k}"))?;
     }
-    exchange(&coupling, &mut drive, &mut arm).with_context(|| format!("coupling at t = {stop}"))?;
+    exchange(coupling, &mut drive, &mut arm).with_context(|| format!("coupling at t = {stop}"))?;
     record(stop, &mut drive, &mut arm)?;
     drive.terminate()?;
     arm.terminate()?;

@@ -26,7 +26,7 @@ pub const EXPERIMENT_STOP: f64 = 1.0;
 /// Communication step of every shipped experiment [s].
 pub const EXPERIMENT_STEP: f64 = 1e-3;
 
-/// A part of a schematic (see [`crate::build::schematic`]).
+/// A part of a schematic (see [`crate::packaging::schematic`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Part {
     /// The three phase voltages, with the currents, on the left.
@@ -43,6 +43,9 @@ pub enum Part {
     Base,
     /// The flexible arm.
     Arm,
+    /// The rotation axis (RPRobot, RPAxes): motor 1 with its supply, the reducer and the
+    /// frame that carries the screw, turning about the vertical axis.
+    Rotation,
 }
 
 /// One equation: what it states, and its MathML (`<math display="block">`).
@@ -367,6 +370,7 @@ static ROBOT: Entry = Entry {
         Part::Screw,
         Part::Slider,
         Part::Arm,
+        Part::Rotation,
     ],
     equations: &[
         &STATOR,
@@ -419,6 +423,7 @@ static AXES: Entry = Entry {
         Part::Screw,
         Part::Slider,
         Part::ArmPort,
+        Part::Rotation,
     ],
     equations: &[&STATOR, &SUPPLY, &TORQUE, &ROTOR, &FRAME],
     experiments: &DIRECT,

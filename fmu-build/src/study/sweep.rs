@@ -10,9 +10,9 @@
 //! is a row with its status and message and empty outputs, and the sweep goes on; only bad
 //! input (an unknown variable, a bad spec) stops it, before the first run.
 
-use crate::host::importer::{self, number, FmiError, Fmu, Instance, Recorder, Status};
 use crate::plot::{Figure, Panel, Series};
 use anyhow::{bail, ensure, Context, Result};
+use fmu_host::importer::{self, number, FmiError, Fmu, Instance, Recorder, Status};
 use rand::{RngExt as _, SeedableRng};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};

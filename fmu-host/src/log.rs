@@ -2,7 +2,7 @@
 //! variadic one through the C shim `logger.c`, FMI 3.0's plain one directly), and the error a
 //! failed call becomes, with the messages logged during it.
 
-use crate::build::symbols::Standard;
+use crate::standard::Standard;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::fmt;
 use std::io::Write;
@@ -185,13 +185,13 @@ pub unsafe fn text(p: *const c_char) -> String {
     }
 }
 
-/// Receives the formatted message from the C logger shim (`src/host/logger.c`).
+/// Receives the formatted message from the C logger shim (`src/logger.c`).
 ///
 /// # Safety
 /// `env` is NULL or the `LogSink` of a live FMI 2.0 instance; the strings are NULL or
 /// NUL-terminated and valid during the call.
 #[no_mangle]
-pub unsafe extern "C" fn fmu_build_log_sink(
+pub unsafe extern "C" fn fmu_host_log_sink(
     env: *mut c_void,
     instance: *const c_char,
     status: c_int,
@@ -214,8 +214,8 @@ pub unsafe extern "C" fn fmu_build_log_sink(
 }
 
 extern "C" {
-    /// The variadic FMI 2.0 logger in `src/host/logger.c`.
-    pub fn fmu_build_logger(
+    /// The variadic FMI 2.0 logger in `src/logger.c`.
+    pub fn fmu_host_logger(
         env: *mut c_void,
         instance: *const c_char,
         status: c_int,
@@ -265,7 +265,7 @@ mod tests {
         let long_c = CString::new(long.clone()).unwrap();
         // SAFETY: the format matches the arguments; env is a live LogSink.
         unsafe {
-            fmu_build_logger(
+            fmu_host_logger(
                 env,
                 c"inst".as_ptr(),
                 0,
@@ -274,7 +274,7 @@ mod tests {
                 c"x".as_ptr(),
                 42 as c_int,
             );
-            fmu_build_logger(
+            fmu_host_logger(
                 env,
                 c"inst".as_ptr(),
                 0,

@@ -4,7 +4,7 @@
 
 use super::description::{Layout, ModelDescription, ScalarVariable, VarType};
 use super::instance::Instance;
-use crate::build::symbols::Standard;
+use crate::standard::Standard;
 use anyhow::{bail, ensure, Context, Result};
 use std::path::Path;
 

@@ -83,7 +83,7 @@ pub fn unpack(fmu: &Path) -> Result<tempfile::TempDir> {
     let refuse = |e: anyhow::Error| anyhow!("refusing {}: {e:#}", fmu.display());
     let file = File::open(fmu).with_context(|| format!("opening {}", fmu.display()))?;
     let dir = tempfile::Builder::new()
-        .prefix("fmu-build-")
+        .prefix("fmu-host-")
         .tempdir()
         .context("creating a temporary folder")?;
     let limits = Limits::default();

@@ -1,8 +1,8 @@
 //! The FMI 3.0 `modelDescription.xml` writer: a rendering of [`rp_fmu::fmi3::arrays`] (the
 //! variable table with its mode rows as arrays) and [`rp_fmu::fmi3::description`], like
-//! [`crate::build::xml`] for FMI 2.0. Structure references are value references.
+//! [`crate::packaging::xml`] for FMI 2.0. Structure references are value references.
 
-use crate::build::xml::{
+use crate::packaging::xml::{
     causality_name, enumerations_used, flag, header_attrs, integer, join, real, render,
     variability_name, write_default_experiment, write_items, write_log_categories, write_units,
     Attrs, Doc,

@@ -4,7 +4,7 @@
 //! a variable the same way in both standards; each element keeps its array's value reference
 //! and its place in the array's serialized values.
 
-use crate::build::symbols::Standard;
+use crate::standard::Standard;
 use anyhow::{anyhow, bail, ensure, Context, Result};
 use quick_xml::events::{BytesStart, Event};
 use quick_xml::{Reader, XmlVersion};
