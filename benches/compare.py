@@ -37,13 +37,14 @@ import fmpy
 from fmpy import extract, read_model_description, simulate_fmu
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import peer_rows  # noqa: E402
 from rp_model import RPSystem  # noqa: E402
 
 STOP = 1.0
 TOL = 1e-6
 # The figures whose steadiness decides when the runs stop: every ratio the table and the
 # targets read (times alone move with the machine's clock and load).
-STEADY = ("ratio", "outside", "threads", "ripple", "robot")
+STEADY = ("ratio", "outside", "threads", "ripple", "robot", "peer", "inside")
 F = 50.0
 OUTPUTS = ["motor.speed", "arm.w_tip"]
 
@@ -90,6 +91,10 @@ def figure_name(k):
         return f"ripple sources ({k[1]}): time / without"
     if k[0] == "robot":
         return f"RPRobot ({k[1]} start): time / RPSystem"
+    if k[0] == "peer":
+        return f"step {k[1]:.0e}: {k[2]} at equal accuracy: time / row 1"
+    if k[0] == "inside":
+        return f"step {k[1]:.0e}: share of {k[2]} in the rhs"
     return " ".join(str(x) for x in k)
 
 
@@ -143,6 +148,20 @@ def scipy_run(model, method, h, rtol=TOL):
     return sol, speed, w_tip
 
 
+# Accuracy = speed RMS error and peak-tip error. "As accurate" allows each error EQUAL_WITHIN above
+# the other's: the finest rung of the tolerance ladder (1e-6 -> 7e-7) moves the errors by about
+# 30 %, so a few percent say nothing about which run is more accurate (two runs of the same method,
+# Hairer's DOP853, at the same tolerance differ by that much from their step sequences alone); an
+# error below RESOLVED times the reference's own (`ref_check`: its difference from the same run at a
+# 10 x looser tolerance) counts as zero.
+EQUAL_WITHIN, RESOLVED = 1.10, 10.0
+
+
+def as_good(a, b, ref_check):
+    """Whether errors `a` are as small as errors `b` (see EQUAL_WITHIN)."""
+    return all(a[k] <= max(EQUAL_WITHIN * b[k], RESOLVED * ref_check[k]) for k in ("rms", "peak"))
+
+
 def fmt_err(e):
     return f"{e:8.1e}"
 
@@ -155,6 +174,10 @@ def main():
     ap.add_argument("--rounds", type=int, default=5, help="interleaved passes per run (median)")
     ap.add_argument("--agree", type=float, default=0.10, help="relative agreement of two runs")
     ap.add_argument("--max-runs", type=int, default=4, help="runs at most, until two agree")
+    ap.add_argument("--peers", help="JSON written by the peers' bench (rp-peers --json): rows 8-9")
+    ap.add_argument("--peers-bin", help="the peers' bench binary, for --round")
+    ap.add_argument("--no-python", action="store_true",
+                    help="leave out the Python rows (2-4): the native and peer rows only")
     args = ap.parse_args()
 
     with open(args.native) as f:
@@ -162,6 +185,18 @@ def main():
     ref = nat["reference"]
     steps = [r["h"] for r in nat["rows"]]
     rhs_evals = {r["h"]: r["rhs_evals"] for r in nat["rows"]}
+    ref_check = errors(ref, ref["h"], nat["reference_looser"]["speed"], nat["reference_looser"]["w_tip"])
+    # Row 1's errors and rhs counts on the tolerance ladder, per step.
+    fmu_errors, fmu_rhs = {}, {}
+    for r in nat["rows"] + nat["tighter"]:
+        tol = r.get("tol", TOL)
+        fmu_errors.setdefault(r["h"], {})[tol] = errors(ref, r["h"], r["series"]["speed"], r["series"]["w_tip"])
+        fmu_rhs.setdefault(r["h"], {})[tol] = r["rhs_evals"]
+    peers = None
+    if args.peers:
+        peers = peer_rows.Peers(peer_rows.load(args.peers), errors, ref,
+                                lambda a, b: as_good(a, b, ref_check), fmu_errors, steps)
+        peers.fmu_rhs = fmu_rhs
 
     # The Python rows: (number, name, h) and the function that runs each once.
     tmp = tempfile.mkdtemp(prefix="rp-bench-py-")
@@ -170,13 +205,13 @@ def main():
         md = read_model_description(unzipdir, validate=True)
         model = RPSystem(f=F)
         py_rows = []
-        for h in steps:
+        for h in steps if not args.no_python else []:
             py_rows.append((("2", "FMU CS, FMPy simulate_fmu", h),
                             lambda h=h: fmpy_run(unzipdir, md, h, "CoSimulation")))
-        for h in steps:
+        for h in steps if not args.no_python else []:
             py_rows.append((("3", "FMU ME, FMPy + CVODE (BDF)", h),
                             lambda h=h: fmpy_run(unzipdir, md, h, "ModelExchange")))
-        for method in ["RK45", "DOP853", "LSODA"]:
+        for method in ["RK45", "DOP853", "LSODA"] if not args.no_python else []:
             for h in steps:
                 py_rows.append((("4", f"Python port, SciPy solve_ivp {method}", h),
                                 lambda h=h, m=method: scipy_run(model, m, h)))
@@ -206,6 +241,10 @@ def main():
                 fig[("robot", "translation")] = robot / system
                 fig[("robot", "both axes")] = both / system
                 fig[("robot time", "system")] = system
+                if peers:
+                    times, p_rhs, p_jvp = peer_rows.run_round(
+                        args.peers_bin, os.path.dirname(args.fmu), os.path.join(tmp, "peers.json"))
+                    peers.figures(times, p_rhs, p_jvp, rhs_evals, fig)
                 for key, run in py_rows:
                     t, res = timed(run)
                     results.setdefault(key, res)
@@ -259,19 +298,20 @@ def main():
         else:
             e, note = errors(ref, h, res["motor.speed"], res["arm.w_tip"]), ""
         rows.append((num, name, h, med[("time", num, h, name)], e, note, (num, h, name)))
+    if peers:
+        rows.extend(peers.rows(med))
 
-    # How good the reference is: against the same run at a 10 x looser tolerance.
-    ref_check = errors(ref, ref["h"], nat["reference_looser"]["speed"], nat["reference_looser"]["w_tip"])
 
     # The port reproduces the FMU: the same equations at tolerance 1e-12 against the reference.
-    _, port_speed, port_tip = scipy_run(model, "DOP853", 1e-4, rtol=1e-12)
-    port = errors(ref, 1e-4, port_speed, port_tip)
-    y0 = model.initial_state()
-    n_rhs = 2000
-    t0 = time.perf_counter()
-    for k in range(n_rhs):
-        model.rhs(1e-4 * k, y0)
-    py_rhs = (time.perf_counter() - t0) / n_rhs
+    if not args.no_python:
+        _, port_speed, port_tip = scipy_run(model, "DOP853", 1e-4, rtol=1e-12)
+        port = errors(ref, 1e-4, port_speed, port_tip)
+        y0 = model.initial_state()
+        n_rhs = 2000
+        t0 = time.perf_counter()
+        for k in range(n_rhs):
+            model.rhs(1e-4 * k, y0)
+        py_rhs = (time.perf_counter() - t0) / n_rhs
 
     # ---- the table ------------------------------------------------------------------------
     row1 = {r[2]: r[3] for r in rows if r[0] == "1"}
@@ -370,35 +410,31 @@ def main():
         f"reference: the native FMU at tolerance 1e-12, step {ref['h']:g}; the same at 1e-11 differs from it by "
         f"speed RMS {ref_check['rms']:.1e}, peak tip {ref_check['peak']:.1e}"
     )
-    print(
-        f"Python port check (DOP853, rtol 1e-12, step 1e-4, against the reference): speed RMS "
-        f"{port['rms']:.1e}, final {port['final']:.1e}, peak tip {port['peak']:.1e} "
-        f"({port['peak_mm']:.4f} mm); one Python rhs {1e6 * py_rhs:.1f} us vs "
-        f"{1e9 * rhs_t:.1f} ns native"
-    )
+    if not args.no_python:
+        print(
+            f"Python port check (DOP853, rtol 1e-12, step 1e-4, against the reference): speed RMS "
+            f"{port['rms']:.1e}, final {port['final']:.1e}, peak tip {port['peak']:.1e} "
+            f"({port['peak_mm']:.4f} mm); one Python rhs {1e6 * py_rhs:.1f} us vs "
+            f"{1e9 * rhs_t:.1f} ns native"
+        )
     print(
         f"row 1 drives {os.path.basename(nat['so'])} unzipped from {nat['fmu']} (libloading, "
         f"no fmu-build importer); rows 2-3: FMPy {fmpy.__version__} on the same FMU, "
         f"unzipped and its modelDescription read once before timing; row 4: SciPy "
         f"{scipy.__version__}, numpy {np.__version__}, Python {sys.version.split()[0]}"
+        + (" (rows 2-4 left out: --no-python)" if args.no_python else "")
     )
+    if peers:
+        for line in peers.notes(med):
+            print(line)
 
     # ---- targets --------------------------------------------------------------------------
     print()
     print("targets")
     ok = lambda b: "met   " if b else "MISSED"  # noqa: E731
-    # Accuracy = speed RMS error and peak-tip error; where row 1 at tolerance 1e-6 is less
-    # accurate than the other row, the comparison is with the fastest row-1 run at a tighter
-    # tolerance that is as accurate in both. "As accurate" allows each error EQUAL_WITHIN above
-    # the other's: the finest rung of the tolerance ladder (1e-6 -> 7e-7) moves the errors by
-    # about 30 %, so a few percent say nothing about which run is more accurate (two runs of the
-    # same method, Hairer's DOP853, at the same tolerance differ by that much from their step
-    # sequences alone); an error below RESOLVED times the reference's own (its difference from
-    # the same run at a 10 x looser tolerance) counts as zero.
-    EQUAL_WITHIN, RESOLVED = 1.10, 10.0
-    as_good = lambda a, b: all(  # noqa: E731
-        a[k] <= max(EQUAL_WITHIN * b[k], RESOLVED * ref_check[k]) for k in ("rms", "peak")
-    )
+    # Where row 1 at tolerance 1e-6 is less accurate than the other row, the comparison is with
+    # the fastest row-1 run at a tighter tolerance that is as accurate in both (as_good).
+    as_good_here = lambda a, b: as_good(a, b, ref_check)  # noqa: E731
     print(
         f"  (equal accuracy: speed RMS and peak-tip errors each at most {100 * (EQUAL_WITHIN - 1):.0f} % "
         f"above the other row's, or below {RESOLVED:g} x the reference's own: the tolerance ladder's "
@@ -409,7 +445,7 @@ def main():
         for num, want in (("4", 100.0), ("3", 30.0)):
             for other in (r for r in rows if r[0] == num and r[2] == h):
                 r1 = next(r for r in rows if r[0] == "1" and r[2] == h)
-                match = next((r for r in native if as_good(r[4], other[4])), None)
+                match = next((r for r in native if as_good_here(r[4], other[4])), None)
                 ratio = ratio_of(other)[0]
                 if match is None:
                     verdict = ok(False)
@@ -427,9 +463,9 @@ def main():
                 )
     # Right-hand-side evaluations: the native run that is as accurate as SciPy's DOP853 (the
     # cheapest such among row 1 and its tighter tolerances) against SciPy's count.
-    for h in row1:
+    for h in row1 if not args.no_python else []:
         other = next(r for r in rows if r[0] == "4" and r[2] == h and r[1].endswith("DOP853"))
-        native = [r for r in rows if r[0] in ("1", "1'") and r[2] == h and as_good(r[4], other[4])]
+        native = [r for r in rows if r[0] in ("1", "1'") and r[2] == h and as_good_here(r[4], other[4])]
         nfev = int(other[5].split()[0])
         if not native:
             print(f"  {ok(False)} step {h:.0e}: no native run is as accurate as SciPy DOP853")
@@ -459,6 +495,9 @@ def main():
         f"Simulation::advance_to in process {1e9 * d['bare_step']:.0f} ns + "
         f"{1e9 * d['over_bare_step']:.0f} ns of C ABI and instance (want < 1000)"
     )
+    if peers:
+        for line in peers.targets(med, spread, ok, rhs_evals):
+            print(line)
 
 
 if __name__ == "__main__":

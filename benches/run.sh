@@ -8,12 +8,22 @@
 #    driven through its C ABI by a lean loop, the reference run, the rhs and DoStep timings, two
 #    threads, the allocation count; it writes target/bench/native.json (its own report goes to
 #    target/bench/native.log);
-# 3. runs benches/compare.py in the virtual environment .venv-bench (FMPy co-simulation, FMPy
-#    model exchange with CVODE, SciPy solve_ivp on a Python port of the equations), which prints
-#    the table. It interleaves: each of its passes runs the bench binary's quick `--round`
-#    (row 1, one rhs, one thread against two) and then every Python row once, so each ratio pairs
-#    measurements of the same moment; it reports medians with their spread, and repeats whole
-#    runs until two in a row agree within 10 % (options: --rounds, --agree, --max-runs).
+# 3. builds and runs the peers' bench (benches/peers, its own workspace; issue 33): the model's
+#    own right-hand side under ode_solvers, diffsol and CVODE (Debian's libsundials-dev, installed
+#    here when missing, as tests/run_all.sh installs libtbb12) and C fmusim on the FMU's model
+#    exchange interface, each next to row 1 in one process; `--json` writes
+#    target/bench/peers.json and the series into target/bench/peers/. C fmusim is the binary
+#    FMUSIM names, else `fmusim` on PATH; without one its rows are skipped with that reason
+#    (its source is on GitHub only, not in a registry, and its CVODE code needs SUNDIALS 7
+#    where Debian has 6.4.1, so this script cannot build it);
+# 4. runs benches/compare.py in the virtual environment .venv-bench (FMPy co-simulation, FMPy
+#    model exchange with CVODE, SciPy solve_ivp on a Python port of the equations, and the
+#    peers' rows from benches/peer_rows.py), which prints the table. It interleaves: each of its
+#    passes runs the bench binary's quick `--round` (row 1, one rhs, one thread against two),
+#    the peers' `--round` and then every Python row once, so each ratio pairs measurements of
+#    the same moment; it reports medians with their spread, and repeats whole runs until two in
+#    a row agree within 10 % (options: --rounds, --agree, --max-runs; --no-python leaves out
+#    rows 2-4, the longest part of a pass).
 #
 # .venv-bench is made from benches/requirements.txt and reused while the stamp file in it holds
 # that file's sha256. Set PYTHON to choose the interpreter that creates it (default: python3).
@@ -66,6 +76,25 @@ for line in sys.stdin:
         print(m["executable"])')
 [[ -x $NATIVE_BIN ]] || { echo "error: no bench binary found for --round" >&2; exit 1; }
 
-echo "Python side (FMPy, SciPy), interleaved with native rounds" >&2
+if ! dpkg-query -W -f='${Status}' libsundials-dev 2>/dev/null | grep -q 'install ok installed'; then
+    echo "installing libsundials-dev (CVODE for the peers' bench)" >&2
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libsundials-dev >/dev/null
+fi
+echo "peers' bench (benches/peers), report in $OUT/peers.log" >&2
+PEERS_MANIFEST=$ROOT/benches/peers/Cargo.toml
+cargo build --release -q --manifest-path "$PEERS_MANIFEST" >"$OUT/peers.log" 2>&1 ||
+    { cat "$OUT/peers.log" >&2; exit 1; }
+PEERS_BIN=$ROOT/benches/peers/target/release/rp-peers
+if [[ -z ${FMUSIM:-} ]] && command -v fmusim >/dev/null 2>&1; then
+    FMUSIM=$(command -v fmusim)
+fi
+if [[ -n ${FMUSIM:-} ]]; then
+    export FMUSIM
+fi
+RP_FMU_DIR=$FMU_DIR "$PEERS_BIN" --json "$OUT/peers.json" --series "$OUT/peers" >>"$OUT/peers.log" 2>&1 ||
+    { cat "$OUT/peers.log" >&2; exit 1; }
+
+echo "Python side (FMPy, SciPy) and the peers, interleaved with native rounds" >&2
 "$VENV/bin/python" "$ROOT/benches/compare.py" --native "$OUT/native.json" --native-bin "$NATIVE_BIN" \
-    --fmu "$FMU_DIR/RPSystem.fmu" "$@"
+    --fmu "$FMU_DIR/RPSystem.fmu" --peers "$OUT/peers.json" --peers-bin "$PEERS_BIN" "$@"

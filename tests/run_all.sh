@@ -131,6 +131,9 @@ stage_begin fmt
 cargo fmt --all --check
 # The fuzz crate is its own workspace (fuzz/Cargo.toml).
 cargo fmt --manifest-path fuzz/Cargo.toml --check
+# So is the peers' bench (benches/peers/Cargo.toml: diffsol and CVODE stay out of CI's builds; only
+# its formatting is checked here).
+cargo fmt --manifest-path benches/peers/Cargo.toml --check
 stage_end
 
 stage_begin clippy
