@@ -37,8 +37,12 @@ use std::time::{Duration, Instant};
 const STEPS: [f64; 3] = [1e-3, 1e-4, 1e-5];
 /// The tolerance ladder of the table: the default and row 1's tighter rungs.
 const LADDER: [f64; 5] = [TOL, 7e-7, 5e-7, 1e-7, 1e-8];
-/// Timed runs per figure and pass (the fastest counts).
+/// Timed runs per figure and pass (the fastest counts): at least this many ...
 const REPEATS: usize = 3;
+/// ... and as many more as fit in this time (the first run's time each) ...
+const BUDGET: Duration = Duration::from_millis(60);
+/// ... up to this many.
+const MAX_REPEATS: usize = 25;
 
 /// What a run asked of the model and how its integrator went.
 #[derive(Clone, Copy, Debug, Default)]
@@ -231,8 +235,10 @@ fn full(l: &Loaded, path: &Path, series: &Path, fmusim: &fmusim::Fmusim) {
     std::fs::write(path, json).expect("writing the peers' JSON");
 }
 
-/// One timing pass: at every step and tolerance, [`REPEATS`] times row 1 and then each peer
-/// ([`Peer::in_rounds`]; fmusim at the default tolerance), the fastest of each.
+/// One timing pass: at every step and tolerance, row 1 and each peer ([`Peer::in_rounds`];
+/// fmusim at the default tolerance) in turn, each as often as fits in [`BUDGET`] (at least
+/// [`REPEATS`], at most [`MAX_REPEATS`] times), the fastest of each: on a loaded machine a short
+/// run needs many tries to see one undisturbed.
 fn round(l: &Loaded, path: &Path, fmusim: &fmusim::Fmusim) {
     let (rhs, jvp) = latencies(3);
     let mut json = format!("{{\"rhs_time\": {rhs:?}, \"jvp_time\": {jvp:?}, \"times\": [");
@@ -240,17 +246,35 @@ fn round(l: &Loaded, path: &Path, fmusim: &fmusim::Fmusim) {
     for &h in &STEPS {
         let mut rec = Vec::with_capacity(n_steps(h) + 1);
         for &tol in &LADDER {
-            let mut best = [Duration::MAX; PEERS.len() + 2];
-            for _ in 0..REPEATS {
-                best[0] = best[0].min(run_fmu(l, tol, h, &mut rec));
-                for (i, peer) in PEERS.iter().enumerate() {
-                    if peer.in_rounds() {
-                        best[i + 1] = best[i + 1].min(peer.run(tol, h, &mut rec).0);
+            // Slot 0 row 1, then the peers, then fmusim.
+            let run = |i: usize, rec: &mut Vec<[f64; 2]>| -> Option<Duration> {
+                match i {
+                    0 => Some(run_fmu(l, tol, h, rec)),
+                    _ if i <= PEERS.len() => {
+                        let peer = PEERS[i - 1];
+                        peer.in_rounds().then(|| peer.run(tol, h, rec).0)
                     }
+                    _ if tol == TOL => fmusim.time(h),
+                    _ => None,
                 }
-                if tol == TOL {
-                    if let Some(t) = fmusim.time(h) {
-                        best[PEERS.len() + 1] = best[PEERS.len() + 1].min(t);
+            };
+            let slots = PEERS.len() + 2;
+            let mut best = vec![Duration::MAX; slots];
+            let mut tries = vec![0; slots];
+            for (i, b) in best.iter_mut().enumerate() {
+                if let Some(t) = run(i, &mut rec) {
+                    *b = t;
+                    tries[i] = (BUDGET.as_secs_f64() / t.as_secs_f64()) as usize;
+                    tries[i] = tries[i].clamp(REPEATS, MAX_REPEATS) - 1;
+                }
+            }
+            while tries.iter().any(|&n| n > 0) {
+                for i in 0..slots {
+                    if tries[i] > 0 {
+                        tries[i] -= 1;
+                        if let Some(t) = run(i, &mut rec) {
+                            best[i] = best[i].min(t);
+                        }
                     }
                 }
             }
