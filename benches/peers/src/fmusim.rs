@@ -2,14 +2,14 @@
 //! CVODE (BDF, dense Newton, atol_i = rtol nominal_i): the compiled counterpart of FMPy +
 //! CVODE. A process per run, as a user runs it: it unzips the FMU, checks modelDescription.xml
 //! against the schema, simulates and writes its CSV; the same command with stop time 0 gives
-//! that fixed share. Found through `FMUSIM` (a path); without it its rows are skipped, and the
+//! that fixed share. Its time is the CPU time of the process (the peers' is their thread's). Found through `FMUSIM` (a path); without it its rows are skipped, and the
 //! JSON says why.
 
 use crate::{n_steps, STOP, TOL};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// fmusim's absolute tolerance on times [s].
 const CLOSE: f64 = 1e-5;
@@ -49,7 +49,8 @@ impl Fmusim {
         self.dir.path().join("out.csv")
     }
 
-    /// Runs fmusim to `stop` with output every `h`; its wall time.
+    /// Runs fmusim to `stop` with output every `h`; the CPU time of its process (user and
+    /// system, [`children_cpu`]).
     fn run(&self, bin: &Path, h: f64, stop: f64) -> Duration {
         // fmusim takes times within 1e-5 s as equal (FMIIsClose's absolute EPSILON): at a step
         // of 1e-5 s it ends the run at 1 - 1e-5, one point short; two steps further it runs
@@ -59,7 +60,7 @@ impl Fmusim {
         } else {
             stop
         };
-        let t0 = Instant::now();
+        let t0 = children_cpu();
         let out = Command::new(bin)
             .env("TMPDIR", self.dir.path())
             .args(["--interface-type", "me", "--solver", "cvode"])
@@ -78,7 +79,7 @@ impl Fmusim {
             .arg(&self.fmu)
             .output()
             .expect("starting fmusim");
-        let elapsed = t0.elapsed();
+        let elapsed = children_cpu() - t0;
         assert!(
             out.status.success(),
             "fmusim failed: {}{}",
@@ -163,4 +164,30 @@ fn read_csv(path: &Path) -> Vec<(f64, [f64; 2])> {
             (v[0], [v[1], v[2]])
         })
         .collect()
+}
+
+/// The CPU time (user + system) of this process's children that have ended and been waited
+/// for, as getrusage(RUSAGE_CHILDREN) counts it.
+fn children_cpu() -> Duration {
+    /// struct rusage on Linux x86_64: two timevals (seconds, microseconds), then 14 longs.
+    #[repr(C)]
+    struct Rusage {
+        utime: [i64; 2],
+        stime: [i64; 2],
+        _rest: [i64; 14],
+    }
+    extern "C" {
+        fn getrusage(who: i32, usage: *mut Rusage) -> i32;
+    }
+    const RUSAGE_CHILDREN: i32 = -1;
+    let mut r = Rusage {
+        utime: [0; 2],
+        stime: [0; 2],
+        _rest: [0; 14],
+    };
+    // SAFETY: `r` has struct rusage's layout and size for the call to write.
+    let status = unsafe { getrusage(RUSAGE_CHILDREN, &mut r) };
+    assert_eq!(status, 0, "getrusage(RUSAGE_CHILDREN)");
+    let us = (r.utime[0] + r.stime[0]) * 1_000_000 + r.utime[1] + r.stime[1];
+    Duration::from_micros(us as u64)
 }

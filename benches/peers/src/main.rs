@@ -106,17 +106,17 @@ impl Peer {
     }
 
     /// The whole run as a user would write it: the model built from its parameters, the
-    /// integration, the two outputs at every communication point into `out`. Its time and
-    /// counters.
+    /// integration, the two outputs at every communication point into `out`. Its CPU time
+    /// ([`thread_cpu`]) and counters.
     fn run(self, tol: f64, h: f64, out: &mut Vec<[f64; 2]>) -> (Duration, Counts) {
-        let t0 = Instant::now();
+        let t0 = thread_cpu();
         let p = Problem::new(params());
         let mut c = match self {
             Peer::Ode(m) => odesolvers::run(&p, m, tol, h, out),
             Peer::Diffsol(m) => diffsol_runs::run(&p, m, tol, h, out),
             Peer::Cvode(m) => cvode::run(&p, m, tol, h, out),
         };
-        let elapsed = t0.elapsed();
+        let elapsed = thread_cpu() - t0;
         c.rhs = p.rhs.get();
         c.jvp = p.jvp.get();
         assert_eq!(
@@ -127,6 +127,33 @@ impl Peer {
         );
         (elapsed, c)
     }
+}
+
+/// The CPU time this thread has used. A run's cost measured by it leaves out the time the
+/// machine gave to other processes, which wall time includes: on the shared 2-core machine the
+/// ratios of wall times moved by 2 x between runs at load 10, those of CPU times far less.
+fn thread_cpu() -> Duration {
+    #[repr(C)]
+    struct Timespec {
+        sec: i64,
+        nsec: i64,
+    }
+    extern "C" {
+        fn clock_gettime(clock: i32, ts: *mut Timespec) -> i32;
+    }
+    const CLOCK_THREAD_CPUTIME_ID: i32 = 3;
+    let mut ts = Timespec { sec: 0, nsec: 0 };
+    // SAFETY: `ts` is a timespec the call may write (Linux x86_64: two 64-bit fields).
+    let r = unsafe { clock_gettime(CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    assert_eq!(r, 0, "clock_gettime(CLOCK_THREAD_CPUTIME_ID)");
+    Duration::new(ts.sec as u64, ts.nsec as u32)
+}
+
+/// Row 1's run ([`run_fmu`]) in CPU time.
+fn row1(l: &Loaded, tol: f64, h: f64, rec: &mut Vec<[f64; 2]>) -> Duration {
+    let t0 = thread_cpu();
+    run_fmu(l, tol, h, rec);
+    thread_cpu() - t0
 }
 
 /// The latency of one Jacobian-vector product ([`Problem::jvp`], the rhs in dual numbers) at
@@ -192,7 +219,7 @@ fn full(l: &Loaded, path: &Path, series: &Path, fmusim: &fmusim::Fmusim) {
     for &h in &STEPS {
         let mut rec = Vec::with_capacity(n_steps(h) + 1);
         for &tol in &LADDER {
-            let t_fmu = repeat(REPEATS, || run_fmu(l, tol, h, &mut rec));
+            let t_fmu = repeat(REPEATS, || row1(l, tol, h, &mut rec));
             for peer in PEERS {
                 let (t, c) = peer.run(tol, h, &mut rec);
                 let file = series.join(format!(
@@ -237,8 +264,9 @@ fn full(l: &Loaded, path: &Path, series: &Path, fmusim: &fmusim::Fmusim) {
 
 /// One timing pass: at every step and tolerance, row 1 and each peer ([`Peer::in_rounds`];
 /// fmusim at the default tolerance) in turn, each as often as fits in [`BUDGET`] (at least
-/// [`REPEATS`], at most [`MAX_REPEATS`] times), the fastest of each: on a loaded machine a short
-/// run needs many tries to see one undisturbed.
+/// [`REPEATS`], at most [`MAX_REPEATS`] times), the least CPU time of each ([`thread_cpu`];
+/// fmusim's process's): even CPU time moves with what else runs (caches), and the least of many
+/// runs is the one least disturbed.
 fn round(l: &Loaded, path: &Path, fmusim: &fmusim::Fmusim) {
     let (rhs, jvp) = latencies(3);
     let mut json = format!("{{\"rhs_time\": {rhs:?}, \"jvp_time\": {jvp:?}, \"times\": [");
@@ -249,7 +277,7 @@ fn round(l: &Loaded, path: &Path, fmusim: &fmusim::Fmusim) {
             // Slot 0 row 1, then the peers, then fmusim.
             let run = |i: usize, rec: &mut Vec<[f64; 2]>| -> Option<Duration> {
                 match i {
-                    0 => Some(run_fmu(l, tol, h, rec)),
+                    0 => Some(row1(l, tol, h, rec)),
                     _ if i <= PEERS.len() => {
                         let peer = PEERS[i - 1];
                         peer.in_rounds().then(|| peer.run(tol, h, rec).0)
