@@ -5,7 +5,8 @@ bench (benches/peers, `rp-peers`).
 
 `rp-peers --json` ran every peer once at every step and tolerance (counters, series files of
 little-endian (speed, tip) pairs); each of compare.py's passes runs `rp-peers --round`, whose
-times pair every peer with row 1 measured in the same process at the same moment.
+times (CPU time, the least of several runs) pair every peer with row 1 measured in the same
+process at the same moment.
 
 Equal accuracy (compare.py's rule): a peer is compared at the loosest rung of the tolerance
 ladder that is as accurate as row 1 at tolerance 1e-6 in speed RMS and peak tip; a peer no rung
@@ -142,8 +143,9 @@ class Peers:
     def notes(self, med):
         """Lines under the table."""
         lines = [
-            f"rows 8-9: in the peers' process (benches/peers), each ratio to row 1 measured there in "
-            f"the same pass; one rhs there {1e9 * med[('peer rhs',)]:.1f} ns, one Jacobian-vector "
+            f"rows 8-9: in the peers' process (benches/peers), times in CPU time (the thread's; "
+            f"fmusim's process's), each ratio to row 1 measured there in the same pass, the least of "
+            f"3-25 runs; one rhs there {1e9 * med[('peer rhs',)]:.1f} ns, one Jacobian-vector "
             f"product (the rhs in dual numbers) {1e9 * med[('peer jvp',)]:.1f} ns; the peers "
             f"integrate the {self.data['active_states']} states the FMU's integrator moves; 8': "
             f"timed once in the full run, scaled by row 1's time there"
