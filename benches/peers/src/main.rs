@@ -179,13 +179,28 @@ fn chained_jvp(p: &Problem, states: &[(f64, rp_fmu::model::State)], passes: u32)
     t0.elapsed() / (passes * ys.len() as u32)
 }
 
-/// The rhs's and the Jacobian-vector product's latencies [s], timed in this process.
+/// The rhs's and the Jacobian-vector product's latencies [s], in this thread's CPU time.
 fn latencies(repeats: usize) -> (f64, f64) {
     let mut states = Vec::new();
     run_sim(1e-4, Some(&mut states));
     let p = Problem::new(params());
-    let rhs = repeat(repeats, || chained_rhs(&p.model, &states, 10));
-    let jvp = repeat(repeats, || chained_jvp(&p, &states, 10));
+    // In CPU time, as the runs whose share they give.
+    let evals = 10 * states.len() as u32;
+    let cpu = |f: &dyn Fn()| {
+        let t0 = thread_cpu();
+        f();
+        (thread_cpu() - t0) / evals
+    };
+    let rhs = repeat(repeats, || {
+        cpu(&|| {
+            chained_rhs(&p.model, &states, 10);
+        })
+    });
+    let jvp = repeat(repeats, || {
+        cpu(&|| {
+            chained_jvp(&p, &states, 10);
+        })
+    });
     (secs(rhs), secs(jvp))
 }
 
@@ -268,7 +283,7 @@ fn full(l: &Loaded, path: &Path, series: &Path, fmusim: &fmusim::Fmusim) {
 /// fmusim's process's): even CPU time moves with what else runs (caches), and the least of many
 /// runs is the one least disturbed.
 fn round(l: &Loaded, path: &Path, fmusim: &fmusim::Fmusim) {
-    let (rhs, jvp) = latencies(3);
+    let (rhs, jvp) = latencies(11);
     let mut json = format!("{{\"rhs_time\": {rhs:?}, \"jvp_time\": {jvp:?}, \"times\": [");
     let mut first = true;
     for &h in &STEPS {
