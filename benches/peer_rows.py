@@ -107,6 +107,10 @@ class Peers:
                 t = times[("fmusim", h, TOL)]
                 fig[("time", ROW_FMUSIM, h, FMUSIM_NAME)] = t
                 fig[("ratio", ROW_FMUSIM, h, FMUSIM_NAME)] = t / row1
+        for r in self.data["runs"]:
+            if r["tol"] == TOL and r["peer"] not in self.timed(times):
+                # Timed once in the full run, against row 1 there.
+                fig[("ratio", ROW_FULL, r["h"], r["peer"])] = r["time"] / r["row1"]
         fig[("peer rhs",)] = rhs_time
         fig[("peer jvp",)] = jvp_time
 
@@ -131,7 +135,7 @@ class Peers:
                 r = self.runs[(name, h, TOL)]
                 scale = med[("time", "P1", h)] / r["row1"]
                 out.append((ROW_FULL, name, h, r["time"] * scale, r["errors"],
-                            f"{counts(r)}; timed once in the full run", None))
+                            f"{counts(r)}; timed once in the full run", (ROW_FULL, h, name)))
         for r in self.fmusim.get("runs", []):
             key = ("time", ROW_FMUSIM, r["h"], FMUSIM_NAME)
             if key in med:
