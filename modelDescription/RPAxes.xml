@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{212a17f7-2464-b012-c660-c5fb79015cdb}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{b6809e25-82dd-f158-7262-0ab46a627c52}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPAxes" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPAxes" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -99,44 +99,6 @@
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="SupplyMode">
-      <Enumeration>
-        <Item name="direct" value="1" description="three-phase sine at supply.f switched on at t = 0"/>
-        <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
-        <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
-        <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
-        <Item name="servo" value="5" description="servo drive: field-oriented current control under speed and position loops"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ServoControl">
-      <Enumeration>
-        <Item name="position" value="1" description="position loop over speed and current loops; command servo.profile"/>
-        <Item name="speed" value="2" description="speed loop over the current loops; command servo.speed_ref"/>
-        <Item name="current" value="3" description="current loops only; command servo.i_q_ref"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="MoveProfile">
-      <Enumeration>
-        <Item name="external" value="1" description="the input servo.x_ref"/>
-        <Item name="trapezoid" value="2" description="trapezoidal speed: limited speed and acceleration"/>
-        <Item name="scurve" value="3" description="jerk-limited S-curve: limited speed, acceleration and jerk"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Shaper">
-      <Enumeration>
-        <Item name="none" value="1" description="the move unshaped"/>
-        <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
-        <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="SolverMethod">
-      <Enumeration>
-        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
-        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
@@ -149,743 +111,740 @@
   <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
+    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>
-    </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0" start="30"/>
     </ScalarVariable>
-    <!-- index 4 -->
+    <!-- index 3 -->
     <ScalarVariable name="supply.t_ramp" valueReference="3" description="Ramp time of the V/f soft start (mode ramp)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 5 -->
+    <!-- index 4 -->
     <ScalarVariable name="supply.k_U" valueReference="4" description="Amplitude rule: phase voltage amplitude U = k_U psi_f 2 pi f (1.2: 20 % above the back EMF)" causality="parameter" variability="tunable">
       <Real unit="1" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 6 -->
+    <!-- index 5 -->
     <ScalarVariable name="motor.p" valueReference="10" description="Pole pairs" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 6 -->
     <ScalarVariable name="motor.R" valueReference="11" description="Stator phase resistance (estimate)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 7 -->
     <ScalarVariable name="motor.L" valueReference="12" description="Self inductance of a phase (estimate; L - M is the synchronous inductance)" causality="parameter" variability="fixed">
       <Real unit="H" min="0" start="0.0035"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 8 -->
     <ScalarVariable name="motor.M" valueReference="13" description="Mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" start="-0.0015"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 9 -->
     <ScalarVariable name="motor.psi_f" valueReference="14" description="Permanent-magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed">
       <Real unit="Wb" min="0" start="0.0589"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 10 -->
     <ScalarVariable name="motor.J" valueReference="15" description="Rotor inertia (paper, table 2-2)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.000067"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 11 -->
     <ScalarVariable name="motor.R_b" valueReference="16" description="Rotor viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 12 -->
     <ScalarVariable name="motor.theta0" valueReference="17" description="Initial rotor angle; the slider starts at theta0 lead / (2 pi) with the screw relaxed" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 13 -->
     <ScalarVariable name="screw.lead" valueReference="20" description="Ball screw lead, travel per revolution (paper, table 2-3)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 14 -->
     <ScalarVariable name="screw.J" valueReference="21" description="Screw inertia (15 mm x 0.4 m steel)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.0000156"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 15 -->
     <ScalarVariable name="screw.K" valueReference="22" description="Equivalent torsional stiffness between rotor angle and nut (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="0" start="80"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 16 -->
     <ScalarVariable name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 17 -->
     <ScalarVariable name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0" start="20"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 18 -->
     <ScalarVariable name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 19 -->
     <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 20 -->
     <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 21 -->
     <ScalarVariable name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 22 -->
     <ScalarVariable name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="1000"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 23 -->
     <ScalarVariable name="servo.f_speed" valueReference="73" description="Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 24 -->
     <ScalarVariable name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 25 -->
     <ScalarVariable name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 26 -->
     <ScalarVariable name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.1"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 29 -->
     <ScalarVariable name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 30 -->
     <ScalarVariable name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="2"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 31 -->
     <ScalarVariable name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed">
       <Real unit="m/s3" min="0" start="40"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 32 -->
     <ScalarVariable name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 33 -->
     <ScalarVariable name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 34 -->
     <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 35 -->
     <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 36 -->
     <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 37 -->
     <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 38 -->
     <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 39 -->
     <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 40 -->
     <ScalarVariable name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 41 -->
     <ScalarVariable name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 42 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 43 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 44 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 45 -->
     <ScalarVariable name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 46 -->
     <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 47 -->
     <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 48 -->
     <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 49 -->
     <ScalarVariable name="motor.T_load" valueReference="119" description="Load torque on the rotor, opposing positive rotation" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 50 -->
     <ScalarVariable name="motor.psi_5" valueReference="120" description="5th harmonic of the magnet flux relative to psi_f: psi_k = psi_f (cos x_k + psi_5 cos 5 x_k + psi_7 cos 7 x_k), EMF and torque from the same co-energy; 0: sine flux (estimate: a few percent)" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 51 -->
     <ScalarVariable name="motor.psi_7" valueReference="121" description="7th harmonic of the magnet flux relative to psi_f (see motor.psi_5); with sinusoidal q currents the torque ripples at 6 f_e by 1.5 p psi_f I |5 psi_5 - 7 psi_7|" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 52 -->
     <ScalarVariable name="motor.T_cog" valueReference="122" description="Cogging torque amplitude: T_cog sin(n_cog theta) from the reluctance energy (T_cog / n_cog) cos(n_cog theta); 0: none (estimate: about 1 % of the rated 1.3 N.m)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" max="1.3" start="0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 53 -->
     <ScalarVariable name="motor.n_cog" valueReference="123" description="Cogging periods per mechanical revolution, lcm(slots, 2 p): 24 for 12 slots and 8 poles (estimate: the paper&apos;s slot count is not published)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="24"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 54 -->
     <ScalarVariable name="inverter.t_dead" valueReference="124" description="Inverter dead time, averaged over a PWM period: each leg short by U_dc t_dead f_sw sign(i_k) (mode servo, the only supply made by the inverter); 0: ideal inverter (estimate: 2 us)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 55 -->
     <ScalarVariable name="inverter.f_sw" valueReference="125" description="Inverter switching (PWM) frequency, for the dead time&apos;s averaged error (estimate: 10 kHz)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10000"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 56 -->
     <ScalarVariable name="inverter.i_band" valueReference="126" description="Current band of the dead time&apos;s sign: the error goes smoothly from -1 to +1 times its full value over |i| &lt; i_band, where the switch node does not finish commutating within the dead time (estimate: 2 C_oss U_dc / t_dead = 0.05 A)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 57 -->
     <ScalarVariable name="servo.i_offset_a" valueReference="127" description="Offset of the phase-a current sensor: the servo measures i_a + i_offset_a (a torque ripple at f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 58 -->
     <ScalarVariable name="servo.i_offset_b" valueReference="128" description="Offset of the phase-b current sensor; phase c is computed from a and b" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 59 -->
     <ScalarVariable name="servo.i_gain_b" valueReference="129" description="Gain error of the phase-b current sensor against phase a: it measures (1 + i_gain_b) i_b (a torque ripple at 2 f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 60 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 61 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 62 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 63 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 64 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 65 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Magnetic torque on the rotor: electromagnetic, plus cogging when motor.T_cog &gt; 0" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 66 -->
     <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 67 -->
     <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 68 -->
     <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 69 -->
     <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 70 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 71 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 72 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 73 -->
     <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 74 -->
     <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 75 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 76 -->
     <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 77 -->
     <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 78 -->
     <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 79 -->
     <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="62"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
       <Real unit="A/s" derivative="63"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="64"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="75"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="76"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="60"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="61"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="70"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="71"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="71"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="72"/>
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="76"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
       <Real unit="V/s" derivative="77"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="78"/>
+    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="78"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="79"/>
+    <ScalarVariable name="der(rot.motor.i_a)" valueReference="321" description="Time derivative of rot.motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="154"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="der(rot.motor.i_a)" valueReference="321" description="Time derivative of rot.motor.i_a" causality="local" variability="continuous">
+    <ScalarVariable name="der(rot.motor.i_b)" valueReference="322" description="Time derivative of rot.motor.i_b" causality="local" variability="continuous">
       <Real unit="A/s" derivative="155"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="der(rot.motor.i_b)" valueReference="322" description="Time derivative of rot.motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="156"/>
+    <ScalarVariable name="der(rot.phi)" valueReference="323" description="Time derivative of rot.phi" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="149"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="der(rot.phi)" valueReference="323" description="Time derivative of rot.phi" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="150"/>
+    <ScalarVariable name="der(rot.omega)" valueReference="324" description="Time derivative of rot.omega" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="150"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="der(rot.omega)" valueReference="324" description="Time derivative of rot.omega" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="151"/>
+    <ScalarVariable name="der(rot.servo.z_d)" valueReference="325" description="Time derivative of rot.servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="166"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="der(rot.servo.z_d)" valueReference="325" description="Time derivative of rot.servo.z_d" causality="local" variability="continuous">
+    <ScalarVariable name="der(rot.servo.z_q)" valueReference="326" description="Time derivative of rot.servo.z_q" causality="local" variability="continuous">
       <Real unit="V/s" derivative="167"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="der(rot.servo.z_q)" valueReference="326" description="Time derivative of rot.servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="168"/>
+    <ScalarVariable name="der(rot.servo.z_w)" valueReference="327" description="Time derivative of rot.servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="168"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="der(rot.servo.z_w)" valueReference="327" description="Time derivative of rot.servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="169"/>
+    <ScalarVariable name="rot.supply.mode" valueReference="400" description="Motor 1&apos;s supply: direct = 1, ramp = 2, ideal = 3 (the frame turns at 2 pi f / (p n_g) from t = 0), external = 4 (the default: inputs rot.supply.u_a, u_b, u_c, 0 a shorted winding), servo = 5" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="4"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="rot.supply.mode" valueReference="400" description="Motor 1&apos;s supply: direct = 1, ramp = 2, ideal = 3 (the frame turns at 2 pi f / (p n_g) from t = 0), external = 4 (the default: inputs rot.supply.u_a, u_b, u_c, 0 a shorted winding), servo = 5" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="5" start="4"/>
-    </ScalarVariable>
-    <!-- index 97 -->
     <ScalarVariable name="rot.supply.f" valueReference="401" description="Motor 1&apos;s supply frequency; the frame&apos;s synchronous speed is 60 f / (p n_g) r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0" start="30"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 97 -->
     <ScalarVariable name="rot.supply.t_ramp" valueReference="402" description="Ramp time of motor 1&apos;s V/f soft start (mode ramp)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 98 -->
     <ScalarVariable name="rot.supply.k_U" valueReference="403" description="Motor 1&apos;s amplitude rule: U = k_U psi_f 2 pi f" causality="parameter" variability="tunable">
       <Real unit="1" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 99 -->
     <ScalarVariable name="rot.motor.p" valueReference="410" description="Motor 1&apos;s pole pairs (the same motor as motor 2, paper)" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 100 -->
     <ScalarVariable name="rot.motor.R" valueReference="411" description="Motor 1&apos;s stator phase resistance (estimate)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 101 -->
     <ScalarVariable name="rot.motor.L" valueReference="412" description="Motor 1&apos;s self inductance of a phase (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" min="0" start="0.0035"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 102 -->
     <ScalarVariable name="rot.motor.M" valueReference="413" description="Motor 1&apos;s mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" start="-0.0015"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 103 -->
     <ScalarVariable name="rot.motor.psi_f" valueReference="414" description="Motor 1&apos;s magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed">
       <Real unit="Wb" min="0" start="0.0589"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 104 -->
     <ScalarVariable name="rot.motor.J" valueReference="415" description="Motor 1&apos;s rotor inertia (paper, table 2-2); the frame sees n_g^2 J" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.000067"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 105 -->
     <ScalarVariable name="rot.motor.R_b" valueReference="416" description="Motor 1&apos;s rotor viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 106 -->
     <ScalarVariable name="rot.motor.theta0" valueReference="417" description="Motor 1&apos;s initial rotor angle; the frame starts at theta0 / n_g" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 107 -->
     <ScalarVariable name="rot.gear.ratio" valueReference="420" description="Reducer ratio n_g, motor 1 turns per frame turn, rigid (estimate)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" start="50"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 108 -->
     <ScalarVariable name="rot.frame.J" valueReference="421" description="Inertia of the frame, the screw assembly and motor 2 about the vertical axis, without slider and arm (estimate)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 109 -->
     <ScalarVariable name="rot.frame.R_phi" valueReference="422" description="Frame bearing viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 110 -->
     <ScalarVariable name="slider.r0" valueReference="423" description="Radius of the slider from the frame&apos;s axis at slider.x = 0; the arm&apos;s root is at r = r0 + slider.x (estimate)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.2"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 111 -->
     <ScalarVariable name="rot.inverter.U_dc" valueReference="430" description="Motor 1&apos;s inverter DC-bus voltage (mode servo)" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 112 -->
     <ScalarVariable name="rot.servo.i_max" valueReference="431" description="Motor 1&apos;s current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 113 -->
     <ScalarVariable name="rot.servo.f_current" valueReference="432" description="Motor 1&apos;s current-loop bandwidth (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="1000"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 114 -->
     <ScalarVariable name="rot.servo.f_speed" valueReference="433" description="Motor 1&apos;s speed-loop bandwidth: K_p = J w / K_t with J the rotor and, through the reducer, the frame, the slider and the arm&apos;s rigid share at the start radius (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
-    <!-- index 116 -->
+    <!-- index 115 -->
     <ScalarVariable name="rot.servo.f_position" valueReference="434" description="Motor 1&apos;s position-loop bandwidth: K_p = w on the motor angle n_g phi (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 117 -->
+    <!-- index 116 -->
     <ScalarVariable name="rot.servo.k_ff" valueReference="435" description="Motor 1&apos;s speed feed-forward gain" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 118 -->
+    <!-- index 117 -->
     <ScalarVariable name="rot.servo.control" valueReference="436" description="Motor 1&apos;s outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <!-- index 120 -->
     <ScalarVariable name="rot.servo.distance" valueReference="438" description="Frame move from the initial angle (built-in profiles; estimate: a quarter turn)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- index 121 -->
+    <!-- index 120 -->
     <ScalarVariable name="rot.servo.v_max" valueReference="439" description="Frame speed limit of the move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0" start="3"/>
     </ScalarVariable>
-    <!-- index 122 -->
+    <!-- index 121 -->
     <ScalarVariable name="rot.servo.a_max" valueReference="440" description="Frame acceleration limit of the move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s2" min="0" start="15"/>
     </ScalarVariable>
-    <!-- index 123 -->
+    <!-- index 122 -->
     <ScalarVariable name="rot.servo.j_max" valueReference="441" description="Frame jerk limit of the S-curve move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s3" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 124 -->
+    <!-- index 123 -->
     <ScalarVariable name="rot.servo.t_start" valueReference="442" description="Start time of the frame&apos;s move" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 125 -->
+    <!-- index 124 -->
     <ScalarVariable name="rot.servo.shaper" valueReference="443" description="Input shaper on the frame&apos;s move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 126 -->
+    <!-- index 125 -->
     <ScalarVariable name="rot.servo.shaper_f" valueReference="444" description="Frame shaper frequency with damping arm.zeta; 0 tunes it to the mode rot.servo.shaper_tuning names (RPAxes: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 127 -->
+    <!-- index 126 -->
     <ScalarVariable name="rot.servo.Kp_i" valueReference="450" description="Motor 1&apos;s current-loop proportional gain" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 128 -->
+    <!-- index 127 -->
     <ScalarVariable name="rot.servo.Ki_i" valueReference="451" description="Motor 1&apos;s current-loop integral gain" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 129 -->
+    <!-- index 128 -->
     <ScalarVariable name="rot.servo.Kp_w" valueReference="452" description="Motor 1&apos;s speed-loop proportional gain" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 130 -->
+    <!-- index 129 -->
     <ScalarVariable name="rot.servo.Ki_w" valueReference="453" description="Motor 1&apos;s speed-loop integral gain" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 131 -->
+    <!-- index 130 -->
     <ScalarVariable name="rot.servo.Kp_x" valueReference="454" description="Motor 1&apos;s position-loop gain (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 132 -->
+    <!-- index 131 -->
     <ScalarVariable name="rot.servo.f_shaper" valueReference="455" description="Natural frequency the frame&apos;s shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 133 -->
+    <!-- index 132 -->
     <ScalarVariable name="rot.servo.zeta_shaper" valueReference="456" description="Damping ratio the frame&apos;s shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 134 -->
+    <!-- index 133 -->
     <ScalarVariable name="payload.m" valueReference="460" description="Mass carried along the arm&apos;s axis: set it to FlexibleArm&apos;s arm.m when the two are coupled" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 135 -->
+    <!-- index 134 -->
     <ScalarVariable name="payload.s" valueReference="461" description="First moment about the root of the arm&apos;s rigid share: set it to FlexibleArm&apos;s arm.s_residual" causality="parameter" variability="fixed">
       <Real unit="kg.m" start="0"/>
     </ScalarVariable>
-    <!-- index 136 -->
+    <!-- index 135 -->
     <ScalarVariable name="payload.J" valueReference="462" description="Second moment about the root of the arm&apos;s rigid share: set it to FlexibleArm&apos;s arm.J_residual" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 137 -->
+    <!-- index 136 -->
     <ScalarVariable name="rot.supply.u_a" valueReference="470" description="Motor 1&apos;s phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 138 -->
+    <!-- index 137 -->
     <ScalarVariable name="rot.supply.u_b" valueReference="471" description="Motor 1&apos;s phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 139 -->
+    <!-- index 138 -->
     <ScalarVariable name="rot.supply.u_c" valueReference="472" description="Motor 1&apos;s phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 140 -->
+    <!-- index 139 -->
     <ScalarVariable name="rot.servo.x_ref" valueReference="473" description="Frame angle command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- index 141 -->
+    <!-- index 140 -->
     <ScalarVariable name="rot.servo.speed_ref" valueReference="474" description="Motor 1&apos;s rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 142 -->
+    <!-- index 141 -->
     <ScalarVariable name="rot.servo.i_q_ref" valueReference="475" description="Motor 1&apos;s q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 143 -->
+    <!-- index 142 -->
     <ScalarVariable name="slider.F_arm_y" valueReference="479" description="Force of the arm on the slider along the arm&apos;s axis (connect FlexibleArm&apos;s arm.F_axial)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 144 -->
+    <!-- index 143 -->
     <ScalarVariable name="rot.M_arm" valueReference="480" description="Moment of the arm about the vertical through its root (connect FlexibleArm&apos;s arm.M_base)" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 144 -->
     <ScalarVariable name="payload.I_xy" valueReference="481" description="State-dependent inertia of the arm coupling a_x and a_y (connect FlexibleArm&apos;s arm.I_xy)" causality="input" variability="continuous">
       <Real unit="kg" start="0"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 145 -->
     <ScalarVariable name="payload.I_yy" valueReference="482" description="State-dependent inertia of the arm along its axis (connect FlexibleArm&apos;s arm.I_yy)" causality="input" variability="continuous">
       <Real unit="kg" start="0"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 146 -->
     <ScalarVariable name="payload.I_xa" valueReference="483" description="State-dependent inertia coupling a_x and alpha (connect FlexibleArm&apos;s arm.I_xa)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 147 -->
     <ScalarVariable name="payload.I_ya" valueReference="484" description="State-dependent inertia coupling a_y and alpha (connect FlexibleArm&apos;s arm.I_ya)" causality="input" variability="continuous">
       <Real unit="kg.m" start="0"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 148 -->
     <ScalarVariable name="payload.I_aa" valueReference="485" description="State-dependent rotary inertia of the arm (connect FlexibleArm&apos;s arm.I_aa)" causality="input" variability="continuous">
       <Real unit="kg.m2" start="0"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 149 -->
     <ScalarVariable name="rot.phi" valueReference="500" description="Frame angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 150 -->
     <ScalarVariable name="rot.omega" valueReference="501" description="Frame rotation rate (connect to FlexibleArm&apos;s base.omega)" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 151 -->
     <ScalarVariable name="rot.alpha" valueReference="502" description="Frame angular acceleration (connect to FlexibleArm&apos;s base.alpha; depends directly on the arm&apos;s reaction inputs)" causality="output" variability="continuous">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 152 -->
     <ScalarVariable name="rot.motor.speed" valueReference="503" description="Motor 1&apos;s rotor speed n_g rot.omega" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 153 -->
     <ScalarVariable name="rot.motor.theta" valueReference="504" description="Motor 1&apos;s rotor angle n_g rot.phi" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 154 -->
     <ScalarVariable name="rot.motor.i_a" valueReference="505" description="Motor 1&apos;s phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 155 -->
     <ScalarVariable name="rot.motor.i_b" valueReference="506" description="Motor 1&apos;s phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 156 -->
     <ScalarVariable name="rot.motor.i_c" valueReference="507" description="Motor 1&apos;s phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 157 -->
     <ScalarVariable name="rot.motor.torque" valueReference="508" description="Motor 1&apos;s electromagnetic torque (the frame gets n_g times it)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 158 -->
     <ScalarVariable name="rot.motor.i_d" valueReference="509" description="Motor 1&apos;s direct-axis current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 159 -->
     <ScalarVariable name="rot.motor.i_q" valueReference="510" description="Motor 1&apos;s quadrature-axis current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 160 -->
     <ScalarVariable name="rot.motor.u_d" valueReference="511" description="Motor 1&apos;s direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 161 -->
     <ScalarVariable name="rot.motor.u_q" valueReference="512" description="Motor 1&apos;s quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 162 -->
     <ScalarVariable name="rot.servo.x_cmd" valueReference="513" description="Frame angle command after shaping (rot.supply.mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 163 -->
     <ScalarVariable name="rot.servo.error" valueReference="514" description="Frame following error rot.servo.x_cmd - rot.phi (rot.supply.mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 164 -->
     <ScalarVariable name="slider.a_x" valueReference="515" description="Slider acceleration along the screw in the turning frame, slider.a - omega^2 r (connect to FlexibleArm&apos;s base.a)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 166 -->
+    <!-- index 165 -->
     <ScalarVariable name="slider.a_y" valueReference="516" description="Slider acceleration across the screw, along the arm, r alpha + 2 slider.v omega (connect to FlexibleArm&apos;s base.a_y)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 167 -->
+    <!-- index 166 -->
     <ScalarVariable name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 168 -->
+    <!-- index 167 -->
     <ScalarVariable name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 169 -->
+    <!-- index 168 -->
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="71 76" dependenciesKind="dependent dependent"/>
+      <Unknown index="60" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="70 75" dependenciesKind="dependent dependent"/>
+      <Unknown index="62" dependencies="62" dependenciesKind="dependent"/>
       <Unknown index="63" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="65" dependencies="63 64" dependenciesKind="dependent dependent"/>
-      <Unknown index="66" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="62 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="65" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="70" dependenciesKind="dependent"/>
       <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="74" dependencies="47" dependenciesKind="fixed"/>
-      <Unknown index="75" dependencies="47 71" dependenciesKind="fixed dependent"/>
+      <Unknown index="72" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="73" dependencies="46" dependenciesKind="fixed"/>
+      <Unknown index="74" dependencies="46 70" dependenciesKind="fixed dependent"/>
+      <Unknown index="149" dependencies="149" dependenciesKind="dependent"/>
       <Unknown index="150" dependencies="150" dependenciesKind="dependent"/>
-      <Unknown index="151" dependencies="151" dependenciesKind="dependent"/>
-      <Unknown index="152" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="153" dependencies="151" dependenciesKind="dependent"/>
-      <Unknown index="154" dependencies="150" dependenciesKind="dependent"/>
+      <Unknown index="151" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="150" dependenciesKind="dependent"/>
+      <Unknown index="153" dependencies="149" dependenciesKind="dependent"/>
+      <Unknown index="154" dependencies="154" dependenciesKind="dependent"/>
       <Unknown index="155" dependencies="155" dependenciesKind="dependent"/>
-      <Unknown index="156" dependencies="156" dependenciesKind="dependent"/>
-      <Unknown index="157" dependencies="155 156" dependenciesKind="dependent dependent"/>
-      <Unknown index="158" dependencies="150 155 156" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="159" dependencies="150 155 156" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="160" dependencies="150 155 156" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="161" dependencies="137 138 139 140 141 142 150 151 155 156 167 168 169" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="162" dependencies="137 138 139 140 141 142 150 151 155 156 167 168 169" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="163" dependencies="140" dependenciesKind="fixed"/>
-      <Unknown index="164" dependencies="140 150" dependenciesKind="fixed dependent"/>
-      <Unknown index="165" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="166" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="154 155" dependenciesKind="dependent dependent"/>
+      <Unknown index="157" dependencies="149 154 155" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="158" dependencies="149 154 155" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="159" dependencies="149 154 155" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="160" dependencies="136 137 138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="136 137 138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="139" dependenciesKind="fixed"/>
+      <Unknown index="163" dependencies="139 149" dependenciesKind="fixed dependent"/>
+      <Unknown index="164" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="165" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="61 72" dependenciesKind="dependent dependent"/>
-      <Unknown index="83" dependencies="50 61 63 64 71 76" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="86" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="47 48 61 71 76" dependenciesKind="dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="137 138 139 140 141 142 150 151 155 156 167 168 169" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="137 138 139 140 141 142 150 151 155 156 167 168 169" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="151" dependenciesKind="dependent"/>
-      <Unknown index="92" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="93" dependencies="140 141 142 150 151 155 156 167 168 169" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="94" dependencies="140 141 142 150 151 155 156 167 168 169" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="140 141 150 151" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="60 71" dependenciesKind="dependent dependent"/>
+      <Unknown index="82" dependencies="49 60 62 63 70 75" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="71" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="46 47 60 70 75" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="136 137 138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="89" dependencies="136 137 138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="90" dependencies="150" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="139 140 141 149 150 154 155 166 167 168" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="93" dependencies="139 140 141 149 150 154 155 166 167 168" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="94" dependencies="139 140 149 150" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
+      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
-      <Unknown index="42"/>
+      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -920,14 +879,14 @@
       <Unknown index="92"/>
       <Unknown index="93"/>
       <Unknown index="94"/>
-      <Unknown index="95"/>
+      <Unknown index="126"/>
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
-      <Unknown index="133"/>
+      <Unknown index="149"/>
       <Unknown index="150"/>
       <Unknown index="151"/>
       <Unknown index="152"/>
@@ -947,7 +906,6 @@
       <Unknown index="166"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
-      <Unknown index="169"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{30e39d7c-9814-3fe2-94f4-6b6eae3505b5}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{26067fa3-023a-1252-0fa3-9438529e0189}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -93,44 +93,6 @@
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="SupplyMode">
-      <Enumeration>
-        <Item name="direct" value="1" description="three-phase sine at supply.f switched on at t = 0"/>
-        <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
-        <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
-        <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
-        <Item name="servo" value="5" description="servo drive: field-oriented current control under speed and position loops"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ServoControl">
-      <Enumeration>
-        <Item name="position" value="1" description="position loop over speed and current loops; command servo.profile"/>
-        <Item name="speed" value="2" description="speed loop over the current loops; command servo.speed_ref"/>
-        <Item name="current" value="3" description="current loops only; command servo.i_q_ref"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="MoveProfile">
-      <Enumeration>
-        <Item name="external" value="1" description="the input servo.x_ref"/>
-        <Item name="trapezoid" value="2" description="trapezoidal speed: limited speed and acceleration"/>
-        <Item name="scurve" value="3" description="jerk-limited S-curve: limited speed, acceleration and jerk"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Shaper">
-      <Enumeration>
-        <Item name="none" value="1" description="the move unshaped"/>
-        <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
-        <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="SolverMethod">
-      <Enumeration>
-        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
-        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
@@ -143,395 +105,392 @@
   <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
+    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>
-    </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0" start="30"/>
     </ScalarVariable>
-    <!-- index 4 -->
+    <!-- index 3 -->
     <ScalarVariable name="supply.t_ramp" valueReference="3" description="Ramp time of the V/f soft start (mode ramp)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 5 -->
+    <!-- index 4 -->
     <ScalarVariable name="supply.k_U" valueReference="4" description="Amplitude rule: phase voltage amplitude U = k_U psi_f 2 pi f (1.2: 20 % above the back EMF)" causality="parameter" variability="tunable">
       <Real unit="1" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 6 -->
+    <!-- index 5 -->
     <ScalarVariable name="motor.p" valueReference="10" description="Pole pairs" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 6 -->
     <ScalarVariable name="motor.R" valueReference="11" description="Stator phase resistance (estimate)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 7 -->
     <ScalarVariable name="motor.L" valueReference="12" description="Self inductance of a phase (estimate; L - M is the synchronous inductance)" causality="parameter" variability="fixed">
       <Real unit="H" min="0" start="0.0035"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 8 -->
     <ScalarVariable name="motor.M" valueReference="13" description="Mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" start="-0.0015"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 9 -->
     <ScalarVariable name="motor.psi_f" valueReference="14" description="Permanent-magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed">
       <Real unit="Wb" min="0" start="0.0589"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 10 -->
     <ScalarVariable name="motor.J" valueReference="15" description="Rotor inertia (paper, table 2-2)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.000067"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 11 -->
     <ScalarVariable name="motor.R_b" valueReference="16" description="Rotor viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 12 -->
     <ScalarVariable name="motor.theta0" valueReference="17" description="Initial rotor angle; the slider starts at theta0 lead / (2 pi) with the screw relaxed" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 13 -->
     <ScalarVariable name="screw.lead" valueReference="20" description="Ball screw lead, travel per revolution (paper, table 2-3)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 14 -->
     <ScalarVariable name="screw.J" valueReference="21" description="Screw inertia (15 mm x 0.4 m steel)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.0000156"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 15 -->
     <ScalarVariable name="screw.K" valueReference="22" description="Equivalent torsional stiffness between rotor angle and nut (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="0" start="80"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 16 -->
     <ScalarVariable name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 17 -->
     <ScalarVariable name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0" start="20"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 18 -->
     <ScalarVariable name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 19 -->
     <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 20 -->
     <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 21 -->
     <ScalarVariable name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 22 -->
     <ScalarVariable name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="1000"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 23 -->
     <ScalarVariable name="servo.f_speed" valueReference="73" description="Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 24 -->
     <ScalarVariable name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 25 -->
     <ScalarVariable name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 26 -->
     <ScalarVariable name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.1"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 29 -->
     <ScalarVariable name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 30 -->
     <ScalarVariable name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="2"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 31 -->
     <ScalarVariable name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed">
       <Real unit="m/s3" min="0" start="40"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 32 -->
     <ScalarVariable name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 33 -->
     <ScalarVariable name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 34 -->
     <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 35 -->
     <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 36 -->
     <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 37 -->
     <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 38 -->
     <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 39 -->
     <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 40 -->
     <ScalarVariable name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 41 -->
     <ScalarVariable name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 42 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 43 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 44 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 45 -->
     <ScalarVariable name="slider.F_arm" valueReference="103" description="Force of the arm on the slider (connect FlexibleArm&apos;s arm.F_base)" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 46 -->
     <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 47 -->
     <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 48 -->
     <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 49 -->
     <ScalarVariable name="motor.T_load" valueReference="119" description="Load torque on the rotor, opposing positive rotation" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 50 -->
     <ScalarVariable name="motor.psi_5" valueReference="120" description="5th harmonic of the magnet flux relative to psi_f: psi_k = psi_f (cos x_k + psi_5 cos 5 x_k + psi_7 cos 7 x_k), EMF and torque from the same co-energy; 0: sine flux (estimate: a few percent)" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 51 -->
     <ScalarVariable name="motor.psi_7" valueReference="121" description="7th harmonic of the magnet flux relative to psi_f (see motor.psi_5); with sinusoidal q currents the torque ripples at 6 f_e by 1.5 p psi_f I |5 psi_5 - 7 psi_7|" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 52 -->
     <ScalarVariable name="motor.T_cog" valueReference="122" description="Cogging torque amplitude: T_cog sin(n_cog theta) from the reluctance energy (T_cog / n_cog) cos(n_cog theta); 0: none (estimate: about 1 % of the rated 1.3 N.m)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" max="1.3" start="0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 53 -->
     <ScalarVariable name="motor.n_cog" valueReference="123" description="Cogging periods per mechanical revolution, lcm(slots, 2 p): 24 for 12 slots and 8 poles (estimate: the paper&apos;s slot count is not published)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="24"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 54 -->
     <ScalarVariable name="inverter.t_dead" valueReference="124" description="Inverter dead time, averaged over a PWM period: each leg short by U_dc t_dead f_sw sign(i_k) (mode servo, the only supply made by the inverter); 0: ideal inverter (estimate: 2 us)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 55 -->
     <ScalarVariable name="inverter.f_sw" valueReference="125" description="Inverter switching (PWM) frequency, for the dead time&apos;s averaged error (estimate: 10 kHz)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10000"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 56 -->
     <ScalarVariable name="inverter.i_band" valueReference="126" description="Current band of the dead time&apos;s sign: the error goes smoothly from -1 to +1 times its full value over |i| &lt; i_band, where the switch node does not finish commutating within the dead time (estimate: 2 C_oss U_dc / t_dead = 0.05 A)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 57 -->
     <ScalarVariable name="servo.i_offset_a" valueReference="127" description="Offset of the phase-a current sensor: the servo measures i_a + i_offset_a (a torque ripple at f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 58 -->
     <ScalarVariable name="servo.i_offset_b" valueReference="128" description="Offset of the phase-b current sensor; phase c is computed from a and b" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 59 -->
     <ScalarVariable name="servo.i_gain_b" valueReference="129" description="Gain error of the phase-b current sensor against phase a: it measures (1 + i_gain_b) i_b (a torque ripple at 2 f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 60 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 61 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 62 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 63 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 64 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 65 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Magnetic torque on the rotor: electromagnetic, plus cogging when motor.T_cog &gt; 0" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 66 -->
     <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 67 -->
     <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 68 -->
     <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 69 -->
     <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 70 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 71 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 72 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 73 -->
     <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 74 -->
     <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 75 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 76 -->
     <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 77 -->
     <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 78 -->
     <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 79 -->
     <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="62"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
       <Real unit="A/s" derivative="63"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="64"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="75"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="76"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="60"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="61"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="70"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="71"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="71"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="72"/>
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="76"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
       <Real unit="V/s" derivative="77"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="78"/>
-    </ScalarVariable>
-    <!-- index 88 -->
     <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="79"/>
+      <Real unit="A/s" derivative="78"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="61" dependencies="61" dependenciesKind="dependent"/>
-      <Unknown index="62" dependencies="71 76" dependenciesKind="dependent dependent"/>
+      <Unknown index="60" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="61" dependencies="70 75" dependenciesKind="dependent dependent"/>
+      <Unknown index="62" dependencies="62" dependenciesKind="dependent"/>
       <Unknown index="63" dependencies="63" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="65" dependencies="63 64" dependenciesKind="dependent dependent"/>
-      <Unknown index="66" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="67" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="68" dependencies="63 64 71 76" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="69" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="70" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="62 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="65" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="62 63 70 75" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="68" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="69" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="70" dependencies="70" dependenciesKind="dependent"/>
       <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="46 72 76" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="74" dependencies="47" dependenciesKind="fixed"/>
-      <Unknown index="75" dependencies="47 71" dependenciesKind="fixed dependent"/>
+      <Unknown index="72" dependencies="45 71 75" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="73" dependencies="46" dependenciesKind="fixed"/>
+      <Unknown index="74" dependencies="46 70" dependenciesKind="fixed dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="61 72" dependenciesKind="dependent dependent"/>
-      <Unknown index="83" dependencies="50 61 63 64 71 76" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="46 72 76" dependenciesKind="fixed dependent dependent"/>
-      <Unknown index="86" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="87" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="88" dependencies="47 48 61 71 76" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="60 71" dependenciesKind="dependent dependent"/>
+      <Unknown index="82" dependencies="49 60 62 63 70 75" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="71" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="45 71 75" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="85" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="86" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="46 47 60 70 75" dependenciesKind="dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
+      <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
-      <Unknown index="42"/>
+      <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
@@ -559,7 +518,6 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
-      <Unknown index="88"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{62822518-59da-7b82-407d-665654496dd9}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{b642979b-ecb5-7bc7-fa99-e49747dd4832}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPRobot" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPRobot" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -112,50 +112,6 @@
       <BaseUnit kg="1" m="2" s="-2" A="-1"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="SupplyMode">
-      <Enumeration>
-        <Item name="direct" value="1" description="three-phase sine at supply.f switched on at t = 0"/>
-        <Item name="ramp" value="2" description="V/f soft start: frequency and amplitude ramp up over supply.t_ramp"/>
-        <Item name="ideal" value="3" description="motor bypassed: the base moves at f lead / p from t = 0"/>
-        <Item name="external" value="4" description="phase voltages from the inputs supply.u_a, u_b, u_c"/>
-        <Item name="servo" value="5" description="servo drive: field-oriented current control under speed and position loops"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ServoControl">
-      <Enumeration>
-        <Item name="position" value="1" description="position loop over speed and current loops; command servo.profile"/>
-        <Item name="speed" value="2" description="speed loop over the current loops; command servo.speed_ref"/>
-        <Item name="current" value="3" description="current loops only; command servo.i_q_ref"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="MoveProfile">
-      <Enumeration>
-        <Item name="external" value="1" description="the input servo.x_ref"/>
-        <Item name="trapezoid" value="2" description="trapezoidal speed: limited speed and acceleration"/>
-        <Item name="scurve" value="3" description="jerk-limited S-curve: limited speed, acceleration and jerk"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Shaper">
-      <Enumeration>
-        <Item name="none" value="1" description="the move unshaped"/>
-        <Item name="ZV" value="2" description="zero vibration: two impulses half a damped period apart"/>
-        <Item name="ZVD" value="3" description="zero vibration and derivative: three impulses over one damped period"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ShaperTuning">
-      <Enumeration>
-        <Item name="clamped" value="1" description="the arm&apos;s first clamped-free mode, damping arm.zeta"/>
-        <Item name="closed_loop" value="2" description="the arm-dominated mode of the servo and system linearized at standstill"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="SolverMethod">
-      <Enumeration>
-        <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
-        <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
@@ -168,961 +124,958 @@
   <DefaultExperiment startTime="0" stopTime="1" tolerance="0.000001" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous">
-      <Real unit="s"/>
+    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="supply.mode" valueReference="1" description="Supply mode: direct = 1, ramp = 2, ideal = 3, external = 4, servo = 5" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>
-    </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="supply.f" valueReference="2" description="Supply frequency; synchronous speed is 60 f / p r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0" start="30"/>
     </ScalarVariable>
-    <!-- index 4 -->
+    <!-- index 3 -->
     <ScalarVariable name="supply.t_ramp" valueReference="3" description="Ramp time of the V/f soft start (mode ramp)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 5 -->
+    <!-- index 4 -->
     <ScalarVariable name="supply.k_U" valueReference="4" description="Amplitude rule: phase voltage amplitude U = k_U psi_f 2 pi f (1.2: 20 % above the back EMF)" causality="parameter" variability="tunable">
       <Real unit="1" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 6 -->
+    <!-- index 5 -->
     <ScalarVariable name="motor.p" valueReference="10" description="Pole pairs" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 7 -->
+    <!-- index 6 -->
     <ScalarVariable name="motor.R" valueReference="11" description="Stator phase resistance (estimate)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 8 -->
+    <!-- index 7 -->
     <ScalarVariable name="motor.L" valueReference="12" description="Self inductance of a phase (estimate; L - M is the synchronous inductance)" causality="parameter" variability="fixed">
       <Real unit="H" min="0" start="0.0035"/>
     </ScalarVariable>
-    <!-- index 9 -->
+    <!-- index 8 -->
     <ScalarVariable name="motor.M" valueReference="13" description="Mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" start="-0.0015"/>
     </ScalarVariable>
-    <!-- index 10 -->
+    <!-- index 9 -->
     <ScalarVariable name="motor.psi_f" valueReference="14" description="Permanent-magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed">
       <Real unit="Wb" min="0" start="0.0589"/>
     </ScalarVariable>
-    <!-- index 11 -->
+    <!-- index 10 -->
     <ScalarVariable name="motor.J" valueReference="15" description="Rotor inertia (paper, table 2-2)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.000067"/>
     </ScalarVariable>
-    <!-- index 12 -->
+    <!-- index 11 -->
     <ScalarVariable name="motor.R_b" valueReference="16" description="Rotor viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 13 -->
+    <!-- index 12 -->
     <ScalarVariable name="motor.theta0" valueReference="17" description="Initial rotor angle; the slider starts at theta0 lead / (2 pi) with the screw relaxed" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- index 14 -->
+    <!-- index 13 -->
     <ScalarVariable name="screw.lead" valueReference="20" description="Ball screw lead, travel per revolution (paper, table 2-3)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 15 -->
+    <!-- index 14 -->
     <ScalarVariable name="screw.J" valueReference="21" description="Screw inertia (15 mm x 0.4 m steel)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.0000156"/>
     </ScalarVariable>
-    <!-- index 16 -->
+    <!-- index 15 -->
     <ScalarVariable name="screw.K" valueReference="22" description="Equivalent torsional stiffness between rotor angle and nut (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" min="0" start="80"/>
     </ScalarVariable>
-    <!-- index 17 -->
+    <!-- index 16 -->
     <ScalarVariable name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="kg" min="0" start="1.5"/>
     </ScalarVariable>
-    <!-- index 18 -->
+    <!-- index 17 -->
     <ScalarVariable name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" min="0" start="20"/>
     </ScalarVariable>
-    <!-- index 19 -->
+    <!-- index 18 -->
     <ScalarVariable name="arm.length" valueReference="40" description="Arm length (paper, table 2-1)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.35"/>
     </ScalarVariable>
-    <!-- index 20 -->
+    <!-- index 19 -->
     <ScalarVariable name="arm.width" valueReference="41" description="Arm width (paper, table 2-1)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 21 -->
+    <!-- index 20 -->
     <ScalarVariable name="arm.thickness" valueReference="42" description="Arm thickness in the bending direction (paper, table 2-1)" causality="parameter" variability="fixed">
       <Real unit="m" min="0" start="0.004"/>
     </ScalarVariable>
-    <!-- index 22 -->
+    <!-- index 21 -->
     <ScalarVariable name="arm.rho" valueReference="43" description="Arm density, epoxy board (paper, table 2-1)" causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="0" start="2030"/>
     </ScalarVariable>
-    <!-- index 23 -->
+    <!-- index 22 -->
     <ScalarVariable name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed">
       <Real unit="Pa" min="0" start="25240000000"/>
     </ScalarVariable>
-    <!-- index 24 -->
+    <!-- index 23 -->
     <ScalarVariable name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="0.01"/>
     </ScalarVariable>
-    <!-- index 25 -->
+    <!-- index 24 -->
     <ScalarVariable name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed">
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
-    <!-- index 26 -->
+    <!-- index 25 -->
     <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
-    <!-- index 27 -->
+    <!-- index 26 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 28 -->
+    <!-- index 27 -->
     <ScalarVariable name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 28 -->
     <ScalarVariable name="arm.f[1]" valueReference="62" description="Natural frequency of bending mode 1 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 29 -->
     <ScalarVariable name="arm.f[2]" valueReference="63" description="Natural frequency of bending mode 2 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 30 -->
     <ScalarVariable name="arm.f[3]" valueReference="64" description="Natural frequency of bending mode 3 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 31 -->
     <ScalarVariable name="arm.f[4]" valueReference="65" description="Natural frequency of bending mode 4 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 32 -->
     <ScalarVariable name="arm.f[5]" valueReference="66" description="Natural frequency of bending mode 5 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 33 -->
     <ScalarVariable name="arm.f[6]" valueReference="67" description="Natural frequency of bending mode 6 (0 if not retained)" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 34 -->
     <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 35 -->
     <ScalarVariable name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 36 -->
     <ScalarVariable name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="1000"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 37 -->
     <ScalarVariable name="servo.f_speed" valueReference="73" description="Speed-loop bandwidth: K_p = J w / K_t, K_i = K_p w / 10, J including the screw-reflected mass (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 38 -->
     <ScalarVariable name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 39 -->
     <ScalarVariable name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 40 -->
     <ScalarVariable name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.1"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 43 -->
     <ScalarVariable name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0" start="0.2"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 44 -->
     <ScalarVariable name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0" start="2"/>
     </ScalarVariable>
-    <!-- index 46 -->
+    <!-- index 45 -->
     <ScalarVariable name="servo.j_max" valueReference="81" description="Jerk limit of the S-curve move" causality="parameter" variability="fixed">
       <Real unit="m/s3" min="0" start="40"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 46 -->
     <ScalarVariable name="servo.t_start" valueReference="82" description="Start time of the move" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 47 -->
     <ScalarVariable name="servo.shaper" valueReference="83" description="Input shaper on the built-in move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 48 -->
     <ScalarVariable name="servo.shaper_f" valueReference="84" description="Shaper frequency with damping arm.zeta; 0 tunes the shaper to the mode servo.shaper_tuning names (RPDrive: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 49 -->
     <ScalarVariable name="servo.shaper_tuning" valueReference="85" description="Mode the shaper is tuned to when servo.shaper_f = 0: clamped = 1 (arm.f[1], arm.zeta), closed_loop = 2 (the arm-dominated mode of the closed loop linearized at standstill, as fmu-build modes reports it)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ShaperTuning" min="1" max="2" start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 50 -->
     <ScalarVariable name="servo.Kp_i" valueReference="90" description="Current-loop proportional gain L_s 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 51 -->
     <ScalarVariable name="servo.Ki_i" valueReference="91" description="Current-loop integral gain R 2 pi f_current" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 52 -->
     <ScalarVariable name="servo.Kp_w" valueReference="92" description="Speed-loop proportional gain J 2 pi f_speed / K_t" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 53 -->
     <ScalarVariable name="servo.Ki_w" valueReference="93" description="Speed-loop integral gain Kp_w 2 pi f_speed / 10" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 54 -->
     <ScalarVariable name="servo.Kp_x" valueReference="94" description="Position-loop gain 2 pi f_position (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 55 -->
     <ScalarVariable name="servo.f_shaper" valueReference="95" description="Natural frequency the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 56 -->
     <ScalarVariable name="servo.zeta_shaper" valueReference="96" description="Damping ratio the shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 57 -->
     <ScalarVariable name="supply.u_a" valueReference="100" description="Phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 58 -->
     <ScalarVariable name="supply.u_b" valueReference="101" description="Phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 59 -->
     <ScalarVariable name="supply.u_c" valueReference="102" description="Phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 60 -->
     <ScalarVariable name="slider.F_ext" valueReference="104" description="External force on the slider in the direction of travel" causality="input" variability="continuous">
       <Real unit="N" start="0"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 61 -->
     <ScalarVariable name="servo.x_ref" valueReference="106" description="Servo position command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 62 -->
     <ScalarVariable name="servo.speed_ref" valueReference="107" description="Servo rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 63 -->
     <ScalarVariable name="servo.i_q_ref" valueReference="108" description="Servo q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 64 -->
     <ScalarVariable name="motor.T_load" valueReference="119" description="Load torque on the rotor, opposing positive rotation" causality="input" variability="continuous">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 65 -->
     <ScalarVariable name="motor.psi_5" valueReference="120" description="5th harmonic of the magnet flux relative to psi_f: psi_k = psi_f (cos x_k + psi_5 cos 5 x_k + psi_7 cos 7 x_k), EMF and torque from the same co-energy; 0: sine flux (estimate: a few percent)" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 66 -->
     <ScalarVariable name="motor.psi_7" valueReference="121" description="7th harmonic of the magnet flux relative to psi_f (see motor.psi_5); with sinusoidal q currents the torque ripples at 6 f_e by 1.5 p psi_f I |5 psi_5 - 7 psi_7|" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 67 -->
     <ScalarVariable name="motor.T_cog" valueReference="122" description="Cogging torque amplitude: T_cog sin(n_cog theta) from the reluctance energy (T_cog / n_cog) cos(n_cog theta); 0: none (estimate: about 1 % of the rated 1.3 N.m)" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0" max="1.3" start="0"/>
     </ScalarVariable>
-    <!-- index 69 -->
+    <!-- index 68 -->
     <ScalarVariable name="motor.n_cog" valueReference="123" description="Cogging periods per mechanical revolution, lcm(slots, 2 p): 24 for 12 slots and 8 poles (estimate: the paper&apos;s slot count is not published)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="24"/>
     </ScalarVariable>
-    <!-- index 70 -->
+    <!-- index 69 -->
     <ScalarVariable name="inverter.t_dead" valueReference="124" description="Inverter dead time, averaged over a PWM period: each leg short by U_dc t_dead f_sw sign(i_k) (mode servo, the only supply made by the inverter); 0: ideal inverter (estimate: 2 us)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 71 -->
+    <!-- index 70 -->
     <ScalarVariable name="inverter.f_sw" valueReference="125" description="Inverter switching (PWM) frequency, for the dead time&apos;s averaged error (estimate: 10 kHz)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10000"/>
     </ScalarVariable>
-    <!-- index 72 -->
+    <!-- index 71 -->
     <ScalarVariable name="inverter.i_band" valueReference="126" description="Current band of the dead time&apos;s sign: the error goes smoothly from -1 to +1 times its full value over |i| &lt; i_band, where the switch node does not finish commutating within the dead time (estimate: 2 C_oss U_dc / t_dead = 0.05 A)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 73 -->
+    <!-- index 72 -->
     <ScalarVariable name="servo.i_offset_a" valueReference="127" description="Offset of the phase-a current sensor: the servo measures i_a + i_offset_a (a torque ripple at f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 74 -->
+    <!-- index 73 -->
     <ScalarVariable name="servo.i_offset_b" valueReference="128" description="Offset of the phase-b current sensor; phase c is computed from a and b" causality="parameter" variability="fixed">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 75 -->
+    <!-- index 74 -->
     <ScalarVariable name="servo.i_gain_b" valueReference="129" description="Gain error of the phase-b current sensor against phase a: it measures (1 + i_gain_b) i_b (a torque ripple at 2 f_e); 0: exact" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
-    <!-- index 76 -->
+    <!-- index 75 -->
     <ScalarVariable name="motor.speed" valueReference="200" description="Rotor speed" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 77 -->
+    <!-- index 76 -->
     <ScalarVariable name="motor.theta" valueReference="201" description="Rotor angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 78 -->
+    <!-- index 77 -->
     <ScalarVariable name="motor.i_a" valueReference="202" description="Phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 79 -->
+    <!-- index 78 -->
     <ScalarVariable name="motor.i_b" valueReference="203" description="Phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 80 -->
+    <!-- index 79 -->
     <ScalarVariable name="motor.i_c" valueReference="204" description="Phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 81 -->
+    <!-- index 80 -->
     <ScalarVariable name="motor.torque" valueReference="205" description="Magnetic torque on the rotor: electromagnetic, plus cogging when motor.T_cog &gt; 0" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 82 -->
+    <!-- index 81 -->
     <ScalarVariable name="motor.i_d" valueReference="206" description="Direct-axis current (amplitude-invariant Park transform)" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 83 -->
+    <!-- index 82 -->
     <ScalarVariable name="motor.i_q" valueReference="207" description="Quadrature-axis current; torque = 1.5 p psi_f i_q" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 84 -->
+    <!-- index 83 -->
     <ScalarVariable name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 85 -->
+    <!-- index 84 -->
     <ScalarVariable name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 86 -->
+    <!-- index 85 -->
     <ScalarVariable name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 87 -->
+    <!-- index 86 -->
     <ScalarVariable name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous">
       <Real unit="m/s" displayUnit="mm/s"/>
     </ScalarVariable>
-    <!-- index 88 -->
+    <!-- index 87 -->
     <ScalarVariable name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 88 -->
     <ScalarVariable name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 89 -->
     <ScalarVariable name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 90 -->
     <ScalarVariable name="arm.w_tip" valueReference="220" description="Tip deflection relative to the base" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 91 -->
     <ScalarVariable name="arm.w_mode[1]" valueReference="221" description="Tip deflection contributed by mode 1 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 92 -->
     <ScalarVariable name="arm.w_mode[2]" valueReference="222" description="Tip deflection contributed by mode 2 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 93 -->
     <ScalarVariable name="arm.w_mode[3]" valueReference="223" description="Tip deflection contributed by mode 3 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 94 -->
     <ScalarVariable name="arm.w_mode[4]" valueReference="224" description="Tip deflection contributed by mode 4 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 95 -->
     <ScalarVariable name="arm.w_mode[5]" valueReference="225" description="Tip deflection contributed by mode 5 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 97 -->
+    <!-- index 96 -->
     <ScalarVariable name="arm.w_mode[6]" valueReference="226" description="Tip deflection contributed by mode 6 (0 if not retained)" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 98 -->
+    <!-- index 97 -->
     <ScalarVariable name="arm.F_base" valueReference="230" description="Force of the arm&apos;s modes on the base (connect to RPDrive&apos;s slider.F_arm); depends on the arm&apos;s state only (and on base.omega)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 99 -->
+    <!-- index 98 -->
     <ScalarVariable name="screw.twist" valueReference="240" description="Screw twist theta - 2 pi x / lead (continuous state)" causality="local" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 100 -->
+    <!-- index 99 -->
     <ScalarVariable name="servo.z_d" valueReference="241" description="Integral term of the d-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 101 -->
+    <!-- index 100 -->
     <ScalarVariable name="servo.z_q" valueReference="242" description="Integral term of the q-current PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 102 -->
+    <!-- index 101 -->
     <ScalarVariable name="servo.z_w" valueReference="243" description="Integral term of the speed PI (continuous state; 0 outside mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 103 -->
+    <!-- index 102 -->
     <ScalarVariable name="arm.q[1]" valueReference="250" description="Modal coordinate of mode 1 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 104 -->
+    <!-- index 103 -->
     <ScalarVariable name="arm.q[2]" valueReference="251" description="Modal coordinate of mode 2 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 105 -->
+    <!-- index 104 -->
     <ScalarVariable name="arm.q[3]" valueReference="252" description="Modal coordinate of mode 3 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 106 -->
+    <!-- index 105 -->
     <ScalarVariable name="arm.q[4]" valueReference="253" description="Modal coordinate of mode 4 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 107 -->
+    <!-- index 106 -->
     <ScalarVariable name="arm.q[5]" valueReference="254" description="Modal coordinate of mode 5 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 108 -->
+    <!-- index 107 -->
     <ScalarVariable name="arm.q[6]" valueReference="255" description="Modal coordinate of mode 6 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m"/>
     </ScalarVariable>
-    <!-- index 109 -->
+    <!-- index 108 -->
     <ScalarVariable name="arm.qd[1]" valueReference="260" description="Modal velocity of mode 1 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 110 -->
+    <!-- index 109 -->
     <ScalarVariable name="arm.qd[2]" valueReference="261" description="Modal velocity of mode 2 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 111 -->
+    <!-- index 110 -->
     <ScalarVariable name="arm.qd[3]" valueReference="262" description="Modal velocity of mode 3 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 112 -->
+    <!-- index 111 -->
     <ScalarVariable name="arm.qd[4]" valueReference="263" description="Modal velocity of mode 4 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 113 -->
+    <!-- index 112 -->
     <ScalarVariable name="arm.qd[5]" valueReference="264" description="Modal velocity of mode 5 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 114 -->
+    <!-- index 113 -->
     <ScalarVariable name="arm.qd[6]" valueReference="265" description="Modal velocity of mode 6 (continuous state)" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s"/>
     </ScalarVariable>
-    <!-- index 115 -->
+    <!-- index 114 -->
     <ScalarVariable name="der(motor.i_a)" valueReference="300" description="Time derivative of motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="77"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
       <Real unit="A/s" derivative="78"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="der(motor.i_b)" valueReference="301" description="Time derivative of motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="79"/>
+    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="98"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="der(screw.twist)" valueReference="302" description="Time derivative of screw.twist" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="99"/>
+    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="75"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="der(motor.speed)" valueReference="303" description="Time derivative of motor.speed" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="76"/>
+    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="85"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="der(slider.x)" valueReference="304" description="Time derivative of slider.x" causality="local" variability="continuous">
-      <Real unit="m/s" derivative="86"/>
+    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="86"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="der(slider.v)" valueReference="305" description="Time derivative of slider.v" causality="local" variability="continuous">
-      <Real unit="m/s2" derivative="87"/>
+    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="99"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="der(servo.z_d)" valueReference="306" description="Time derivative of servo.z_d" causality="local" variability="continuous">
+    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
       <Real unit="V/s" derivative="100"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="der(servo.z_q)" valueReference="307" description="Time derivative of servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="101"/>
+    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="101"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="102"/>
+    <ScalarVariable name="der(arm.q[1])" valueReference="309" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
+      <Real unit="sqrt(kg).m/s" derivative="102"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="der(arm.q[1])" valueReference="309" description="Time derivative of arm.q[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[2])" valueReference="310" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s" derivative="103"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="der(arm.q[2])" valueReference="310" description="Time derivative of arm.q[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[3])" valueReference="311" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s" derivative="104"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="der(arm.q[3])" valueReference="311" description="Time derivative of arm.q[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[4])" valueReference="312" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s" derivative="105"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="der(arm.q[4])" valueReference="312" description="Time derivative of arm.q[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[5])" valueReference="313" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s" derivative="106"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="der(arm.q[5])" valueReference="313" description="Time derivative of arm.q[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.q[6])" valueReference="314" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s" derivative="107"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="der(arm.q[6])" valueReference="314" description="Time derivative of arm.q[6]" causality="local" variability="continuous">
-      <Real unit="sqrt(kg).m/s" derivative="108"/>
+    <ScalarVariable name="der(arm.qd[1])" valueReference="315" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+      <Real unit="sqrt(kg).m/s2" derivative="108"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="der(arm.qd[1])" valueReference="315" description="Time derivative of arm.qd[1]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[2])" valueReference="316" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="109"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="der(arm.qd[2])" valueReference="316" description="Time derivative of arm.qd[2]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[3])" valueReference="317" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="110"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="der(arm.qd[3])" valueReference="317" description="Time derivative of arm.qd[3]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[4])" valueReference="318" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="111"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="der(arm.qd[4])" valueReference="318" description="Time derivative of arm.qd[4]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[5])" valueReference="319" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="112"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="der(arm.qd[5])" valueReference="319" description="Time derivative of arm.qd[5]" causality="local" variability="continuous">
+    <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="113"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
-      <Real unit="sqrt(kg).m/s2" derivative="114"/>
+    <ScalarVariable name="der(rot.motor.i_a)" valueReference="321" description="Time derivative of rot.motor.i_a" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="194"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="der(rot.motor.i_a)" valueReference="321" description="Time derivative of rot.motor.i_a" causality="local" variability="continuous">
+    <ScalarVariable name="der(rot.motor.i_b)" valueReference="322" description="Time derivative of rot.motor.i_b" causality="local" variability="continuous">
       <Real unit="A/s" derivative="195"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="der(rot.motor.i_b)" valueReference="322" description="Time derivative of rot.motor.i_b" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="196"/>
+    <ScalarVariable name="der(rot.phi)" valueReference="323" description="Time derivative of rot.phi" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="189"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="der(rot.phi)" valueReference="323" description="Time derivative of rot.phi" causality="local" variability="continuous">
-      <Real unit="rad/s" derivative="190"/>
+    <ScalarVariable name="der(rot.omega)" valueReference="324" description="Time derivative of rot.omega" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="190"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="der(rot.omega)" valueReference="324" description="Time derivative of rot.omega" causality="local" variability="continuous">
-      <Real unit="rad/s2" derivative="191"/>
+    <ScalarVariable name="der(rot.servo.z_d)" valueReference="325" description="Time derivative of rot.servo.z_d" causality="local" variability="continuous">
+      <Real unit="V/s" derivative="215"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="der(rot.servo.z_d)" valueReference="325" description="Time derivative of rot.servo.z_d" causality="local" variability="continuous">
+    <ScalarVariable name="der(rot.servo.z_q)" valueReference="326" description="Time derivative of rot.servo.z_q" causality="local" variability="continuous">
       <Real unit="V/s" derivative="216"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="der(rot.servo.z_q)" valueReference="326" description="Time derivative of rot.servo.z_q" causality="local" variability="continuous">
-      <Real unit="V/s" derivative="217"/>
+    <ScalarVariable name="der(rot.servo.z_w)" valueReference="327" description="Time derivative of rot.servo.z_w" causality="local" variability="continuous">
+      <Real unit="A/s" derivative="217"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="der(rot.servo.z_w)" valueReference="327" description="Time derivative of rot.servo.z_w" causality="local" variability="continuous">
-      <Real unit="A/s" derivative="218"/>
+    <ScalarVariable name="rot.supply.mode" valueReference="400" description="Motor 1&apos;s supply: direct = 1, ramp = 2, ideal = 3 (the frame turns at 2 pi f / (p n_g) from t = 0), external = 4 (the default: inputs rot.supply.u_a, u_b, u_c, 0 a shorted winding), servo = 5" causality="parameter" variability="fixed">
+      <Integer min="1" max="5" start="4"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="rot.supply.mode" valueReference="400" description="Motor 1&apos;s supply: direct = 1, ramp = 2, ideal = 3 (the frame turns at 2 pi f / (p n_g) from t = 0), external = 4 (the default: inputs rot.supply.u_a, u_b, u_c, 0 a shorted winding), servo = 5" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SupplyMode" min="1" max="5" start="4"/>
-    </ScalarVariable>
-    <!-- index 144 -->
     <ScalarVariable name="rot.supply.f" valueReference="401" description="Motor 1&apos;s supply frequency; the frame&apos;s synchronous speed is 60 f / (p n_g) r/min (tunable: the phase stays continuous)" causality="parameter" variability="tunable">
       <Real unit="Hz" min="0" start="30"/>
     </ScalarVariable>
-    <!-- index 145 -->
+    <!-- index 144 -->
     <ScalarVariable name="rot.supply.t_ramp" valueReference="402" description="Ramp time of motor 1&apos;s V/f soft start (mode ramp)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 146 -->
+    <!-- index 145 -->
     <ScalarVariable name="rot.supply.k_U" valueReference="403" description="Motor 1&apos;s amplitude rule: U = k_U psi_f 2 pi f" causality="parameter" variability="tunable">
       <Real unit="1" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 147 -->
+    <!-- index 146 -->
     <ScalarVariable name="rot.motor.p" valueReference="410" description="Motor 1&apos;s pole pairs (the same motor as motor 2, paper)" causality="parameter" variability="fixed">
       <Integer min="1" max="64" start="4"/>
     </ScalarVariable>
-    <!-- index 148 -->
+    <!-- index 147 -->
     <ScalarVariable name="rot.motor.R" valueReference="411" description="Motor 1&apos;s stator phase resistance (estimate)" causality="parameter" variability="fixed">
       <Real unit="Ohm" min="0" start="1.2"/>
     </ScalarVariable>
-    <!-- index 149 -->
+    <!-- index 148 -->
     <ScalarVariable name="rot.motor.L" valueReference="412" description="Motor 1&apos;s self inductance of a phase (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" min="0" start="0.0035"/>
     </ScalarVariable>
-    <!-- index 150 -->
+    <!-- index 149 -->
     <ScalarVariable name="rot.motor.M" valueReference="413" description="Motor 1&apos;s mutual inductance between phases, negative (estimate)" causality="parameter" variability="fixed">
       <Real unit="H" start="-0.0015"/>
     </ScalarVariable>
-    <!-- index 151 -->
+    <!-- index 150 -->
     <ScalarVariable name="rot.motor.psi_f" valueReference="414" description="Motor 1&apos;s magnet flux linkage, peak per phase (from K_t = 0.50 N.m/A rms)" causality="parameter" variability="fixed">
       <Real unit="Wb" min="0" start="0.0589"/>
     </ScalarVariable>
-    <!-- index 152 -->
+    <!-- index 151 -->
     <ScalarVariable name="rot.motor.J" valueReference="415" description="Motor 1&apos;s rotor inertia (paper, table 2-2); the frame sees n_g^2 J" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.000067"/>
     </ScalarVariable>
-    <!-- index 153 -->
+    <!-- index 152 -->
     <ScalarVariable name="rot.motor.R_b" valueReference="416" description="Motor 1&apos;s rotor viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.0001"/>
     </ScalarVariable>
-    <!-- index 154 -->
+    <!-- index 153 -->
     <ScalarVariable name="rot.motor.theta0" valueReference="417" description="Motor 1&apos;s initial rotor angle; the frame starts at theta0 / n_g" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0"/>
     </ScalarVariable>
-    <!-- index 155 -->
+    <!-- index 154 -->
     <ScalarVariable name="rot.gear.ratio" valueReference="420" description="Reducer ratio n_g, motor 1 turns per frame turn, rigid (estimate)" causality="parameter" variability="fixed">
       <Real unit="1" min="0" start="50"/>
     </ScalarVariable>
-    <!-- index 156 -->
+    <!-- index 155 -->
     <ScalarVariable name="rot.frame.J" valueReference="421" description="Inertia of the frame, the screw assembly and motor 2 about the vertical axis, without slider and arm (estimate)" causality="parameter" variability="fixed">
       <Real unit="kg.m2" min="0" start="0.05"/>
     </ScalarVariable>
-    <!-- index 157 -->
+    <!-- index 156 -->
     <ScalarVariable name="rot.frame.R_phi" valueReference="422" description="Frame bearing viscous loss (estimate)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0" start="0.01"/>
     </ScalarVariable>
-    <!-- index 158 -->
+    <!-- index 157 -->
     <ScalarVariable name="slider.r0" valueReference="423" description="Radius of the slider from the frame&apos;s axis at slider.x = 0; the arm&apos;s root is at r = r0 + slider.x (estimate)" causality="parameter" variability="fixed">
       <Real unit="m" displayUnit="mm" start="0.2"/>
     </ScalarVariable>
-    <!-- index 159 -->
+    <!-- index 158 -->
     <ScalarVariable name="rot.inverter.U_dc" valueReference="430" description="Motor 1&apos;s inverter DC-bus voltage (mode servo)" causality="parameter" variability="fixed">
       <Real unit="V" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 160 -->
+    <!-- index 159 -->
     <ScalarVariable name="rot.servo.i_max" valueReference="431" description="Motor 1&apos;s current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed">
       <Real unit="A" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 161 -->
+    <!-- index 160 -->
     <ScalarVariable name="rot.servo.f_current" valueReference="432" description="Motor 1&apos;s current-loop bandwidth (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="1000"/>
     </ScalarVariable>
-    <!-- index 162 -->
+    <!-- index 161 -->
     <ScalarVariable name="rot.servo.f_speed" valueReference="433" description="Motor 1&apos;s speed-loop bandwidth: K_p = J w / K_t with J the rotor and, through the reducer, the frame, the slider and the arm&apos;s rigid share at the start radius (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="100"/>
     </ScalarVariable>
-    <!-- index 163 -->
+    <!-- index 162 -->
     <ScalarVariable name="rot.servo.f_position" valueReference="434" description="Motor 1&apos;s position-loop bandwidth: K_p = w on the motor angle n_g phi (estimate)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="10"/>
     </ScalarVariable>
-    <!-- index 164 -->
+    <!-- index 163 -->
     <ScalarVariable name="rot.servo.k_ff" valueReference="435" description="Motor 1&apos;s speed feed-forward gain" causality="parameter" variability="fixed">
       <Real unit="1" min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- index 165 -->
+    <!-- index 164 -->
     <ScalarVariable name="rot.servo.control" valueReference="436" description="Motor 1&apos;s outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ServoControl" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MoveProfile" min="1" max="3" start="2"/>
-    </ScalarVariable>
-    <!-- index 167 -->
     <ScalarVariable name="rot.servo.distance" valueReference="438" description="Frame move from the initial angle (built-in profiles; estimate: a quarter turn)" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- index 168 -->
+    <!-- index 167 -->
     <ScalarVariable name="rot.servo.v_max" valueReference="439" description="Frame speed limit of the move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s" min="0" start="3"/>
     </ScalarVariable>
-    <!-- index 169 -->
+    <!-- index 168 -->
     <ScalarVariable name="rot.servo.a_max" valueReference="440" description="Frame acceleration limit of the move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s2" min="0" start="15"/>
     </ScalarVariable>
-    <!-- index 170 -->
+    <!-- index 169 -->
     <ScalarVariable name="rot.servo.j_max" valueReference="441" description="Frame jerk limit of the S-curve move (estimate)" causality="parameter" variability="fixed">
       <Real unit="rad/s3" min="0" start="300"/>
     </ScalarVariable>
-    <!-- index 171 -->
+    <!-- index 170 -->
     <ScalarVariable name="rot.servo.t_start" valueReference="442" description="Start time of the frame&apos;s move" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 172 -->
+    <!-- index 171 -->
     <ScalarVariable name="rot.servo.shaper" valueReference="443" description="Input shaper on the frame&apos;s move: none = 1, ZV = 2, ZVD = 3" causality="parameter" variability="fixed">
-      <Enumeration declaredType="Shaper" min="1" max="3" start="1"/>
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
-    <!-- index 173 -->
+    <!-- index 172 -->
     <ScalarVariable name="rot.servo.shaper_f" valueReference="444" description="Frame shaper frequency with damping arm.zeta; 0 tunes it to the mode rot.servo.shaper_tuning names (RPAxes: arm.f[1] of the default arm)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" start="0"/>
     </ScalarVariable>
-    <!-- index 174 -->
+    <!-- index 173 -->
     <ScalarVariable name="rot.servo.shaper_tuning" valueReference="445" description="Mode the frame&apos;s shaper is tuned to when rot.servo.shaper_f = 0: clamped = 1 (arm.f[1], arm.zeta), closed_loop = 2 (the arm-dominated mode of the robot with both servos linearized at standstill)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ShaperTuning" min="1" max="2" start="1"/>
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <!-- index 175 -->
+    <!-- index 174 -->
     <ScalarVariable name="rot.servo.Kp_i" valueReference="450" description="Motor 1&apos;s current-loop proportional gain" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm"/>
     </ScalarVariable>
-    <!-- index 176 -->
+    <!-- index 175 -->
     <ScalarVariable name="rot.servo.Ki_i" valueReference="451" description="Motor 1&apos;s current-loop integral gain" causality="calculatedParameter" variability="fixed">
       <Real unit="Ohm/s"/>
     </ScalarVariable>
-    <!-- index 177 -->
+    <!-- index 176 -->
     <ScalarVariable name="rot.servo.Kp_w" valueReference="452" description="Motor 1&apos;s speed-loop proportional gain" causality="calculatedParameter" variability="fixed">
       <Real unit="A.s/rad"/>
     </ScalarVariable>
-    <!-- index 178 -->
+    <!-- index 177 -->
     <ScalarVariable name="rot.servo.Ki_w" valueReference="453" description="Motor 1&apos;s speed-loop integral gain" causality="calculatedParameter" variability="fixed">
       <Real unit="A/rad"/>
     </ScalarVariable>
-    <!-- index 179 -->
+    <!-- index 178 -->
     <ScalarVariable name="rot.servo.Kp_x" valueReference="454" description="Motor 1&apos;s position-loop gain (rotor angle error to speed reference)" causality="calculatedParameter" variability="fixed">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- index 180 -->
+    <!-- index 179 -->
     <ScalarVariable name="rot.servo.f_shaper" valueReference="455" description="Natural frequency the frame&apos;s shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- index 181 -->
+    <!-- index 180 -->
     <ScalarVariable name="rot.servo.zeta_shaper" valueReference="456" description="Damping ratio the frame&apos;s shaper is tuned to" causality="calculatedParameter" variability="fixed">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- index 182 -->
+    <!-- index 181 -->
     <ScalarVariable name="arm.s_residual" valueReference="465" description="First moment about the root the retained modes leave out, m L / 2 - Gamma.Lambda: it turns rigidly with the base" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m"/>
     </ScalarVariable>
-    <!-- index 183 -->
+    <!-- index 182 -->
     <ScalarVariable name="arm.J_residual" valueReference="466" description="Second moment about the root the retained modes leave out, m L^2 / 3 - Lambda.Lambda" causality="calculatedParameter" variability="fixed">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 184 -->
+    <!-- index 183 -->
     <ScalarVariable name="rot.supply.u_a" valueReference="470" description="Motor 1&apos;s phase a voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 185 -->
+    <!-- index 184 -->
     <ScalarVariable name="rot.supply.u_b" valueReference="471" description="Motor 1&apos;s phase b voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 186 -->
+    <!-- index 185 -->
     <ScalarVariable name="rot.supply.u_c" valueReference="472" description="Motor 1&apos;s phase c voltage (mode external)" causality="input" variability="continuous">
       <Real unit="V" start="0"/>
     </ScalarVariable>
-    <!-- index 187 -->
+    <!-- index 186 -->
     <ScalarVariable name="rot.servo.x_ref" valueReference="473" description="Frame angle command (mode servo, profile external)" causality="input" variability="continuous">
       <Real unit="rad" start="0"/>
     </ScalarVariable>
-    <!-- index 188 -->
+    <!-- index 187 -->
     <ScalarVariable name="rot.servo.speed_ref" valueReference="474" description="Motor 1&apos;s rotor speed command (mode servo, control speed)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0"/>
     </ScalarVariable>
-    <!-- index 189 -->
+    <!-- index 188 -->
     <ScalarVariable name="rot.servo.i_q_ref" valueReference="475" description="Motor 1&apos;s q-current command (mode servo, control current)" causality="input" variability="continuous">
       <Real unit="A" start="0"/>
     </ScalarVariable>
-    <!-- index 190 -->
+    <!-- index 189 -->
     <ScalarVariable name="rot.phi" valueReference="500" description="Frame angle" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 191 -->
+    <!-- index 190 -->
     <ScalarVariable name="rot.omega" valueReference="501" description="Frame rotation rate (connect to FlexibleArm&apos;s base.omega)" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 192 -->
+    <!-- index 191 -->
     <ScalarVariable name="rot.alpha" valueReference="502" description="Frame angular acceleration (connect to FlexibleArm&apos;s base.alpha; depends directly on the arm&apos;s reaction inputs)" causality="output" variability="continuous">
       <Real unit="rad/s2"/>
     </ScalarVariable>
-    <!-- index 193 -->
+    <!-- index 192 -->
     <ScalarVariable name="rot.motor.speed" valueReference="503" description="Motor 1&apos;s rotor speed n_g rot.omega" causality="output" variability="continuous">
       <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
-    <!-- index 194 -->
+    <!-- index 193 -->
     <ScalarVariable name="rot.motor.theta" valueReference="504" description="Motor 1&apos;s rotor angle n_g rot.phi" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 195 -->
+    <!-- index 194 -->
     <ScalarVariable name="rot.motor.i_a" valueReference="505" description="Motor 1&apos;s phase a current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 196 -->
+    <!-- index 195 -->
     <ScalarVariable name="rot.motor.i_b" valueReference="506" description="Motor 1&apos;s phase b current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 197 -->
+    <!-- index 196 -->
     <ScalarVariable name="rot.motor.i_c" valueReference="507" description="Motor 1&apos;s phase c current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 198 -->
+    <!-- index 197 -->
     <ScalarVariable name="rot.motor.torque" valueReference="508" description="Motor 1&apos;s electromagnetic torque (the frame gets n_g times it)" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 199 -->
+    <!-- index 198 -->
     <ScalarVariable name="rot.motor.i_d" valueReference="509" description="Motor 1&apos;s direct-axis current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 200 -->
+    <!-- index 199 -->
     <ScalarVariable name="rot.motor.i_q" valueReference="510" description="Motor 1&apos;s quadrature-axis current" causality="output" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
-    <!-- index 201 -->
+    <!-- index 200 -->
     <ScalarVariable name="rot.motor.u_d" valueReference="511" description="Motor 1&apos;s direct-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 202 -->
+    <!-- index 201 -->
     <ScalarVariable name="rot.motor.u_q" valueReference="512" description="Motor 1&apos;s quadrature-axis phase voltage" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 203 -->
+    <!-- index 202 -->
     <ScalarVariable name="rot.servo.x_cmd" valueReference="513" description="Frame angle command after shaping (rot.supply.mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 204 -->
+    <!-- index 203 -->
     <ScalarVariable name="rot.servo.error" valueReference="514" description="Frame following error rot.servo.x_cmd - rot.phi (rot.supply.mode servo, position control; else 0)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- index 205 -->
+    <!-- index 204 -->
     <ScalarVariable name="slider.a_x" valueReference="515" description="Slider acceleration along the screw in the turning frame, slider.a - omega^2 r (connect to FlexibleArm&apos;s base.a)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 206 -->
+    <!-- index 205 -->
     <ScalarVariable name="slider.a_y" valueReference="516" description="Slider acceleration across the screw, along the arm, r alpha + 2 slider.v omega (connect to FlexibleArm&apos;s base.a_y)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 207 -->
+    <!-- index 206 -->
     <ScalarVariable name="arm.F_axial" valueReference="517" description="Force of the arm on its root along the arm beyond its rigid share (connect to RPAxes&apos;s slider.F_arm_y); depends on the arm&apos;s state and base.omega" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 208 -->
+    <!-- index 207 -->
     <ScalarVariable name="arm.M_base" valueReference="518" description="Moment of the arm on its root about the vertical beyond its rigid share (connect to RPAxes&apos;s rot.M_arm; the frame gets M_base + r F_axial); depends on the arm&apos;s state and base.omega" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 209 -->
+    <!-- index 208 -->
     <ScalarVariable name="arm.I_xy" valueReference="519" description="State-dependent inertia Gamma.H q coupling a_x and a_y (connect to RPAxes&apos;s payload.I_xy)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 210 -->
+    <!-- index 209 -->
     <ScalarVariable name="arm.I_yy" valueReference="520" description="State-dependent inertia -|H q|^2 along the arm (connect to RPAxes&apos;s payload.I_yy)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <!-- index 211 -->
+    <!-- index 210 -->
     <ScalarVariable name="arm.I_xa" valueReference="521" description="State-dependent inertia q.H q / 2 coupling a_x and alpha (connect to RPAxes&apos;s payload.I_xa)" causality="output" variability="continuous">
       <Real unit="kg.m"/>
     </ScalarVariable>
-    <!-- index 212 -->
+    <!-- index 211 -->
     <ScalarVariable name="arm.I_ya" valueReference="522" description="State-dependent inertia Gamma.q - Lambda.H q coupling a_y and alpha (connect to RPAxes&apos;s payload.I_ya)" causality="output" variability="continuous">
       <Real unit="kg.m"/>
     </ScalarVariable>
-    <!-- index 213 -->
+    <!-- index 212 -->
     <ScalarVariable name="arm.I_aa" valueReference="523" description="State-dependent rotary inertia q.(I - G) q (connect to RPAxes&apos;s payload.I_aa)" causality="output" variability="continuous">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <!-- index 214 -->
+    <!-- index 213 -->
     <ScalarVariable name="tip.x" valueReference="524" description="End effector (arm tip) position in the ground frame, x" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 215 -->
+    <!-- index 214 -->
     <ScalarVariable name="tip.y" valueReference="525" description="End effector (arm tip) position in the ground frame, y" causality="output" variability="continuous">
       <Real unit="m" displayUnit="mm"/>
     </ScalarVariable>
-    <!-- index 216 -->
+    <!-- index 215 -->
     <ScalarVariable name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 217 -->
+    <!-- index 216 -->
     <ScalarVariable name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 218 -->
+    <!-- index 217 -->
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="76" dependencies="76" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="86 99" dependenciesKind="dependent dependent"/>
+      <Unknown index="75" dependencies="75" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="85 98" dependenciesKind="dependent dependent"/>
+      <Unknown index="77" dependencies="77" dependenciesKind="dependent"/>
       <Unknown index="78" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="79" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="78 79" dependenciesKind="dependent dependent"/>
-      <Unknown index="81" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="82" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="79" dependencies="77 78" dependenciesKind="dependent dependent"/>
+      <Unknown index="80" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="85" dependenciesKind="dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="89" dependencies="62" dependenciesKind="fixed"/>
-      <Unknown index="90" dependencies="62 86" dependenciesKind="fixed dependent"/>
-      <Unknown index="91" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="61" dependenciesKind="fixed"/>
+      <Unknown index="89" dependencies="61 85" dependenciesKind="fixed dependent"/>
+      <Unknown index="90" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="102" dependenciesKind="dependent"/>
       <Unknown index="92" dependencies="103" dependenciesKind="dependent"/>
       <Unknown index="93" dependencies="104" dependenciesKind="dependent"/>
       <Unknown index="94" dependencies="105" dependenciesKind="dependent"/>
       <Unknown index="95" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
-      <Unknown index="97" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="189" dependencies="189" dependenciesKind="dependent"/>
       <Unknown index="190" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="191" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="192" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="193" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="194" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="191" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="192" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="193" dependencies="189" dependenciesKind="dependent"/>
+      <Unknown index="194" dependencies="194" dependenciesKind="dependent"/>
       <Unknown index="195" dependencies="195" dependenciesKind="dependent"/>
-      <Unknown index="196" dependencies="196" dependenciesKind="dependent"/>
-      <Unknown index="197" dependencies="195 196" dependenciesKind="dependent dependent"/>
-      <Unknown index="198" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="199" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="200" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="201" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="202" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="203" dependencies="187" dependenciesKind="fixed"/>
-      <Unknown index="204" dependencies="187 190" dependenciesKind="fixed dependent"/>
-      <Unknown index="205" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="207" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="208" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="209" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="210" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="211" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="212" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="213" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="214" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="215" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="196" dependencies="194 195" dependenciesKind="dependent dependent"/>
+      <Unknown index="197" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="198" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="199" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="200" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="201" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="202" dependencies="186" dependenciesKind="fixed"/>
+      <Unknown index="203" dependencies="186 189" dependenciesKind="fixed dependent"/>
+      <Unknown index="204" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="205" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="208" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="209" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="210" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="211" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="212" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="213" dependencies="85 102 103 104 105 106 107 189" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="214" dependencies="85 102 103 104 105 106 107 189" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="76 87" dependenciesKind="dependent dependent"/>
-      <Unknown index="118" dependencies="65 76 78 79 86 99" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
-      <Unknown index="119" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="123" dependencies="62 63 76 86 99" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="75 86" dependenciesKind="dependent dependent"/>
+      <Unknown index="117" dependencies="64 75 77 78 85 98" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="86" dependenciesKind="dependent"/>
+      <Unknown index="119" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="61 62 75 85 98" dependenciesKind="dependent dependent dependent dependent dependent"/>
+      <Unknown index="123" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="124" dependencies="109" dependenciesKind="dependent"/>
       <Unknown index="125" dependencies="110" dependenciesKind="dependent"/>
       <Unknown index="126" dependencies="111" dependenciesKind="dependent"/>
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
-      <Unknown index="129" dependencies="114" dependenciesKind="dependent"/>
-      <Unknown index="130" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="138" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="139" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="141" dependencies="187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="142" dependencies="187 188 190 191" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="190" dependenciesKind="dependent"/>
+      <Unknown index="138" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="186 187 189 190" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
+      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
@@ -1130,14 +1083,14 @@
       <Unknown index="31"/>
       <Unknown index="32"/>
       <Unknown index="33"/>
-      <Unknown index="34"/>
+      <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
-      <Unknown index="57"/>
+      <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
@@ -1204,7 +1157,7 @@
       <Unknown index="139"/>
       <Unknown index="140"/>
       <Unknown index="141"/>
-      <Unknown index="142"/>
+      <Unknown index="174"/>
       <Unknown index="175"/>
       <Unknown index="176"/>
       <Unknown index="177"/>
@@ -1213,7 +1166,7 @@
       <Unknown index="180"/>
       <Unknown index="181"/>
       <Unknown index="182"/>
-      <Unknown index="183"/>
+      <Unknown index="189"/>
       <Unknown index="190"/>
       <Unknown index="191"/>
       <Unknown index="192"/>
@@ -1242,7 +1195,6 @@
       <Unknown index="215"/>
       <Unknown index="216"/>
       <Unknown index="217"/>
-      <Unknown index="218"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

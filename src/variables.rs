@@ -868,7 +868,7 @@ const SPECS: &[Spec] = &[
     Spec {
         vr: 77, name: "servo.profile", ty: Type::Enumeration("MoveProfile"), causality: C::Parameter, variability: V::Fixed,
         unit: None, display: None, range: (Some(1.0), Some(3.0)), models: MOTOR, slot: Slot::ServoProfile,
-        description: "Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3",
+        description: "Position command: external = 1 (servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)",
     },
     real(78, "servo.distance", C::Parameter, V::Fixed, Some("m"), Some("mm"), NONE, MOTOR, Slot::ServoDistance,
         "Move distance from the initial position (built-in profiles)"),
@@ -1011,7 +1011,7 @@ const SPECS: &[Spec] = &[
     Spec {
         vr: 437, name: "rot.servo.profile", ty: Type::Enumeration("MoveProfile"), causality: C::Parameter, variability: V::Fixed,
         unit: None, display: None, range: (Some(1.0), Some(3.0)), models: ROT, slot: Slot::Rot(&Slot::ServoProfile),
-        description: "Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, S-curve = 3",
+        description: "Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)",
     },
     real(438, "rot.servo.distance", C::Parameter, V::Fixed, Some("rad"), Some("deg"), NONE, ROT, Slot::Rot(&Slot::ServoDistance),
         "Frame move from the initial angle (built-in profiles; estimate: a quarter turn)"),

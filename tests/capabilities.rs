@@ -70,7 +70,7 @@ fn restored_state_continues_bit_identically_with(set: &[(&str, f64)]) {
         let saved = get_state(&fmu);
         let first = steps(&fmu, 400, 1000);
         assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
-        assert!((fmu.get("time") - 0.4).abs() < 1e-12);
+        assert!((fmu.time() - 0.4).abs() < 1e-12);
         let again = steps(&fmu, 400, 1000);
         assert_eq!(first, again, "{kind:?}: outputs after restore differ");
         let mut s = saved;
@@ -145,7 +145,7 @@ fn a_master_rolls_back_a_step_and_redoes_it_smaller() {
     for k in 0..4 {
         assert_eq!(fmu.step(0.01 + k as f64 * 5e-3, 5e-3), fmi2OK);
     }
-    assert!((fmu.get("time") - 0.03).abs() < 1e-12);
+    assert!((fmu.time() - 0.03).abs() < 1e-12);
     assert!((fmu.get("motor.speed") - big).abs() < 1e-4 * big.abs().max(1.0));
     // Get into an existing state object overwrites it in place.
     let before = saved;

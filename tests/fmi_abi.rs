@@ -35,7 +35,7 @@ fn rpsystem_reaches_synchronous_speed_through_the_abi() {
     assert!((rpm - 600.0).abs() < 0.5 * 6.0, "speed {rpm} r/min");
     assert!((fmu.get("slider.v") - 0.1).abs() < 1e-3);
     assert!((peak - 1.22e-3).abs() < 0.05e-3, "peak tip {peak}");
-    assert!((fmu.get("time") - 1.0).abs() < 1e-12);
+    assert!((fmu.time() - 1.0).abs() < 1e-12);
 }
 
 #[test]
@@ -336,7 +336,7 @@ fn step_arguments_are_checked() {
         assert_eq!(fmu.step(t, h), fmi2OK);
         t += h;
     }
-    assert!((fmu.get("time") - 0.01).abs() < 1e-15);
+    assert!((fmu.time() - 0.01).abs() < 1e-15);
 }
 
 #[test]
@@ -369,8 +369,14 @@ fn fixed_calculated_and_output_variables_cannot_be_set_after_init() {
     assert_eq!(fmu.set("motor.speed", 1.0), fmi2Error);
     fmu.expect_log("an output");
     unsafe { fmi2Reset(fmu.c) };
-    assert_eq!(fmu.set("time", 1.0), fmi2Error);
-    fmu.expect_log("independent");
+    // FMI 2.0 declares no independent variable: its value reference is unknown.
+    let (vr, mut v) = (0u32, 1.0);
+    assert_eq!(unsafe { fmi2SetReal(fmu.c, &vr, 1, &v) }, fmi2Error);
+    fmu.expect_log("unknown value reference 0");
+    unsafe { fmi2Reset(fmu.c) };
+    fmu.init();
+    assert_eq!(unsafe { fmi2GetReal(fmu.c, &vr, 1, &mut v) }, fmi2Error);
+    fmu.expect_log("declares no independent variable");
 }
 
 #[test]

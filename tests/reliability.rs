@@ -745,7 +745,7 @@ fn blow_ups_are_discards_with_the_last_successful_time_never_nan() {
             (t0..t0 + h).contains(&t),
             "{what}: last successful time {t}"
         );
-        assert_eq!(fmu.get("time"), t, "{what}");
+        assert_eq!(sim_time(&fmu), t, "{what}");
         assert_eq!(
             term == fmi2True,
             non_finite,
@@ -882,7 +882,9 @@ fn resume_step(fmu: &Fmu, me: bool, k: usize) -> Vec<u64> {
         // One explicit RK4 step of 1e-5 s through the model-exchange interface.
         let n = nx(kind);
         let h = 1e-5;
-        let t = fmu.get("time");
+        // FMI 2.0 model exchange has no call that reads the time (the importer owns it, and
+        // the description declares no `time`): the restored instance's own.
+        let t = sim_time(fmu);
         let mut x = vec![0.0; n];
         unsafe { assert_eq!(fmi2GetContinuousStates(fmu.c, x.as_mut_ptr(), n), fmi2OK) };
         let f = |t: f64, x: &[f64]| -> Vec<f64> {
@@ -918,7 +920,7 @@ fn resume_step(fmu: &Fmu, me: bool, k: usize) -> Vec<u64> {
         if k == 200 && has_motor(kind) {
             assert_eq!(fmu.set("supply.f", 50.0), fmi2OK);
         }
-        let t = fmu.get("time");
+        let t = fmu.time();
         assert_eq!(fmu.step(t, 1e-3), fmi2OK, "{:?}", fmu.log.take());
     }
     let vrs = outputs(kind);

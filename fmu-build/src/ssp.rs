@@ -133,8 +133,9 @@ pub struct SystemSpec {
 }
 
 /// A parameter of `md` with `value`, checked: it must be a parameter (not a calculated one) of
-/// type Real or Integer. Enumerations are refused: libcosim and ecos drop Enumeration
-/// variables from the FMU's interface, so a binding to one would be lost.
+/// type Real or Integer (the project's modes are Integer in FMI 2.0). Enumerations, which a
+/// foreign FMU may declare, are refused: libcosim and ecos drop FMI 2.0 Enumeration variables
+/// from the FMU's interface, so a binding to one would be lost.
 fn parameter(md: &ModelDescription, name: &str, value: f64) -> Result<Parameter> {
     let v = md.require(name)?;
     ensure!(

@@ -242,7 +242,7 @@ fn descriptions_are_well_formed_fmi2() {
             assert!(categories.contains(&c), "{id}: no log category {c}");
         }
 
-        // Units and types.
+        // Units.
         let mut units: BTreeMap<String, HashSet<String>> = BTreeMap::new();
         if let Some(ud) = root.child("UnitDefinitions") {
             for u in ud.all("Unit") {
@@ -271,19 +271,21 @@ fn descriptions_are_well_formed_fmi2() {
                 );
             }
         }
-        let types: HashSet<&str> = root
-            .child("TypeDefinitions")
-            .map(|t| t.all("SimpleType").filter_map(|s| s.attr("name")).collect())
-            .unwrap_or_default();
-
         // Variables.
         let vars: Vec<&Node> = root
             .child("ModelVariables")
             .unwrap()
             .all("ScalarVariable")
             .collect();
-        let table: Vec<&variables::Variable> = variables::variables(kind).collect();
+        // FMI 2.0 declares every variable of the table but the independent one.
+        let table: Vec<&variables::Variable> = description::variables(kind).collect();
         assert_eq!(vars.len(), table.len(), "{id}: variable count");
+        assert_eq!(
+            table.len() + 1,
+            variables::variables(kind).count(),
+            "{id}: all but time"
+        );
+        assert!(root.child("TypeDefinitions").is_none(), "{id}: no types");
         let mut vrs = HashSet::new();
         let mut used_units = HashSet::new();
         for (sv, tv) in vars.iter().zip(&table) {
@@ -299,7 +301,6 @@ fn descriptions_are_well_formed_fmi2() {
                 "parameter" | "calculatedParameter" => ["fixed", "tunable"].as_slice(),
                 "input" => &["discrete", "continuous"],
                 "output" => &["constant", "discrete", "continuous"],
-                "independent" => &["continuous"],
                 "local" => &["constant", "fixed", "tunable", "discrete", "continuous"],
                 other => panic!("{id}: {name} causality {other}"),
             };
@@ -343,10 +344,25 @@ fn descriptions_are_well_formed_fmi2() {
                         assert!(ty.attr("displayUnit").is_none(), "{id}: {name}");
                     }
                 }
-                "Integer" => {}
-                "Enumeration" => {
-                    let t = ty.attr("declaredType").expect("declaredType");
-                    assert!(types.contains(t), "{id}: {name} uses undefined type {t}");
+                "Integer" => {
+                    assert!(ty.attr("declaredType").is_none(), "{id}: {name}");
+                    // A mode: the enumeration's range, and each item named in the description.
+                    if let variables::Type::Enumeration(t) = tv.ty {
+                        let e = variables::ENUMERATIONS
+                            .iter()
+                            .find(|e| e.name == t)
+                            .unwrap();
+                        let values = e.items.iter().map(|(_, v, _)| f64::from(*v));
+                        assert_eq!(min, values.clone().reduce(f64::min), "{id}: {name} min");
+                        assert_eq!(max, values.reduce(f64::max), "{id}: {name} max");
+                        let text = sv.attr("description").unwrap();
+                        for (item, value, _) in e.items {
+                            assert!(
+                                text.contains(&format!("{item} = {value}")),
+                                "{id}: {name}'s description does not name {item} = {value}"
+                            );
+                        }
+                    }
                 }
                 other => panic!("{id}: {name} has type element {other}"),
             }
@@ -491,7 +507,7 @@ fn input_dependencies_agree_with_the_stated_feedthrough() {
     // the table's output_dependencies (slider.a = F / m_eff, the one direct feedthrough). A
     // master orders the coupling by it, so they must agree.
     for kind in ModelKind::ALL {
-        let vars: Vec<&variables::Variable> = variables::variables(kind).collect();
+        let vars: Vec<&variables::Variable> = description::variables(kind).collect();
         for u in fmu_build::packaging::xml::output_unknowns(kind) {
             let out = vars[u.index - 1];
             let inputs: Vec<&str> = u
@@ -512,7 +528,7 @@ fn input_dependencies_agree_with_the_stated_feedthrough() {
             assert_eq!(inputs, stated, "{kind:?} {}", out.name);
         }
     }
-    let drive: Vec<String> = variables::variables(ModelKind::RpDrive)
+    let drive: Vec<String> = description::variables(ModelKind::RpDrive)
         .map(|v| v.name.clone())
         .collect();
     let idx = |n: &str| drive.iter().position(|x| x == n).unwrap() + 1;
@@ -597,7 +613,7 @@ fn documentation_lists_every_variable() {
             !html.contains("src=\"http") && !html.contains("href=\"http"),
             "{kind:?}: no remote resource"
         );
-        for v in variables::variables(kind) {
+        for v in description::variables(kind) {
             let cell = format!(
                 "<code>{}</code>",
                 fmu_build::packaging::package::escape_html(&v.name)

@@ -82,7 +82,11 @@ fn bindings_follow_the_options_and_are_checked() {
     let drive = Fmu::load(&common::fmu("RPDrive")).unwrap();
     let arm = Fmu::load(&common::fmu("FlexibleArm")).unwrap();
     let opts = SspOptions {
-        drive_values: vec![("supply.f".into(), 50.0), ("motor.p".into(), 4.0)],
+        drive_values: vec![
+            ("supply.f".into(), 50.0),
+            ("motor.p".into(), 4.0),
+            ("supply.mode".into(), 5.0),
+        ],
         arm_values: vec![("arm.zeta".into(), 0.02)],
         ..SspOptions::default()
     };
@@ -99,17 +103,21 @@ fn bindings_follow_the_options_and_are_checked() {
         [
             ("supply.f".to_string(), 50.0),
             ("motor.p".to_string(), 4.0),
+            ("supply.mode".to_string(), 5.0),
             ("slider.m_payload".to_string(), 0.019)
         ]
     );
     assert_eq!(values(1), [("arm.zeta".to_string(), 0.02)]);
     let ssd = ssp::system_structure(&spec);
     assert!(ssd.contains("<ssv:Integer value=\"4\"/>"), "{ssd}");
+    // The supply mode is an Integer in FMI 2.0: bound as one, with an Integer connector.
+    assert!(ssd.contains("<ssv:Integer value=\"5\"/>"), "{ssd}");
+    assert!(ssd.contains("<ssd:Connector name=\"supply.mode\" kind=\"parameter\">"));
+    assert_eq!(ssd.matches("<ssc:Integer/>").count(), 2, "{ssd}");
     assert!(ssd.contains("<ssd:Connector name=\"arm.zeta\" kind=\"parameter\">"));
 
     for (name, value, message) in [
         ("motor.speed", 1.0, "only parameters"),
-        ("supply.mode", 2.0, "Enumeration"),
         ("motor.p", 4.5, "whole number"),
         ("no.such", 1.0, "no variable"),
         ("slider.m_payload", 1.0, "arm.m_residual"),
@@ -123,6 +131,27 @@ fn bindings_follow_the_options_and_are_checked() {
             .to_string();
         assert!(err.contains(message), "{name}={value}: {err}");
     }
+
+    // A foreign FMU's Enumeration is refused: the masters would drop its binding.
+    let xml = fmu_build::packaging::xml::model_description(
+        rp_fmu::variables::ModelKind::RpDrive,
+        fmu_build::packaging::xml::FIXED_DATE,
+    );
+    let integer = "<Integer min=\"1\" max=\"5\" start=\"1\"/>";
+    assert_eq!(xml.matches(integer).count(), 1, "supply.mode as written");
+    let foreign = fmu_host::importer::ModelDescription::parse(&xml.replace(
+        integer,
+        "<Enumeration declaredType=\"SupplyMode\" start=\"1\"/>",
+    ))
+    .unwrap();
+    let opts = SspOptions {
+        drive_values: vec![("supply.mode".into(), 2.0)],
+        ..SspOptions::default()
+    };
+    let err = ssp::system_spec(&foreign, arm.model(), 0.019, &opts)
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("Enumeration"), "{err}");
 }
 
 #[test]

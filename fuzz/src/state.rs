@@ -65,10 +65,11 @@ pub fn payload_of(bytes: &[u8]) -> &[u8] {
     &bytes[start..bytes.len() - 8]
 }
 
-/// The real variables of `kind` (the state's outputs and everything else a read can reach).
-fn reals(kind: ModelKind) -> Vec<u32> {
+/// The real variables of `kind` (the state's outputs and everything else a read can reach) as
+/// the standard declares them: FMI 3.0 has `time` first, FMI 2.0 no independent variable.
+fn reals(kind: ModelKind, fmi2: bool) -> Vec<u32> {
     variables::variables(kind)
-        .filter(|v| v.ty == Type::Real)
+        .filter(|v| v.ty == Type::Real && (!fmi2 || rp_fmu::fmi2::description::declares(v)))
         .map(|v| v.vr)
         .collect()
 }
@@ -277,7 +278,7 @@ impl Instance {
     /// Reads every real variable: OK with finite values, or a Discard/Error with a message.
     /// Returns the time when the read succeeded.
     pub fn read_all(&self) -> Option<f64> {
-        let vrs = reals(self.kind);
+        let vrs = reals(self.kind, self.fmi2());
         let mut v = vec![0.0; vrs.len()];
         // SAFETY: both arrays hold vrs.len() elements.
         let st = unsafe {
@@ -302,8 +303,24 @@ impl Instance {
             if let Some(bad) = v.iter().position(|x| !x.is_finite()) {
                 panic!("GetReal returned OK with vr {} = {}", vrs[bad], v[bad]);
             }
-            // vr 0 is `time`, first in the table.
-            Some(v[0])
+            match self.interface {
+                // vr 0 is `time`, first in the table.
+                Interface::Fmi3CoSimulation | Interface::Fmi3ModelExchange => Some(v[0]),
+                Interface::Fmi2CoSimulation => {
+                    let mut t = 0.0;
+                    // SAFETY: a live instance and an out-pointer.
+                    let st = unsafe {
+                        rp_fmu::fmi2::exports::fmi2GetRealStatus(
+                            self.c,
+                            fmi_sys::fmi2::fmi2LastSuccessfulTime,
+                            &mut t,
+                        )
+                    };
+                    (self.check("GetRealStatus", st) == 0).then_some(t)
+                }
+                // A derivative evaluation needs no time.
+                Interface::Fmi2ModelExchange => Some(0.0),
+            }
         } else {
             None
         }

@@ -2,8 +2,38 @@
 //! default experiment, version and GUID. `fmu-build` writes `modelDescription.xml` from this
 //! module and [`crate::variables`], so the declaration and the code cannot drift apart.
 
-use crate::variables::{self, ModelKind};
+use crate::variables::{self, Causality, ModelKind, Type, Variable};
 use std::fmt::Write;
+
+/// Whether FMI 2.0 declares `v`: every variable but the independent variable `time`.
+///
+/// FMI 2.0 makes the independent variable optional (without one it is time, in seconds), and
+/// FMI Library, which libcosim reads model descriptions with, logs "Start attribute is required
+/// for this causality, variability and initial combination" as an error for a correct one
+/// (which must have no start). Nothing reads it through fmi2GetReal: importers
+/// know the time they set; an instance's own is fmi2GetRealStatus(fmi2LastSuccessfulTime).
+/// FMI 3.0 requires it and keeps it.
+pub fn declares(v: &Variable) -> bool {
+    v.causality != Causality::Independent
+}
+
+/// The variables FMI 2.0 declares for `kind`, in the table's order: their positions are the
+/// model description's 1-based indices. Value references are the table's.
+pub fn variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
+    variables::variables(kind).filter(|v| declares(v))
+}
+
+/// The FMI 2.0 type element of a variable of type `ty`. An enumeration is declared `Integer`:
+/// libcosim and ecos drop FMI 2.0 Enumeration variables ("Enumeration variable type not
+/// supported"), so they would not see the modes. The C side is the same
+/// fmi2Get/SetInteger either way; the range is the enumeration's, and the variable's
+/// description names every item with its value.
+pub fn element(ty: Type) -> &'static str {
+    match ty {
+        Type::Real => "Real",
+        Type::Integer | Type::Enumeration(_) => "Integer",
+    }
+}
 
 /// Co-simulation capability flags (`<CoSimulation>` attributes). Each `true` here is a
 /// capability the exports implement.
@@ -100,8 +130,8 @@ fn compute_guid(kind: ModelKind) -> String {
         LOG_CATEGORIES
     );
     crate::fmu::describe_shared(&mut text);
-    for v in variables::variables(kind) {
-        let _ = write!(text, "{v:?}{:?}|", v.start());
+    for v in variables(kind) {
+        let _ = write!(text, "{v:?}{:?}{}|", v.start(), element(v.ty));
     }
     crate::fmu::uuid_of(&text)
 }

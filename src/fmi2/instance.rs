@@ -445,7 +445,8 @@ impl Instance {
     }
 
     fn lookup_all(&self, vrs: &[u32]) -> CallResult<Vec<&'static Variable>> {
-        vrs.iter().map(|&vr| self.core.lookup(vr)).collect()
+        let kind = self.kind();
+        vrs.iter().map(|&vr| lookup(kind, vr)).collect()
     }
 
     /// fmi2GetRealOutputDerivatives (orders up to 1).
@@ -470,11 +471,7 @@ impl Instance {
     ) -> CallResult {
         let kind = self.kind();
         self.core.set_input_derivatives(vrs.len(), |k| {
-            Ok((
-                crate::fmu::core::lookup(kind, vrs[k])?,
-                i64::from(orders[k]),
-                values[k],
-            ))
+            Ok((lookup(kind, vrs[k])?, i64::from(orders[k]), values[k]))
         })
     }
 
@@ -523,14 +520,32 @@ fn function_name(want: Type, verb: &str) -> &'static str {
     }
 }
 
-/// The variable `vr` of `kind`, of type `want` (Integer also reaches enumerations).
+/// The variable of `kind` with value reference `vr` among those the FMI 2.0 model description
+/// declares ([`description::declares`]): the independent variable's value reference is
+/// unknown here, as to every importer that reads the description.
+fn lookup(kind: ModelKind, vr: fmi2ValueReference) -> CallResult<&'static Variable> {
+    let var = crate::fmu::core::lookup(kind, vr)?;
+    if description::declares(var) {
+        Ok(var)
+    } else {
+        Err(Fail::error(format!(
+            "unknown value reference {vr} (no variable of {} has it in FMI 2.0, which declares \
+             no independent variable; in co-simulation fmi2GetRealStatus(fmi2LastSuccessfulTime) \
+             gives the time)",
+            kind.identifier()
+        )))
+    }
+}
+
+/// The variable `vr` of `kind`, of type `want` (Integer also reaches enumerations, which FMI
+/// 2.0 declares Integer).
 fn typed(
     kind: ModelKind,
     vr: fmi2ValueReference,
     want: Type,
     function: &str,
 ) -> CallResult<&'static Variable> {
-    let var = crate::fmu::core::lookup(kind, vr)?;
+    let var = lookup(kind, vr)?;
     let ok = match want {
         Type::Real => var.ty == Type::Real,
         _ => matches!(var.ty, Type::Integer | Type::Enumeration(_)),

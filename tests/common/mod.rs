@@ -5,7 +5,7 @@
 use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::description::guid;
 use rp_fmu::fmi2::exports::*;
-use rp_fmu::variables::{self, ModelKind};
+use rp_fmu::variables::ModelKind;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
 
@@ -135,8 +135,9 @@ impl Fmu {
         Fmu { c, log, kind }
     }
 
+    /// The value reference of `name` among the variables FMI 2.0 declares.
     pub fn vr(&self, name: &str) -> u32 {
-        variables::variables(self.kind)
+        rp_fmu::fmi2::description::variables(self.kind)
             .find(|v| v.name == name)
             .unwrap_or_else(|| panic!("no variable {name}"))
             .vr
@@ -150,6 +151,15 @@ impl Fmu {
     pub fn set_int(&self, name: &str, v: i32) -> fmi2Status {
         let vr = self.vr(name);
         unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
+    }
+
+    /// The instance's time: fmi2GetRealStatus(fmi2LastSuccessfulTime) (co-simulation; FMI
+    /// 2.0 declares no variable `time`).
+    pub fn time(&self) -> f64 {
+        let mut t = f64::NAN;
+        let s = unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) };
+        assert_eq!(s, fmi2OK, "time: {:?}", self.log.take());
+        t
     }
 
     pub fn get(&self, name: &str) -> f64 {

@@ -258,42 +258,6 @@ def speed_error(run_result: dict, key: str, ref: dict) -> float:
     return float(np.max(np.abs(y - y_ref[1:])) / np.max(np.abs(y_ref)))
 
 
-def retype_supply_modes(src: str, dst: str) -> int:
-    """Copies an FMU, declaring every SupplyMode Enumeration (supply.mode, and RPRobot's and
-    RPAxes's rot.supply.mode) as Integer with the same range and start, as retype_supply_mode
-    does for one; returns how many it retyped."""
-    import re
-
-    pattern = re.compile(r'<Enumeration declaredType="SupplyMode" min="1" max="5" start="(\d)"/>')
-    count = 0
-    with zipfile.ZipFile(src) as zi, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zo:
-        for info in zi.infolist():
-            data = zi.read(info.filename)
-            if info.filename == "modelDescription.xml":
-                text, count = pattern.subn(r'<Integer min="1" max="5" start="\1"/>', data.decode("utf-8"))
-                data = text.encode("utf-8")
-            zo.writestr(info, data)
-    return count
-
-
-def retype_supply_mode(src: str, dst: str) -> None:
-    """Copies an RPDrive or RPSystem FMU, declaring supply.mode as Integer instead of
-    Enumeration in its modelDescription.xml (nothing else changes: an Enumeration is an
-    fmi2Integer on the C side, and the GUID attribute stays). libcosim and ecos drop
-    Enumeration variables from an FMU's interface, so without this neither can select the
-    external supply."""
-    old = '<Enumeration declaredType="SupplyMode" min="1" max="5" start="1"/>'
-    new = '<Integer min="1" max="5" start="1"/>'
-    with zipfile.ZipFile(src) as zi, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zo:
-        for info in zi.infolist():
-            data = zi.read(info.filename)
-            if info.filename == "modelDescription.xml":
-                text = data.decode("utf-8")
-                assert text.count(old) == 1, f"{src}: supply.mode is not declared as expected"
-                data = text.replace(old, new).encode("utf-8")
-            zo.writestr(info, data)
-
-
 # ------------------------------------------------------------------------------ child side
 
 def task_m_residual(fmu: str) -> dict:
@@ -559,6 +523,122 @@ def task_ecos(models: dict | None = None, ssp: str | None = None, parameters: di
             except subprocess.TimeoutExpired:
                 boot.kill()
                 boot.wait()
+
+
+INTERFACE_STEPS = 10
+
+
+def settable(fmu: str) -> list[dict]:
+    """The parameters and inputs of an FMU's model description, each with the value the
+    interface check sets: an Integer (or Enumeration) parameter a value of its range other
+    than its default (so that a read-back shows the master really set it), a Real its start
+    value, an input 0."""
+    from fmpy import read_model_description
+
+    out = []
+    for v in read_model_description(fmu, validate=False).modelVariables:
+        if v.causality not in ("parameter", "input"):
+            continue
+        real = v.type in ("Real", "Float64")
+        if real:
+            value = float(v.start)
+        else:
+            start, lo, hi = int(v.start), int(v.min), int(v.max)
+            value = start + 1 if start < hi else lo
+        out.append({"name": v.name, "type": v.type, "causality": v.causality, "real": real, "value": value})
+    return out
+
+
+def task_libcosim_interfaces(models: dict) -> dict:
+    """Loads every FMU of `models` {instance: path} into one libcosim execution, lists the
+    variables libcosim sees against each description's parameters and inputs, sets each one it
+    sees (real_initial_value / integer_initial_value), runs INTERFACE_STEPS steps of STEP and
+    reads every one back. The report is JSON: per instance the declared names, the missing
+    ones, the ones read back with another value, and how many variables libcosim lists."""
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimSlave import CosimLocalSlave
+
+    log_output_level(CosimLogLevel.WARNING)
+    causality = {"parameter": CosimVariableCausality.PARAMETER.value, "input": CosimVariableCausality.INPUT.value}
+    ex = CosimExecution.from_step_size(STEP_NS)
+    observer = CosimObserver.create_last_value()
+    ex.add_observer(observer)
+    report, plan = {}, []
+    for inst, path in models.items():
+        i = ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=inst))
+        if i is None or i < 0:
+            raise RuntimeError(f"libcosim: add_local_slave({path}) returned {i}")
+        seen = {v.name.decode(): v for v in ex.slave_variables(i)}
+        declared = settable(path)
+        missing = []
+        for d in declared:
+            v = seen.get(d["name"])
+            ty = CosimVariableType.REAL.value if d["real"] else CosimVariableType.INTEGER.value
+            if v is None or v.type != ty or v.causality != causality[d["causality"]]:
+                missing.append(d["name"])
+                continue
+            ok = (ex.real_initial_value(i, v.reference, d["value"]) if d["real"]
+                  else ex.integer_initial_value(i, v.reference, d["value"]))
+            if not ok:
+                raise RuntimeError(f"libcosim: the initial value of {inst}::{d['name']} was refused")
+            plan.append((inst, i, v.reference, d))
+        report[inst] = {"declared": [d["name"] for d in declared], "missing": missing, "listed": len(seen),
+                        "differ": [], "enumerations": [d["name"] for d in declared if d["type"] == "Enumeration"]}
+    for k in range(INTERFACE_STEPS):
+        if not ex.step():
+            raise RuntimeError(f"libcosim: step {k} failed")
+    for inst, i, ref, d in plan:
+        got = (observer.last_real_values(i, [ref]) if d["real"] else observer.last_integer_values(i, [ref]))[0]
+        # An input is read back only if it is a parameter: its value is the master's own.
+        if d["causality"] == "parameter" and got != d["value"]:
+            report[inst]["differ"].append(f"{d['name']}: {got} (set {d['value']})")
+    return {"report": json.dumps(report), "current_time_ns": int(ex.status().current_time)}
+
+
+def task_ecos_interfaces(models: dict) -> dict:
+    """Loads every FMU of `models` {instance: path} into one ecos simulation, sets every
+    parameter and input of each description through one parameter set, initializes, asks ecos
+    for each of them (get_real / get_integer: ecos raises for a name it does not have), runs
+    INTERFACE_STEPS steps of STEP. The report is JSON, as task_libcosim_interfaces's."""
+    from ecospy import EcosLib, EcosSimulation, EcosSimulationStructure
+
+    EcosLib.set_log_level("warn")
+    ss = EcosSimulationStructure()
+    declared = {}
+    values = {}
+    for inst, path in models.items():
+        ss.add_model(inst, path)
+        declared[inst] = settable(path)
+        for d in declared[inst]:
+            values[f"{inst}::{d['name']}"] = d["value"]
+    if not ss.add_parameter_set("all", values):
+        raise RuntimeError(f"ecos: add_parameter_set failed: {EcosLib.get_last_error()}")
+    report = {}
+    with EcosSimulation(structure=ss, step_size=STEP) as sim:
+        if not sim.init(parameter_set="all"):
+            raise RuntimeError(f"ecos: init failed: {EcosLib.get_last_error()}")
+        for inst, ds in declared.items():
+            missing, differ = [], []
+            for d in ds:
+                ident = f"{inst}::{d['name']}"
+                try:
+                    got = sim.get_real(ident) if d["real"] else sim.get_integer(ident)
+                except Exception as e:  # ecos has no such property
+                    print(f"ecos: {ident}: {e}")
+                    missing.append(d["name"])
+                    continue
+                if got != d["value"]:
+                    differ.append(f"{d['name']}: {got} (set {d['value']})")
+            report[inst] = {"declared": [d["name"] for d in ds], "missing": missing, "differ": differ,
+                            "enumerations": [d["name"] for d in ds if d["type"] == "Enumeration"]}
+        for _ in range(INTERFACE_STEPS):
+            sim.step()
+        t = sim.get_time()
+        sim.terminate()
+    return {"report": json.dumps(report), "time": t}
 
 
 def task_container(drive: str, arm: str, f: float, m_residual: float, workdir: str) -> dict:

@@ -7,12 +7,8 @@ must settle at the synchronous speed 2 pi 30 / 4 = 47.12 rad/s (450 r/min).
 The drive's own supply.f is set to 50 Hz in these runs: the speed can only come out at
 450 r/min if the drive runs on the controller's voltages.
 
-libcosim and ecos drop Enumeration variables from an FMU's interface (libcosim logs "FMI 2.0
-Enumeration variable type not supported, variable with name supply.mode will be ignored";
-ecos answers "No int property drive::supply.mode found!"), so neither can select the external
-supply of the FMU as built. The runs use a copy whose modelDescription.xml declares
-supply.mode as Integer (cosim_engines.retype_supply_mode), which is the same fmi2Integer on the
-C side.
+The drive is the FMU as built: FMI 2.0 declares supply.mode Integer, so both masters set it
+(libcosim and ecos drop FMI 2.0 Enumeration variables from an FMU's interface).
 """
 
 from __future__ import annotations
@@ -26,7 +22,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from cosim_engines import _pythonfmu_models, retype_supply_mode, shared
+from cosim_engines import _pythonfmu_models, shared
 from rp_helpers import result_of, start_simulation
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -46,10 +42,8 @@ def controller(tmp_path_factory) -> pathlib.Path:
 
 
 @pytest.fixture(scope="module")
-def drive(fmu_dir, tmp_path_factory) -> pathlib.Path:
-    out = tmp_path_factory.mktemp("drive") / "RPDrive.fmu"
-    retype_supply_mode(str(fmu_dir / "RPDrive.fmu"), str(out))
-    return out
+def drive(fmu_dir) -> pathlib.Path:
+    return fmu_dir / "RPDrive.fmu"
 
 
 @pytest.fixture(scope="module")

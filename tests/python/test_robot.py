@@ -4,11 +4,11 @@ the screw and the slider) + FlexibleArm, connected as docs/robot.md says (the fr
 and the base's accelerations to the arm, the arm's reaction and its state-dependent inertia
 to the drive, the arm's rigid share as the drive's payload read from the arm FMU), reproduce
 RPRobot's peak tip deflection (FMPy) within 1 % for a rotation start, a translation start and
-both at once; and so does the SSP package of `fmu-build ssp --drive RPAxes`.
+both at once; and so does the SSP package of `fmu-build ssp --drive RPAxes`, with the two
+supply modes bound in its parameter set.
 
-libcosim and ecos drop Enumeration variables from an FMU's interface, so the runs that start
-motor 1 use a copy of RPAxes whose two SupplyMode enumerations are declared Integer
-(retype_supply_modes), set as integers; the translation start is RPAxes's default.
+The FMUs are used as built: FMI 2.0 declares the modes Integer, which both masters see, so they
+are set as integers through the masters' APIs and bound as ssv:Integer in the package.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import zipfile
 import pytest
 
 from cosim_engines import (
-    ROBOT_COUPLING, ROBOT_PAYLOAD, ROBOT_STARTS, fmu_build, peak, retype_supply_modes, shared, start,
+    ROBOT_COUPLING, ROBOT_PAYLOAD, ROBOT_STARTS, fmu_build, peak, shared, start,
 )
 
 ENGINES = ("libcosim", "ecos")
@@ -28,13 +28,6 @@ NS = {
     "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
     "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
 }
-
-
-@pytest.fixture(scope="module")
-def retyped(fmu_dir, tmp_path_factory):
-    path = tmp_path_factory.mktemp("robot") / "RPAxes.fmu"
-    assert retype_supply_modes(str(fmu_dir / "RPAxes.fmu"), str(path)) == 2
-    return path
 
 
 @pytest.fixture(scope="module")
@@ -51,9 +44,9 @@ def reference(fmu_dir):
     return {name: j.result() for name, j in jobs.items()}
 
 
-def split_job(fmu_dir, retyped, payload, engine: str, case: str):
+def split_job(fmu_dir, payload, engine: str, case: str):
     trans, rot = ROBOT_STARTS[case]
-    models = {"axes": str(retyped), "arm": str(fmu_dir / "FlexibleArm.fmu")}
+    models = {"axes": str(fmu_dir / "RPAxes.fmu"), "arm": str(fmu_dir / "FlexibleArm.fmu")}
     reals = {f"axes::{to}": payload[src] for src, to in ROBOT_PAYLOAD}
     modes = {"axes::supply.mode": trans, "axes::rot.supply.mode": rot}
     readback = [f"axes::{to}" for _, to in ROBOT_PAYLOAD] + list(modes)
@@ -65,8 +58,8 @@ def split_job(fmu_dir, retyped, payload, engine: str, case: str):
 
 
 @pytest.fixture(scope="module")
-def jobs(fmu_dir, retyped, payload, reference):
-    return {(engine, case): split_job(fmu_dir, retyped, payload, engine, case)
+def jobs(fmu_dir, payload, reference):
+    return {(engine, case): split_job(fmu_dir, payload, engine, case)
             for engine in ENGINES for case in ROBOT_STARTS}
 
 
@@ -106,43 +99,24 @@ def test_engines_agree_on_the_split(jobs):
         assert peak(a) == pytest.approx(peak(b), rel=1e-6)
 
 
-def with_supply_modes(src, dst, retyped, trans: int, rot: int) -> None:
-    """Copies an SSP of RPAxes + FlexibleArm with the retyped RPAxes inside and the two supply
-    modes bound as integers in the drive's parameter set (what `fmu-build ssp` refuses for the
-    Enumerations that the masters drop)."""
-    with zipfile.ZipFile(src) as zi, zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as zo:
-        for info in zi.infolist():
-            data = zi.read(info.filename)
-            if info.filename == "resources/RPAxes.fmu":
-                data = retyped.read_bytes()
-            elif info.filename == "SystemStructure.ssd":
-                text = data.decode("utf-8")
-                params = "".join(f'<ssv:Parameter name="{n}"><ssv:Integer value="{v}"/></ssv:Parameter>'
-                                 for n, v in (("supply.mode", trans), ("rot.supply.mode", rot)))
-                connectors = "".join(f'<ssd:Connector name="{n}" kind="parameter"><ssc:Integer/></ssd:Connector>'
-                                     for n in ("supply.mode", "rot.supply.mode"))
-                head, tail = text.split('<ssd:Component name="arm"', 1)
-                head = head.replace("</ssv:Parameters>", params + "</ssv:Parameters>", 1)
-                head = head.replace("</ssd:Connectors>", connectors + "</ssd:Connectors>", 1)
-                data = (head + '<ssd:Component name="arm"' + tail).encode("utf-8")
-            zo.writestr(info, data)
-
-
 @pytest.fixture(scope="module")
-def ssp_packages(fmu_dir, retyped, tmp_path_factory):
+def ssp_packages(fmu_dir, tmp_path_factory):
+    """`fmu-build ssp --drive RPAxes` per start, the supply modes bound with --set-drive: the
+    package is all a master gets (the FMUs inside are the built ones)."""
     d = tmp_path_factory.mktemp("robot_ssp")
-    base = d / "RPAxesArm.ssp"
-    proc = fmu_build("ssp", "--fmus", fmu_dir, "--drive", "RPAxes", "--out", base)
-    print(proc.stdout)
-    out = {"translation": base}
-    for case in ("rotation", "both"):
+    out = {}
+    for case, (trans, rot) in ROBOT_STARTS.items():
         out[case] = d / f"RPAxesArm_{case}.ssp"
-        with_supply_modes(base, out[case], retyped, *ROBOT_STARTS[case])
+        proc = fmu_build("ssp", "--fmus", fmu_dir, "--drive", "RPAxes", "--out", out[case],
+                         "--set-drive", f"supply.mode={trans}", "--set-drive", f"rot.supply.mode={rot}")
+        print(proc.stdout)
     return out
 
 
-def test_ssp_connects_and_binds_the_whole_robot(ssp_packages, payload):
-    with zipfile.ZipFile(ssp_packages["translation"]) as z:
+def test_ssp_connects_and_binds_the_whole_robot(ssp_packages, payload, fmu_dir):
+    with zipfile.ZipFile(ssp_packages["rotation"]) as z:
+        for model in ("RPAxes", "FlexibleArm"):
+            assert z.read(f"resources/{model}.fmu") == (fmu_dir / f"{model}.fmu").read_bytes()
         assert z.namelist() == ["SystemStructure.ssd", "resources/RPAxes.fmu", "resources/FlexibleArm.fmu"]
         root = ET.fromstring(z.read("SystemStructure.ssd"))
     conns = [(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
@@ -155,20 +129,28 @@ def test_ssp_connects_and_binds_the_whole_robot(ssp_packages, payload):
     assert sorted(conns) == sorted(want)
     drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='drive']", NS)
     pset = drive.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
-    values = {p.get("name"): float(p.find("ssv:Real", NS).get("value"))
+    values = {p.get("name"): (p.find("ssv:Real", NS), p.find("ssv:Integer", NS))
               for p in pset.findall("ssv:Parameters/ssv:Parameter", NS)}
     for src, to in ROBOT_PAYLOAD:
-        assert values[to] == payload[src]
+        assert float(values[to][0].get("value")) == payload[src]
+    trans, rot = ROBOT_STARTS["rotation"]
+    assert values["supply.mode"][1].get("value") == str(trans)
+    assert values["rot.supply.mode"][1].get("value") == str(rot)
 
 
 @pytest.mark.parametrize("case", list(ROBOT_STARTS))
 @pytest.mark.parametrize("engine", ENGINES)
 def test_ssp_reproduces_rprobot(ssp_packages, reference, engine, case):
     record = ["arm::arm.w_tip", "drive::rot.phi"]
+    readback = ["drive::supply.mode", "drive::rot.supply.mode"]
     if engine == "libcosim":
-        r = shared("libcosim", ssp=str(ssp_packages[case]), step_from_ssp=True, record=record).result()
+        r = shared("libcosim", ssp=str(ssp_packages[case]), step_from_ssp=True, record=record,
+                   readback=readback).result()
     else:
-        r = shared("ecos", ssp=str(ssp_packages[case]), parameter_set="initialValues", record=record).result()
+        r = shared("ecos", ssp=str(ssp_packages[case]), parameter_set="initialValues", record=record,
+                   readback=readback).result()
+    # The package's bindings reached the drive.
+    assert (r["readback:drive::supply.mode"], r["readback:drive::rot.supply.mode"]) == ROBOT_STARTS[case]
     split, whole = peak(r["arm::arm.w_tip"]), peak(reference[case]["arm.w_tip"])
     rel = split / whole - 1
     print(f"{engine} from SSP, {case} start: peak |arm.w_tip| {split * 1e3:.4f} mm ({rel:+.3%} against RPRobot)")

@@ -113,8 +113,16 @@ def test_engine_runs_the_ssp_like_the_hand_built_system(jobs, ref, engine, f):
     assert diff <= 1e-9 * peak(w_api)
 
 
-def test_enumeration_parameters_are_refused(fmu_dir, tmp_path):
-    proc = fmu_build("ssp", "--fmus", fmu_dir, "--out", tmp_path / "x.ssp", "--set-drive", "supply.mode=2", check=False)
-    assert proc.returncode == 1
-    assert "Enumeration" in proc.stderr
-    assert not (tmp_path / "x.ssp").exists()
+def test_the_modes_are_bound_as_integers(fmu_dir, tmp_path):
+    """The modes are Integer variables in FMI 2.0, so the package binds them as Integers, which
+    both masters apply (test_robot.py runs such a package)."""
+    path = tmp_path / "x.ssp"
+    fmu_build("ssp", "--fmus", fmu_dir, "--out", path, "--set-drive", "supply.mode=2")
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='drive']", NS)
+    connector = drive.find("ssd:Connectors/ssd:Connector[@name='supply.mode']", NS)
+    assert connector.get("kind") == "parameter" and connector.find("ssc:Integer", NS) is not None
+    pset = drive.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+    [mode] = [p for p in pset.findall("ssv:Parameters/ssv:Parameter", NS) if p.get("name") == "supply.mode"]
+    assert mode.find("ssv:Integer", NS).get("value") == "2"

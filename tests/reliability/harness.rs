@@ -8,6 +8,7 @@
 pub use crate::common::{deserialize, free_state, get_state, serialize};
 use crate::common::{Fmu, Message};
 use fmi_sys::fmi2::*;
+use rp_fmu::fmi2::description as fmi2;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::fmi2::instance::{Instance, State};
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variability, Variable};
@@ -308,7 +309,7 @@ pub fn sim_state(fmu: &Fmu) -> rp_fmu::model::State {
 // -- Variables of a model ---------------------------------------------------------------------
 
 pub fn find(kind: ModelKind, pred: impl Fn(&Variable) -> bool) -> Option<&'static Variable> {
-    variables::variables(kind).find(|v| pred(v))
+    fmi2::variables(kind).find(|v| pred(v))
 }
 
 pub fn named(kind: ModelKind, name: &str) -> Option<&'static Variable> {
@@ -320,21 +321,21 @@ pub fn has_motor(kind: ModelKind) -> bool {
 }
 
 pub fn outputs(kind: ModelKind) -> Vec<u32> {
-    variables::variables(kind)
+    fmi2::variables(kind)
         .filter(|v| v.causality == Causality::Output)
         .map(|v| v.vr)
         .collect()
 }
 
 pub fn reals(kind: ModelKind) -> Vec<u32> {
-    variables::variables(kind)
+    fmi2::variables(kind)
         .filter(|v| v.ty == Type::Real)
         .map(|v| v.vr)
         .collect()
 }
 
 pub fn ints(kind: ModelKind) -> Vec<u32> {
-    variables::variables(kind)
+    fmi2::variables(kind)
         .filter(|v| is_int(v))
         .map(|v| v.vr)
         .collect()
@@ -353,9 +354,10 @@ pub fn foreign_vr(kind: ModelKind) -> u32 {
         .expect("every model lacks some variable of another")
 }
 
-/// Value references no model has, plus one of another model.
+/// Value references no model has, plus one of another model and the independent variable's
+/// (which FMI 2.0 does not declare).
 pub fn garbage_vrs(kind: ModelKind) -> Vec<u32> {
-    vec![99_999, u32::MAX, 1_000_000, 299, foreign_vr(kind)]
+    vec![99_999, u32::MAX, 1_000_000, 299, foreign_vr(kind), 0]
 }
 
 /// Whether the message list holds one with `status` that names `function`.

@@ -253,7 +253,7 @@ impl Run<'_> {
     }
 
     fn var(&self, vr: u32) -> Option<&'static Variable> {
-        variables::by_vr(self.kind(), vr)
+        variables::by_vr(self.kind(), vr).filter(|v| rp_fmu::fmi2::description::declares(v))
     }
 
     fn allowed(&self, api: Api) -> bool {
@@ -988,7 +988,7 @@ impl Run<'_> {
     fn advance(&mut self, v: u8) -> R {
         use State::*;
         let index_of = |vr: u32| self.pool.iter().position(|p| *p == vr).unwrap() as u16;
-        let inputs: Vec<u16> = variables::variables(self.kind())
+        let inputs: Vec<u16> = rp_fmu::fmi2::description::variables(self.kind())
             .filter(|v| v.causality == Causality::Input)
             .map(|v| index_of(v.vr))
             .collect();
@@ -1045,7 +1045,9 @@ impl Run<'_> {
 
 /// The model's value references, then garbage.
 fn pool(kind: ModelKind) -> Vec<u32> {
-    let mut v: Vec<u32> = variables::variables(kind).map(|v| v.vr).collect();
+    let mut v: Vec<u32> = rp_fmu::fmi2::description::variables(kind)
+        .map(|v| v.vr)
+        .collect();
     v.extend(garbage_vrs(kind));
     v
 }

@@ -10,6 +10,7 @@ use super::related::{self, Run};
 use super::{schematic, terminals, xml};
 use crate::plot::{Figure, Panel, Series};
 use fmu_host::Standard;
+use rp_fmu::fmi2::description as fmi2;
 use rp_fmu::fmu::{Core, DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variable};
 
@@ -246,7 +247,7 @@ fn parameters(h: &mut String, kind: ModelKind) {
     }
 }
 
-fn interface(h: &mut String, kind: ModelKind) {
+fn interface(h: &mut String, kind: ModelKind, standard: Standard) {
     *h += "<h2 id=\"variables\">Inputs and outputs</h2>\n";
     table_head(h, &["name", "causality", "unit", "description"]);
     for v in variables::variables(kind)
@@ -264,11 +265,18 @@ fn interface(h: &mut String, kind: ModelKind) {
     }
     *h += "</tbody>\n</table>\n";
     *h += "<p>Inputs start at 0 and hold over a communication step. ";
-    *h += "The time and the model-exchange states and derivatives are listed below.</p>\n";
-    *h += "<h3 id=\"states\">Time, states and derivatives</h3>\n";
+    let declared = |v: &Variable| standard == Standard::Fmi3 || fmi2::declares(v);
+    if standard == Standard::Fmi3 {
+        *h += "The time and the model-exchange states and derivatives are listed below.</p>\n";
+        *h += "<h3 id=\"states\">Time, states and derivatives</h3>\n";
+    } else {
+        *h += "The model-exchange states and derivatives are listed below; FMI 2.0 declares \
+               no independent variable (the time is implicit).</p>\n";
+        *h += "<h3 id=\"states\">States and derivatives</h3>\n";
+    }
     table_head(h, &["name", "causality", "unit", "description"]);
     for v in variables::variables(kind)
-        .filter(|v| matches!(v.causality, Causality::Local | Causality::Independent))
+        .filter(|v| matches!(v.causality, Causality::Local | Causality::Independent) && declared(v))
     {
         row(
             h,
@@ -286,6 +294,10 @@ fn interface(h: &mut String, kind: ModelKind) {
             "<h3 id=\"enum-{0}\">Enumeration {0}</h3>\n",
             escape_html(en.name)
         );
+        if standard == Standard::Fmi2 {
+            *h += "<p>Declared Integer in FMI 2.0 (with this range), so that masters that drop \
+                   FMI 2.0 Enumeration variables set it too; set it by value.</p>\n";
+        }
         table_head(h, &["value", "name", "description"]);
         for (name, value, text) in en.items {
             row(
@@ -452,7 +464,7 @@ pub fn page(kind: ModelKind, standard: Standard, token: &str, runs: &[Run]) -> S
     h += "\n<figcaption>The parts of the model and the variables at its ports.</figcaption>\n</figure>\n";
     equations(&mut h, entry);
     parameters(&mut h, kind);
-    interface(&mut h, kind);
+    interface(&mut h, kind, standard);
     experiments(&mut h, kind, runs);
     if standard == Standard::Fmi3 {
         terminals_section(&mut h, kind);

@@ -138,7 +138,12 @@ pub fn page(kind: ModelKind) -> String {
     }
     s += "The value references are those of the FMI 2.0 model description; in FMI 3.0 an \
           array (`arm.w_mode`, `arm.f`, `arm.q`, `arm.qd` and their derivatives) has its first \
-          element's.\n";
+          element's. FMI 3.0 declares the modes as the Enumerations above and the independent \
+          variable `time` (value reference 0); FMI 2.0 declares the modes as Integer variables \
+          with the same values and range (each one's description names the items) and no \
+          independent variable: libcosim and ecos skip FMI 2.0 Enumeration variables, and FMI \
+          Library, libcosim's reader, logs an error for an FMI 2.0 independent variable \
+          ([the tools](../tools.md)).\n";
     s
 }
 

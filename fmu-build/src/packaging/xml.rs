@@ -2,6 +2,9 @@
 //!
 //! The file is a rendering of [`rp_fmu::variables`] and [`rp_fmu::fmi2::description`]: no name,
 //! unit or flag is stated here, so the declaration cannot drift from the code that serves it.
+//! FMI 2.0 declares the variables of [`description::variables`] (no independent variable) and
+//! each enumeration as the type element [`description::element`] gives (Integer), so that
+//! libcosim and ecos see every parameter and input and log no error.
 
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
@@ -101,10 +104,10 @@ pub fn variability_name(v: Variability) -> &'static str {
     }
 }
 
-/// The names of the units `kind` uses (a variable's unit, or the unit of its display unit), in
+/// The units the variables `vars` use (a variable's unit, or the unit of its display unit), in
 /// [`variables::UNITS`] order.
-pub fn units_used(kind: ModelKind) -> Vec<&'static variables::Unit> {
-    let used: Vec<&str> = variables::variables(kind).filter_map(|v| v.unit).collect();
+pub fn units_used<'a>(vars: impl Iterator<Item = &'a Variable>) -> Vec<&'static variables::Unit> {
+    let used: Vec<&str> = vars.filter_map(|v| v.unit).collect();
     variables::UNITS
         .iter()
         .filter(|u| used.contains(&u.name))
@@ -175,7 +178,7 @@ pub struct OutputUnknown {
 
 /// The `<Outputs>` list of `kind`, in ModelVariables order.
 pub fn output_unknowns(kind: ModelKind) -> Vec<OutputUnknown> {
-    let vars: Vec<&Variable> = variables::variables(kind).collect();
+    let vars: Vec<&Variable> = description::variables(kind).collect();
     vars.iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
@@ -215,7 +218,7 @@ pub struct DerivativeUnknown {
 /// If a state of the model has no derivative variable or no state variable, or has several:
 /// a bug of the variable table.
 pub fn derivative_unknowns(kind: ModelKind) -> Vec<DerivativeUnknown> {
-    let vars: Vec<&Variable> = variables::variables(kind).collect();
+    let vars: Vec<&Variable> = description::variables(kind).collect();
     let one = |what: &str, i: usize, pred: &dyn Fn(&Variable) -> bool| -> usize {
         let found: Vec<usize> = (0..vars.len()).filter(|&j| pred(vars[j])).collect();
         assert!(
@@ -243,7 +246,7 @@ pub fn derivative_unknowns(kind: ModelKind) -> Vec<DerivativeUnknown> {
 /// parameter, and the continuous states and derivatives that are not outputs (locals whose
 /// `initial` defaults to calculated).
 pub fn initial_unknowns(kind: ModelKind) -> Vec<usize> {
-    let mut set: Vec<usize> = variables::variables(kind)
+    let mut set: Vec<usize> = description::variables(kind)
         .enumerate()
         .filter(|(_, v)| {
             matches!(
@@ -335,8 +338,8 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
     doc.start("fmiModelDescription", &attrs)?;
     write_model_exchange(doc, kind)?;
     write_co_simulation(doc, kind)?;
-    write_units(doc, kind)?;
-    write_types(doc, kind)?;
+    write_units(doc, &units_used(description::variables(kind)))?;
+    // No TypeDefinitions: the enumerations are declared Integer (description::element).
     write_log_categories(doc, description::LOG_CATEGORIES)?;
     write_default_experiment(doc)?;
     write_variables(doc, kind)?;
@@ -442,8 +445,8 @@ fn write_co_simulation(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
 /// The attribute names of [`variables::Unit::exponents`], in order.
 pub const BASE_UNITS: [&str; 5] = ["kg", "m", "s", "A", "rad"];
 
-pub(crate) fn write_units(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
-    let units = units_used(kind);
+/// `<UnitDefinitions>` of `units`; nothing when there are none.
+pub(crate) fn write_units(doc: &mut Doc, units: &[&variables::Unit]) -> io::Result<()> {
     if units.is_empty() {
         return Ok(());
     }
@@ -473,22 +476,6 @@ pub(crate) fn write_units(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         doc.end("Unit")?;
     }
     doc.end("UnitDefinitions")
-}
-
-fn write_types(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
-    let types = enumerations_used(kind);
-    if types.is_empty() {
-        return Ok(());
-    }
-    doc.start("TypeDefinitions", &vec![])?;
-    for e in types {
-        doc.start("SimpleType", &vec![("name", e.name.into())])?;
-        doc.start("Enumeration", &vec![])?;
-        write_items(doc, e)?;
-        doc.end("Enumeration")?;
-        doc.end("SimpleType")?;
-    }
-    doc.end("TypeDefinitions")
 }
 
 /// The `<Item>`s of an enumeration type, alike in both standards (only their parents differ).
@@ -527,7 +514,7 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         .map(|d| (d.index, d.state))
         .collect();
     doc.start("ModelVariables", &vec![])?;
-    for (i, v) in variables::variables(kind).enumerate() {
+    for (i, v) in description::variables(kind).enumerate() {
         doc.w
             .write_event(Event::Comment(quick_xml::events::BytesText::from_escaped(
                 format!(" index {} ", i + 1),
@@ -543,7 +530,7 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
             ],
         )?;
         let mut attrs: Attrs = Vec::new();
-        let element = match v.ty {
+        match v.ty {
             Type::Real => {
                 if let Some(u) = v.unit {
                     attrs.push(("unit", u.into()));
@@ -557,23 +544,14 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
                 if let Some((_, state)) = states.iter().find(|(d, _)| *d == i + 1) {
                     attrs.push(("derivative", state.to_string()));
                 }
-                "Real"
             }
             Type::Integer | Type::Enumeration(_) => {
-                if let Type::Enumeration(name) = v.ty {
-                    attrs.push(("declaredType", name.into()));
-                }
                 attrs.extend(v.min.map(|x| ("min", integer(x))));
                 attrs.extend(v.max.map(|x| ("max", integer(x))));
                 attrs.extend(v.start().map(|x| ("start", integer(x))));
-                if matches!(v.ty, Type::Integer) {
-                    "Integer"
-                } else {
-                    "Enumeration"
-                }
             }
-        };
-        doc.empty(element, &attrs)?;
+        }
+        doc.empty(description::element(v.ty), &attrs)?;
         doc.end("ScalarVariable")?;
     }
     doc.end("ModelVariables")

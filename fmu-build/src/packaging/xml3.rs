@@ -3,7 +3,7 @@
 //! [`crate::packaging::xml`] for FMI 2.0. Structure references are value references.
 
 use crate::packaging::xml::{
-    causality_name, enumerations_used, flag, header_attrs, integer, join, real, render,
+    causality_name, enumerations_used, flag, header_attrs, integer, join, real, render, units_used,
     variability_name, write_default_experiment, write_items, write_log_categories, write_units,
     Attrs, Doc,
 };
@@ -97,7 +97,7 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
         &header_attrs(kind, "3.0", identity, date),
     )?;
     write_interfaces(doc, kind)?;
-    write_units(doc, kind)?;
+    write_units(doc, &units_used(variables::variables(kind)))?;
     write_types(doc, kind)?;
     write_log_categories(doc, d3::LOG_CATEGORIES)?;
     write_default_experiment(doc)?;
