@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{5bc3b0a8-083f-c80d-6777-2e5957865cb0}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{d5556bd9-fbca-ce66-8cdf-85c808d430e7}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexibleArm" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -64,6 +64,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
         <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+        <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -115,8 +116,8 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
@@ -329,6 +330,10 @@
     <!-- index 63 -->
     <ScalarVariable name="arm.I_aa" valueReference="523" description="State-dependent rotary inertia q.(I - G) q (connect to RPAxes&apos;s payload.I_aa)" causality="output" variability="continuous">
       <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

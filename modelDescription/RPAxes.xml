@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{212a17f7-2464-b012-c660-c5fb79015cdb}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{83331bc6-bb6a-d320-b596-c3760d65e8c9}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPAxes" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPAxes" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -134,6 +134,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
         <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+        <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -225,8 +226,8 @@
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
@@ -824,6 +825,34 @@
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -859,6 +888,12 @@
       <Unknown index="164" dependencies="140 150" dependenciesKind="fixed dependent"/>
       <Unknown index="165" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="166" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="171" dependencies="43 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="44 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="137 140 141 142 150 151 155 156 167 168 169" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="138 140 141 142 150 151 155 156 167 168 169" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="176" dependencies="139 140 141 142 150 151 155 156 167 168 169" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -948,6 +983,12 @@
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

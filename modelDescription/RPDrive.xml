@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{30e39d7c-9814-3fe2-94f4-6b6eae3505b5}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{7cbeb8f4-548d-dab9-d4ba-aa21f872ee51}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -128,6 +128,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
         <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+        <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -219,8 +220,8 @@
       <Real unit="kg" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed">
@@ -494,6 +495,22 @@
     <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
       <Real unit="A/s" derivative="79"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -512,6 +529,9 @@
       <Unknown index="73" dependencies="46 72 76" dependenciesKind="fixed dependent dependent"/>
       <Unknown index="74" dependencies="47" dependenciesKind="fixed"/>
       <Unknown index="75" dependencies="47 71" dependenciesKind="fixed dependent"/>
+      <Unknown index="90" dependencies="43 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="91" dependencies="44 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="92" dependencies="45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -560,6 +580,9 @@
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{62822518-59da-7b82-407d-665654496dd9}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{8ff9a5f1-fc96-22af-d950-c179f8ac4aaf}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPRobot" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPRobot" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -153,6 +153,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
         <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+        <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -268,8 +269,8 @@
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
@@ -1039,6 +1040,34 @@
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1091,6 +1120,12 @@
       <Unknown index="213" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="214" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="215" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="220" dependencies="58 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="221" dependencies="59 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="222" dependencies="60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="223" dependencies="184 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="224" dependencies="185 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="225" dependencies="186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1243,6 +1278,12 @@
       <Unknown index="216"/>
       <Unknown index="217"/>
       <Unknown index="218"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{0f16af2d-3df3-c7e0-ae8f-58c6b3f71b59}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{aff9ef5d-672e-ce40-b1d9-c747b704a731}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -147,6 +147,7 @@
       <Enumeration>
         <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
         <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+        <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -262,8 +263,8 @@
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Enumeration declaredType="SolverMethod" min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
@@ -701,6 +702,22 @@
     <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="114"/>
     </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -727,6 +744,9 @@
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="97" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="58 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="59 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -827,6 +847,9 @@
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -251,6 +251,11 @@ pub const ENUMERATIONS: &[Enumeration] = &[
         items: &[
             ("dopri5", 1, "Dormand-Prince 5(4), 4th-order dense output"),
             ("dop853", 2, "Dormand-Prince 8(5,3), 7th-order dense output"),
+            (
+                "fixed",
+                3,
+                "classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)",
+            ),
         ],
     },
 ];
@@ -504,6 +509,8 @@ pub enum Slot {
     /// speed loop, 4 K_p of the position loop, 5 the shaper's natural frequency, 6 its damping ratio.
     ServoGain(usize),
     SolverMethod,
+    /// The fixed method's substep.
+    SolverHFixed,
     ArmMass,
     ArmResidualMass,
     ArmFrequency(usize),
@@ -536,6 +543,8 @@ pub enum Slot {
     VoltageQ,
     ServoCommand,
     ServoError,
+    /// The phase voltage k (0, 1, 2: a, b, c) the supply or the servo's inverter applies.
+    InverterU(usize),
     /// State vector component (an index of [`crate::model::State`]) that has no other variable.
     State(usize),
     /// Time derivative of state vector component i.
@@ -644,6 +653,27 @@ impl Variable {
                 Slot::XRef,
                 Slot::SpeedRef,
                 Slot::IqRef,
+            ],
+            Slot::InverterU(0) => &[Slot::VoltageA, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
+            Slot::InverterU(1) => &[Slot::VoltageB, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
+            Slot::InverterU(_) => &[Slot::VoltageC, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
+            Slot::Rot(Slot::InverterU(0)) => &[
+                Slot::Rot(&Slot::VoltageA),
+                Slot::Rot(&Slot::XRef),
+                Slot::Rot(&Slot::SpeedRef),
+                Slot::Rot(&Slot::IqRef),
+            ],
+            Slot::Rot(Slot::InverterU(1)) => &[
+                Slot::Rot(&Slot::VoltageB),
+                Slot::Rot(&Slot::XRef),
+                Slot::Rot(&Slot::SpeedRef),
+                Slot::Rot(&Slot::IqRef),
+            ],
+            Slot::Rot(Slot::InverterU(_)) => &[
+                Slot::Rot(&Slot::VoltageC),
+                Slot::Rot(&Slot::XRef),
+                Slot::Rot(&Slot::SpeedRef),
+                Slot::Rot(&Slot::IqRef),
             ],
             Slot::Rot(Slot::ServoCommand | Slot::ServoError) => &[Slot::Rot(&Slot::XRef)],
             Slot::Rot(Slot::VoltageD | Slot::VoltageQ) => &[
@@ -927,9 +957,11 @@ const SPECS: &[Spec] = &[
         "Damping ratio the shaper is tuned to"),
     Spec {
         vr: 50, name: "solver.method", ty: Type::Enumeration("SolverMethod"), causality: C::Parameter, variability: V::Fixed,
-        unit: None, display: None, range: (Some(1.0), Some(2.0)), models: EVERY, slot: Slot::SolverMethod,
-        description: "Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)",
+        unit: None, display: None, range: (Some(1.0), Some(3.0)), models: EVERY, slot: Slot::SolverMethod,
+        description: "Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates",
     },
+    param(650, "solver.h_fixed", "s", POS, EVERY, Slot::SolverHFixed,
+        "Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange"),
     real(60, "arm.m", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmMass, "Arm mass rho A L"),
     real(61, "arm.m_residual", C::CalculatedParameter, V::Fixed, Some("kg"), None, NONE, BEAM, Slot::ArmResidualMass,
         "Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base"),
@@ -960,6 +992,10 @@ const SPECS: &[Spec] = &[
         "Servo position command after shaping (mode servo, position control; else 0)"),
     output(214, "servo.error", "m", Some("mm"), MOTOR, Slot::ServoError,
         "Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)"),
+    output(651, "inverter.u_a", "V", None, MOTOR, Slot::InverterU(0),
+        "Phase a voltage applied to the winding: the servo inverter's output with the dead time's averaged error (mode servo), the V/f supply's (direct, ramp), supply.u_a (external); 0 in mode ideal"),
+    output(652, "inverter.u_b", "V", None, MOTOR, Slot::InverterU(1), "Phase b voltage applied to the winding (see inverter.u_a)"),
+    output(653, "inverter.u_c", "V", None, MOTOR, Slot::InverterU(2), "Phase c voltage applied to the winding (see inverter.u_a)"),
     output(220, "arm.w_tip", "m", Some("mm"), BEAM, Slot::TipDeflection, "Tip deflection relative to the base"),
     output(230, "arm.F_base", "N", None, BEAM, Slot::BaseForce,
         "Force of the arm's modes on the base (connect to RPDrive's slider.F_arm); depends on the arm's state only (and on base.omega)"),
@@ -1104,6 +1140,10 @@ const SPECS: &[Spec] = &[
     output(522, "arm.I_ya", "kg.m", None, TURNING, Slot::ArmInertia(3), "State-dependent inertia Gamma.q - Lambda.H q coupling a_y and alpha (connect to RPAxes's payload.I_ya)"),
     output(523, "arm.I_aa", "kg.m2", None, TURNING, Slot::ArmInertia(4), "State-dependent rotary inertia q.(I - G) q (connect to RPAxes's payload.I_aa)"),
     output(524, "tip.x", "m", Some("mm"), ROBOT, Slot::TipX, "End effector (arm tip) position in the ground frame, x"),
+    output(654, "rot.inverter.u_a", "V", None, ROT, Slot::Rot(&Slot::InverterU(0)),
+        "Motor 1's phase a voltage applied to its winding: its servo inverter's (rot.supply.mode servo), its V/f supply's (direct, ramp), rot.supply.u_a (external); 0 in mode ideal"),
+    output(655, "rot.inverter.u_b", "V", None, ROT, Slot::Rot(&Slot::InverterU(1)), "Motor 1's phase b voltage applied to its winding (see rot.inverter.u_a)"),
+    output(656, "rot.inverter.u_c", "V", None, ROT, Slot::Rot(&Slot::InverterU(2)), "Motor 1's phase c voltage applied to its winding (see rot.inverter.u_a)"),
     output(525, "tip.y", "m", Some("mm"), ROBOT, Slot::TipY, "End effector (arm tip) position in the ground frame, y"),
 ];
 
@@ -1427,6 +1467,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
         Slot::SolverMethod => p.method as i32 as f64,
+        Slot::SolverHFixed => p.h_fixed,
         _ => return None,
     })
 }
@@ -1508,6 +1549,7 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
         Slot::VoltageQ => out.u_q,
         Slot::ServoCommand => out.x_cmd,
         Slot::ServoError => out.error,
+        Slot::InverterU(k) => *out.u.get(k)?,
         _ => return None,
     })
 }
@@ -1527,6 +1569,7 @@ fn motor_output<T: Copy>(m: &MotorOutputs<T>, slot: Slot) -> Option<T> {
         Slot::VoltageQ => m.u_q,
         Slot::ServoCommand => m.x_cmd,
         Slot::ServoError => m.error,
+        Slot::InverterU(k) => *m.u.get(k)?,
         _ => return None,
     })
 }
@@ -1673,9 +1716,12 @@ pub fn set_parameter(
             Slot::SolverMethod => {
                 p.method =
                     Method::from_i32(integral(v, "solver.method")? as i32).ok_or_else(|| {
-                        format!("solver.method must be 1 (dopri5) or 2 (dop853), got {v}")
+                        format!(
+                            "solver.method must be 1 (dopri5), 2 (dop853) or 3 (fixed), got {v}"
+                        )
                     })?
             }
+            Slot::SolverHFixed => p.h_fixed = v,
             _ => return Err("not a parameter".to_string()),
         }
     }
@@ -2018,6 +2064,9 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::ServoShaperF => "choice: 0, the tuning's frequency",
         Slot::ServoShaperTuning => "choice",
         Slot::SolverMethod => "choice: fewer rhs evaluations and more accurate at tolerance 1e-6",
+        Slot::SolverHFixed => {
+            "choice: the adaptive method's accuracy at its default tolerance (3e-6 of peak), 8 to 13 x below the stability limit (docs/realtime.md)"
+        }
         Slot::MotorPsi5 | Slot::MotorPsi7 => {
             "choice: 0, the ideal sine flux (a few percent is a realistic estimate)"
         }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{f2e7762d-0e93-d551-ee41-f4e3bbf1caa0}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{5cae9075-3568-5f6c-90cc-9839e3a7e525}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -63,6 +63,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -85,7 +86,7 @@
     <Float64 name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.01"/>
     <Int32 name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed" min="1" max="6" start="3"/>
     <Float64 name="base.v0" valueReference="47" description="Base velocity step at t = 0 (ideal start of a base that is not modelled): the modes start with q_i&apos; = -Gamma_i v0" causality="parameter" variability="fixed" unit="m/s" start="0"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.f" valueReference="62" description="Natural frequencies of the bending modes (0 beyond arm.n_modes)" causality="calculatedParameter" variability="fixed" unit="Hz">
@@ -121,6 +122,7 @@
     <Float64 name="arm.I_xa" valueReference="521" description="State-dependent inertia q.H q / 2 coupling a_x and alpha (connect to RPAxes&apos;s payload.I_xa)" causality="output" variability="continuous" unit="kg.m"/>
     <Float64 name="arm.I_ya" valueReference="522" description="State-dependent inertia Gamma.q - Lambda.H q coupling a_y and alpha (connect to RPAxes&apos;s payload.I_ya)" causality="output" variability="continuous" unit="kg.m"/>
     <Float64 name="arm.I_aa" valueReference="523" description="State-dependent rotary inertia q.(I - G) q (connect to RPAxes&apos;s payload.I_aa)" causality="output" variability="continuous" unit="kg.m2"/>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>

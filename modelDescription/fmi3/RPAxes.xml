@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPAxes" instantiationToken="{7c858aff-8e71-ed11-50c0-8d8c170299a0}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPAxes" instantiationToken="{8c3e23ab-f9c5-5238-160e-ab2d1e87498c}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPAxes" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPAxes" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -125,6 +125,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -157,7 +158,7 @@
     <Float64 name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed" unit="kg" min="0" start="1.5"/>
     <Float64 name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed" unit="N.s/m" min="0" start="20"/>
     <Float64 name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed" unit="kg" min="0" start="0"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed" unit="V" min="0" start="300"/>
     <Float64 name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed" unit="A" min="0" start="10"/>
     <Float64 name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed" unit="Hz" min="0" start="1000"/>
@@ -307,6 +308,13 @@
     <Float64 name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="A"/>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
+    <Float64 name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -341,6 +349,12 @@
     <Output valueReference="514" dependencies="473 500" dependenciesKind="fixed dependent"/>
     <Output valueReference="515" dependencies="103 210 211 240 479 480 481 482 483 484 485 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
     <Output valueReference="516" dependencies="103 210 211 240 479 480 481 482 483 484 485 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
+    <Output valueReference="651" dependencies="100 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="652" dependencies="101 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="653" dependencies="102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="654" dependencies="470 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="655" dependencies="471 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="656" dependencies="472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
@@ -426,5 +440,11 @@
     <InitialUnknown valueReference="530"/>
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
+    <InitialUnknown valueReference="654"/>
+    <InitialUnknown valueReference="655"/>
+    <InitialUnknown valueReference="656"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{1eac70be-03ae-2c3d-bb86-c9908df66019}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{79538e1a-83a2-0d60-86fb-bcbeb9a3456b}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -142,6 +142,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -180,7 +181,7 @@
     <Float64 name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed" unit="Pa" min="0" start="25240000000"/>
     <Float64 name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.01"/>
     <Int32 name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed" min="1" max="6" start="3"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.f" valueReference="62" description="Natural frequencies of the bending modes (0 beyond arm.n_modes)" causality="calculatedParameter" variability="fixed" unit="Hz">
@@ -355,6 +356,13 @@
     <Float64 name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="A"/>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
+    <Float64 name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -401,6 +409,12 @@
     <Output valueReference="523" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="524" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="525" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="651" dependencies="100 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="652" dependencies="101 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="653" dependencies="102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="654" dependencies="470 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="655" dependencies="471 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="656" dependencies="472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
@@ -509,5 +523,11 @@
     <InitialUnknown valueReference="530"/>
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
+    <InitialUnknown valueReference="654"/>
+    <InitialUnknown valueReference="655"/>
+    <InitialUnknown valueReference="656"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{e25c896c-d635-92c9-3313-6f3ff7716438}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{59df6c6a-6a6e-8563-5fed-7724870e0cbf}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -136,6 +136,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -174,7 +175,7 @@
     <Float64 name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed" unit="Pa" min="0" start="25240000000"/>
     <Float64 name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.01"/>
     <Int32 name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed" min="1" max="6" start="3"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.f" valueReference="62" description="Natural frequencies of the bending modes (0 beyond arm.n_modes)" causality="calculatedParameter" variability="fixed" unit="Hz">
@@ -266,6 +267,10 @@
     <Float64 name="der(arm.qd)" valueReference="315" description="Time derivatives of arm.qd" causality="local" variability="continuous" unit="sqrt(kg).m/s2" derivative="260">
       <Dimension start="6"/>
     </Float64>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
+    <Float64 name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -286,6 +291,9 @@
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="230" dependencies="250 260" dependenciesKind="dependent dependent"/>
+    <Output valueReference="651" dependencies="100 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="652" dependencies="101 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="653" dependencies="102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
@@ -342,5 +350,8 @@
     <InitialUnknown valueReference="308"/>
     <InitialUnknown valueReference="309"/>
     <InitialUnknown valueReference="315"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -24,6 +24,8 @@ pub const MAX_COGGING_ORDER: u32 = 1000;
 pub const MAX_DEAD_TIME_SHARE: f64 = 0.1;
 /// The largest gain error of the phase-b current sensor [-].
 pub const MAX_GAIN_ERROR: f64 = 0.5;
+/// The fixed method's default substep [s] (`solver.h_fixed`).
+pub const DEFAULT_H_FIXED: f64 = 5e-5;
 
 /// How the stator is supplied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -325,6 +327,8 @@ pub struct Params {
     pub payload: Payload,
     /// Integrator of the co-simulation steps (`solver.method`); a choice, not physics.
     pub method: Method,
+    /// The fixed method's substep [s] (`solver.h_fixed`; the adaptive methods ignore it).
+    pub h_fixed: f64,
 }
 
 impl Default for Params {
@@ -429,6 +433,7 @@ impl Default for Params {
                 j: 0.0,
             },
             method: Method::Dop853,
+            h_fixed: DEFAULT_H_FIXED,
         }
     }
 }
@@ -484,6 +489,7 @@ impl Params {
         e.f64(a.v0);
         p.servo.encode(e);
         e.u8(p.method as u8);
+        e.f64(p.h_fixed);
         e.f64(p.slider.r0);
         e.u8(u8::from(a.stiffening));
         let r = &p.rot;
@@ -507,6 +513,7 @@ impl Params {
         let method = d.u8()?;
         let method = Method::from_i32(i32::from(method))
             .ok_or_else(|| format!("bad solver method {method}"))?;
+        let h_fixed = d.f64()?;
         let r0 = d.f64()?;
         let stiffening = match d.u8()? {
             0 => false,
@@ -558,6 +565,7 @@ impl Params {
                 j: payload_j,
             },
             method,
+            h_fixed,
         };
         p.validate().map_err(|e| e.to_string())?;
         Ok(p)
@@ -591,6 +599,11 @@ impl Params {
             format!("must be finite, got {}", a.v0)
         })?;
         self.servo.validate(&TRANSLATION)?;
+        check(
+            self.h_fixed.is_finite() && self.h_fixed > 0.0 && (1.0 / self.h_fixed).is_finite(),
+            "solver.h_fixed",
+            || format!("must be finite and > 0, got {}", self.h_fixed),
+        )?;
         self.validate_derived()?;
         self.validate_rotation()
     }

@@ -371,6 +371,7 @@ impl Model {
             o.torque = el.torque;
             (o.i_d, o.i_q) = servo::park(&o.i, &sin_k, &cos_k);
             (o.u_d, o.u_q) = el.u_dq;
+            o.u = el.u;
         }
         let s1 = self.shaft1(x, &PUBLIC);
         o.rot.speed = s1.speed;
@@ -387,6 +388,7 @@ impl Model {
             o.rot.torque = el.torque;
             (o.rot.i_d, o.rot.i_q) = servo::park(&o.rot.i, &sin_k, &cos_k);
             (o.rot.u_d, o.rot.u_q) = el.u_dq;
+            o.rot.u = el.u;
         }
         o.phi = x[ix::PHI];
         o.omega_f = x[ix::FRAME_W];
@@ -421,6 +423,7 @@ impl Model {
             // frame, as theirs does (Model::kinematic_outputs).
             (o.a, o.torque) = (T::default(), T::default());
             (o.i_d, o.i_q, o.u_d, o.u_q) = (T::default(), T::default(), T::default(), T::default());
+            o.u = [T::default(); 3];
         }
         o
     }

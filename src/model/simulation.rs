@@ -7,6 +7,7 @@ use super::params::Params;
 use super::scalar::Dual;
 use super::solver::dop853::Dop853;
 use super::solver::dopri5::Dopri5;
+use super::solver::rk4::Rk4;
 use super::solver::{first_non_finite, Method, SolverError, Stats, Tolerance};
 use super::system::{Inputs, Kinematic, Model, Outputs, State, Variant, NOMINALS, NX};
 
@@ -56,13 +57,15 @@ fn input<T: Copy>(inputs: &Inputs<T>, i: usize) -> T {
     *input_mut(&mut copy, i)
 }
 
-/// The integrator a simulation runs: plain data, one of the two methods.
+/// The integrator a simulation runs: plain data, one of the three methods.
 // An instance holds one; boxing would put an indirection on every step for a few kB saved.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum Integrator {
     Dopri5(Dopri5<NX>),
     Dop853(Dop853<NX>),
+    /// The fixed-step method (`solver.method = fixed`).
+    Fixed(Rk4<NX>),
 }
 
 /// `$body` with `$s` bound to the integrator inside `$integrator`, whichever method it is.
@@ -71,13 +74,27 @@ macro_rules! with {
         match $integrator {
             Integrator::Dopri5($s) => $body,
             Integrator::Dop853($s) => $body,
+            Integrator::Fixed($s) => $body,
+        }
+    };
+}
+
+/// `$body` with `$s` bound to an adaptive integrator (DOPRI5 or DOP853), `$fixed` with `$r`
+/// bound to the fixed-step one.
+macro_rules! adaptive_or_fixed {
+    ($integrator:expr, $s:ident => $body:expr, $r:ident => $fixed:expr) => {
+        match $integrator {
+            Integrator::Dopri5($s) => $body,
+            Integrator::Dop853($s) => $body,
+            Integrator::Fixed($r) => $fixed,
         }
     };
 }
 
 impl Integrator {
-    fn new(method: Method, active: std::ops::Range<usize>) -> Integrator {
-        match method {
+    /// The integrator `params.method` names (with `params.h_fixed` for the fixed method).
+    fn new(params: &Params, active: std::ops::Range<usize>) -> Integrator {
+        match params.method {
             Method::Dopri5 => {
                 let mut s = Dopri5::new();
                 s.set_active(active);
@@ -88,6 +105,11 @@ impl Integrator {
                 s.set_active(active);
                 Integrator::Dop853(s)
             }
+            Method::Fixed => {
+                let mut s = Rk4::new(params.h_fixed);
+                s.set_active(active);
+                Integrator::Fixed(s)
+            }
         }
     }
 
@@ -97,7 +119,8 @@ impl Integrator {
 
     /// Steps from its own time until it has passed or reached `t_end`, landing on every
     /// breakpoint of `model` on the way and, if `land`, on `t_end` itself; prepares the dense
-    /// output when it went past `t_end`.
+    /// output when it went past `t_end`. The fixed-step method always lands on `t_end`, in
+    /// the substeps [`Rk4::advance`] prescribes.
     fn cover<F>(
         &mut self,
         f: &mut F,
@@ -110,7 +133,7 @@ impl Integrator {
         F: FnMut(f64, &State, &mut State),
     {
         let mut steps = 0;
-        with!(self, s => {
+        adaptive_or_fixed!(self, s => {
             while s.time() < t_end {
                 let breakpoint = model.next_time_event(s.time());
                 let mut limit = if land { t_end } else { f64::INFINITY };
@@ -131,7 +154,7 @@ impl Integrator {
                 s.dense_output(f);
             }
             Ok(())
-        })
+        }, r => r.advance(f, t_end, |t| model.next_time_event(t)))
     }
 
     /// Writes the integrator's state at `t` into `x` (public order): its own if it stands
@@ -139,7 +162,7 @@ impl Integrator {
     /// others are held at the values `x` had at the last restart, so they are in `x` already,
     /// and the 1e-5 s loop saves the copy and reordering of the whole vector each call.
     fn write_state_at(&self, t: f64, x: &mut State, public: &[usize; NX]) {
-        with!(self, s => {
+        adaptive_or_fixed!(self, s => {
             if s.time() == t {
                 let state = s.state();
                 for i in s.active() {
@@ -147,6 +170,13 @@ impl Integrator {
                 }
             } else {
                 s.interpolate_each(t, |i, v| x[public[i]] = v);
+            }
+        }, r => {
+            // The fixed-step method stands where it was asked to go (or at its last good
+            // substep, which is where the simulation then stands).
+            let state = r.state();
+            for i in r.active() {
+                x[public[i]] = state[i];
             }
         })
     }
@@ -193,7 +223,7 @@ impl Simulation {
     /// integrator `params.method` ([`super::build::simulation`] builds the model too).
     pub fn new(model: Model, t0: f64, rtol: f64) -> Self {
         let x = model.initial_state();
-        let integrator = Integrator::new(model.params().method, model.packed_active());
+        let integrator = Integrator::new(model.params(), model.packed_active());
         let tol = Tolerance::from_nominals(rtol, &model.pack(&NOMINALS));
         Simulation {
             model,
@@ -295,6 +325,11 @@ impl Simulation {
     /// land on every breakpoint of the model (the end of the V/f ramp) and never span one.
     /// With input derivatives the inputs follow their Taylor polynomial from `t`, so every
     /// call restarts and lands.
+    ///
+    /// With the fixed-step method (`solver.method = fixed`) every call lands on `t_end` in
+    /// the equal substeps [`Rk4::advance`] prescribes, whatever changed: no step spans a
+    /// communication point, so what a call costs depends on its length alone (and on the
+    /// time events inside it).
     ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.
@@ -541,7 +576,7 @@ impl Simulation {
             }
             // The integrator must stand at t or ahead of it with the dense output covering t.
             let ahead = sim.integrator.time();
-            let covered = with!(&sim.integrator, s => s.covers(t));
+            let covered = adaptive_or_fixed!(&sim.integrator, s => s.covers(t), r => r.time() == t);
             if !(ahead == t || (ahead > t && covered)) {
                 return Err("the saved integrator does not continue from the saved time".into());
             }

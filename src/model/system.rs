@@ -177,6 +177,9 @@ pub struct Outputs<T = f64> {
     /// Phase voltages in the rotor frame [V].
     pub u_d: T,
     pub u_q: T,
+    /// Phase voltages applied to the winding [V]: the servo inverter's (its dead-time error
+    /// included), the supply's or the external ones; 0 in the ideal mode.
+    pub u: [T; 3],
     /// Servo position command after shaping [m] (0 outside position control).
     pub x_cmd: T,
     /// Servo following error, command minus slider position [m] (0 outside position control).
@@ -218,6 +221,8 @@ pub struct MotorOutputs<T = f64> {
     pub i_q: T,
     pub u_d: T,
     pub u_q: T,
+    /// Phase voltages applied to the winding [V] (see [`Outputs::u`]).
+    pub u: [T; 3],
     /// The servo's position command after shaping and its following error (position control;
     /// else 0).
     pub x_cmd: T,
@@ -1053,9 +1058,9 @@ impl Model {
         self.outputs_in(t, x, inputs, true)
     }
 
-    /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d` and
-    /// `u_q` (the slider acceleration and what is computed in the rotor frame), which are
-    /// left 0. (GetReal computes such outputs one by one, [`Model::kinematic_output`].)
+    /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d`,
+    /// `u_q` and `u` (the slider acceleration and what is computed in the rotor frame or with
+    /// the supply's phase), which are left 0. (GetReal computes such outputs one by one, [`Model::kinematic_output`].)
     pub fn kinematic_outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
         self.outputs_in(t, x, inputs, false)
     }
@@ -1102,20 +1107,22 @@ impl Model {
             let slope = self.flux_slope(sin_k, &cos_k);
             let t_e = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &slope);
             o.torque = self.magnetic_torque(t_e, o.theta);
-            let (u_d, u_q) = if self.servo() {
+            let (u, (u_d, u_q)) = if self.servo() {
                 let act = self.servo_action::<T, Public>(t, x, inputs, o.i, sin_k, cos_k);
                 if self.ripple.has_dead_time() {
-                    servo::park(&self.inverter_voltages(act.u, &o.i), &sin_k, &cos_k)
+                    let u = self.inverter_voltages(act.u, &o.i);
+                    (u, servo::park(&u, &sin_k, &cos_k))
                 } else {
-                    (act.u_d, act.u_q)
+                    (act.u, (act.u_d, act.u_q))
                 }
             } else {
                 let p = &self.params;
                 let u = supply::voltages(&p.supply, p.motor.psi_f, t, self.phase_offset, &inputs.u);
-                servo::park(&u, &sin_k, &cos_k)
+                (u, servo::park(&u, &sin_k, &cos_k))
             };
             (o.i_d, o.i_q) = servo::park(&o.i, &sin_k, &cos_k);
             (o.u_d, o.u_q) = (u_d, u_q);
+            o.u = u;
         }
         o
     }

@@ -16,12 +16,16 @@
 //! ODE crates seen (`ode_solvers` stores every step in a `Vec`; `diffsol` is built around its
 //! own matrix and problem types). The methods fit in [`dopri5`] and [`dop853`], over the step control and
 //! bookkeeping they share here.
+//!
+//! [`rk4`] is the third integrator, for real time: the classical Runge–Kutta method with a
+//! fixed substep, whose cost per communication step is known before the step starts.
 
 // Index loops over several arrays at once read like the method's formulas.
 #![allow(clippy::needless_range_loop)]
 
 pub mod dop853;
 pub mod dopri5;
+pub mod rk4;
 
 use super::codec::{Dec, Enc};
 use std::fmt;
@@ -34,6 +38,9 @@ pub enum Method {
     /// Dormand–Prince 8(5,3), 7th-order dense output: 12 right-hand sides a step, 3 more
     /// when the step's interior is asked for.
     Dop853 = 2,
+    /// The classical Runge–Kutta method of order 4 with the fixed substep `solver.h_fixed`
+    /// ([`rk4`]): 4 right-hand sides a substep, no step-size control (real time).
+    Fixed = 3,
 }
 
 impl Method {
@@ -42,6 +49,7 @@ impl Method {
         match v {
             1 => Some(Self::Dopri5),
             2 => Some(Self::Dop853),
+            3 => Some(Self::Fixed),
             _ => None,
         }
     }
