@@ -73,6 +73,19 @@ enum Cmd {
         /// Turn on the FMU's debug logging and print every message
         #[arg(long)]
         log: bool,
+        /// Time every DoStep (the C call alone) and print the latency distribution: median,
+        /// 99th and 99.9th percentile, maximum, max / median and max / step
+        #[arg(long)]
+        timing: bool,
+        /// DoSteps at the start left out of the distribution as warm-up (--timing; their
+        /// maximum is printed beside it)
+        #[arg(long, value_name = "N", default_value_t = 10, requires = "timing")]
+        warmup: usize,
+        /// Run the experiment N times and take each DoStep's shortest latency of the N runs
+        /// (--timing): what the machine's interruptions add to single runs is left out
+        #[arg(long, value_name = "N", default_value_t = 1, requires = "timing",
+              value_parser = clap::value_parser!(u32).range(1..))]
+        repeat: u32,
     },
     /// Co-simulate RPDrive (or RPAxes, the whole robot's drive) with FlexibleArm (each FMI
     /// 2.0 or FMI 3.0)
@@ -431,6 +444,9 @@ fn run(cli: Cli) -> Result<ExitCode> {
             output,
             csv,
             log,
+            timing,
+            warmup,
+            repeat,
         } => {
             let opts = SimOptions {
                 start,
@@ -441,10 +457,30 @@ fn run(cli: Cli) -> Result<ExitCode> {
                 outputs: output,
                 logging: log,
             };
-            let table = importer::simulate(&fmu, &opts)
-                .with_context(|| format!("simulating {}", fmu.display()))?;
+            let simulate = || {
+                importer::simulate_timed(&fmu, &opts)
+                    .with_context(|| format!("simulating {}", fmu.display()))
+            };
+            let (table, mut latencies) = simulate()?;
             summary(&table);
             save(&table, csv)?;
+            if timing {
+                for _ in 1..repeat {
+                    latencies.keep_fastest(&simulate()?.1);
+                }
+                let h = table.time.get(1).map_or(0.0, |t1| t1 - table.time[0]);
+                let h = step.unwrap_or(h);
+                match latencies.distribution(warmup) {
+                    Some(d) if repeat > 1 => {
+                        println!("{} (each DoStep's fastest of {repeat} runs)", d.report(h))
+                    }
+                    Some(d) => println!("{}", d.report(h)),
+                    None => println!(
+                        "DoStep latency: no DoStep after the {warmup} warm-up steps ({} in all)",
+                        latencies.samples.len()
+                    ),
+                }
+            }
         }
         Cmd::Cosim {
             drive,

@@ -191,6 +191,73 @@ fn run_writes_a_csv() {
 }
 
 #[test]
+fn run_times_every_dostep_and_the_fixed_step_runs_in_both_standards() {
+    // The timing report of the fixed method, FMI 2.0 and FMI 3.0 alike, each DoStep's fastest
+    // of two runs; and the two standards' results of the fixed method equal.
+    let dir = tempfile::tempdir().unwrap();
+    let mut csvs = Vec::new();
+    for (k, fmu) in [
+        common::fmu("RPSystem"),
+        common::fmu_dir().join("fmi3/RPSystem.fmu"),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let csv = dir.path().join(format!("fixed{k}.csv"));
+        let o = fmu_build(&[
+            "run",
+            fmu.to_str().unwrap(),
+            "--stop",
+            "0.02",
+            "--step",
+            "1e-4",
+            "--set",
+            "solver.method=3",
+            "--output",
+            "arm.w_tip",
+            "--output",
+            "inverter.u_a",
+            "--csv",
+            csv.to_str().unwrap(),
+            "--timing",
+            "--warmup",
+            "5",
+            "--repeat",
+            "2",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = stdout(&o);
+        assert!(
+            out.contains(
+                "DoStep latency over 195 DoSteps of 0.0001 s (the first 5 excluded as warm-up"
+            ),
+            "{out}"
+        );
+        for part in [
+            "median ",
+            "99 % ",
+            "99.9 % ",
+            "max ",
+            "max / median ",
+            "of the real-time budget",
+            "fastest of 2 runs",
+        ] {
+            assert!(out.contains(part), "{part:?} in {out}");
+        }
+        csvs.push(std::fs::read_to_string(&csv).unwrap());
+    }
+    assert_eq!(
+        csvs[0], csvs[1],
+        "FMI 2.0 and FMI 3.0 give the fixed step's results alike"
+    );
+    // --warmup and --repeat belong to --timing.
+    let fmu = common::fmu("RPSystem");
+    let o = fmu_build(&["run", fmu.to_str().unwrap(), "--repeat", "3"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(stderr(&o).contains("--timing"), "{}", stderr(&o));
+}
+
+#[test]
 fn run_refuses_an_unknown_output() {
     let fmu = common::fmu("RPSystem");
     let o = fmu_build(&["run", fmu.to_str().unwrap(), "--output", "motor.sped"]);

@@ -16,7 +16,8 @@ pub use super::instance::{Instance, Var};
 pub use super::library::file_uri;
 pub use super::log::{FmiError, LogMessage, Status};
 pub use super::run::{
-    experiment, grid, number, set_start_values, Recorder, SimOptions, StartValues, Table,
+    experiment, grid, number, set_start_values, Latencies, LatencyDistribution, Recorder,
+    SimOptions, StartValues, Table,
 };
 
 use super::library::{self, Shared};
@@ -75,6 +76,11 @@ impl Fmu {
 /// exit initialization, DoStep to the stop time) and records the chosen variables at the
 /// start and after every step.
 pub fn simulate(fmu_path: &Path, opts: &SimOptions) -> Result<Table> {
+    simulate_timed(fmu_path, opts).map(|(table, _)| table)
+}
+
+/// [`simulate`], with each DoStep's latency (the C call alone, in call order).
+pub fn simulate_timed(fmu_path: &Path, opts: &SimOptions) -> Result<(Table, Latencies)> {
     let fmu = Fmu::load(fmu_path)?;
     let md = fmu.model();
     let (start, stop, h, tol) = experiment(md, opts.start, opts.stop, opts.step, opts.tolerance);
@@ -94,10 +100,16 @@ pub fn simulate(fmu_path: &Path, opts: &SimOptions) -> Result<Table> {
     inst.enter_initialization_mode()?;
     inst.exit_initialization_mode()?;
     let mut table = Table::new(names);
+    table.reserve(steps.len() + 1);
     table.push(start, &recorder.read(&mut inst)?);
+    let mut latencies = Latencies {
+        samples: Vec::with_capacity(steps.len()),
+    };
     for (k, (t, step)) in steps.iter().enumerate() {
-        inst.do_step(*t, *step)
+        let took = inst
+            .do_step_timed(*t, *step)
             .with_context(|| format!("communication step {k} at t = {t}"))?;
+        latencies.samples.push(took.as_secs_f64());
         let now = if k + 1 < steps.len() {
             start + (k + 1) as f64 * h
         } else {
@@ -106,5 +118,5 @@ pub fn simulate(fmu_path: &Path, opts: &SimOptions) -> Result<Table> {
         table.push(now, &recorder.read(&mut inst)?);
     }
     inst.terminate()?;
-    Ok(table)
+    Ok((table, latencies))
 }

@@ -26,6 +26,7 @@ use fmi_sys::fmi3::*;
 use std::ffi::{c_int, c_void, CString};
 use std::fmt;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 extern "C" {
     fn calloc(nobj: usize, size: usize) -> *mut c_void;
@@ -465,14 +466,28 @@ impl Instance {
     /// FMU that asks to terminate the simulation, or returns early (which the host does not
     /// allow), fails the step.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
+        self.do_step_timed(t, h).map(|_| ())
+    }
+
+    /// [`Instance::do_step`], returning how long the C call took: the clock read right
+    /// before and right after it, so the host's own work (status, messages) is not in it.
+    pub fn do_step_timed(&mut self, t: f64, h: f64) -> Result<Duration> {
+        let mut took = Duration::ZERO;
+        let mut timed = |call: &mut dyn FnMut() -> c_int| {
+            let start = Instant::now();
+            let status = call();
+            took = start.elapsed();
+            status
+        };
         match &self.shared.api {
             Api::Fmi2(a) => {
                 let f = a.do_step;
                 // SAFETY: ptr is live; the arguments are plain values.
                 self.call(
                     || format!("fmi2DoStep(t = {t}, h = {h})"),
-                    || unsafe { f(self.ptr, t, h, fmi2True) },
-                )
+                    || timed(&mut || unsafe { f(self.ptr, t, h, fmi2True) }),
+                )?;
+                Ok(took)
             }
             Api::Fmi3(a) => {
                 let f = a.do_step;
@@ -481,17 +496,19 @@ impl Instance {
                 // SAFETY: ptr is live; the four out-pointers are valid slots for the call.
                 let r = self.call(
                     || format!("fmi3DoStep(t = {t}, h = {h})"),
-                    || unsafe {
-                        f(
-                            self.ptr,
-                            t,
-                            h,
-                            fmi3True,
-                            &mut event,
-                            &mut terminate,
-                            &mut early,
-                            &mut last,
-                        )
+                    || {
+                        timed(&mut || unsafe {
+                            f(
+                                self.ptr,
+                                t,
+                                h,
+                                fmi3True,
+                                &mut event,
+                                &mut terminate,
+                                &mut early,
+                                &mut last,
+                            )
+                        })
                     },
                 );
                 self.last_step = StepEnd {
@@ -508,7 +525,7 @@ impl Instance {
                     "fmi3DoStep(t = {t}, h = {h}) returned early at t = {last}, which the host \
                      did not allow"
                 );
-                Ok(())
+                Ok(took)
             }
         }
     }

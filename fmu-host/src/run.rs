@@ -1,6 +1,6 @@
 //! The pieces of a run, whatever the standard: the experiment and its communication grid,
-//! start values, the recorder that reads the chosen variables after each step, and the table
-//! it fills.
+//! start values, the recorder that reads the chosen variables after each step, the table it
+//! fills, and the DoSteps' latencies.
 
 use super::description::{Layout, ModelDescription, ScalarVariable, VarType};
 use super::instance::Instance;
@@ -27,6 +27,15 @@ impl Table {
             names,
             time: Vec::new(),
             columns,
+        }
+    }
+
+    /// Makes room for `rows` more rows, so that appending them moves no memory (a run that
+    /// times its steps keeps the host's reallocations out of the FMU's caches).
+    pub fn reserve(&mut self, rows: usize) {
+        self.time.reserve(rows);
+        for c in &mut self.columns {
+            c.reserve(rows);
         }
     }
 
@@ -267,6 +276,97 @@ pub fn set_start_values(inst: &mut Instance, values: &[(String, f64)]) -> Result
     Ok(())
 }
 
+/// How long each DoStep of a run took, in call order [s] (the C call alone, see
+/// [`Instance::do_step_timed`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Latencies {
+    /// One latency per DoStep [s].
+    pub samples: Vec<f64>,
+}
+
+/// The distribution of a run's DoStep latencies after its warm-up [s].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LatencyDistribution {
+    /// DoSteps in the distribution (the warm-up excluded).
+    pub count: usize,
+    /// The median latency [s].
+    pub median: f64,
+    /// The 99th and 99.9th percentiles (nearest rank: the smallest latency that at least that
+    /// share of the DoSteps does not exceed).
+    pub p99: f64,
+    /// The 99.9th percentile [s].
+    pub p999: f64,
+    /// The longest DoStep [s].
+    pub max: f64,
+    /// The first DoSteps left out as warm-up, and the longest of them (0 if none).
+    pub warmup: usize,
+    /// The longest warm-up DoStep [s].
+    pub warmup_max: f64,
+}
+
+impl Latencies {
+    /// Keeps each DoStep's shorter latency of this run and `other`, a run of the same
+    /// experiment: over repeated runs of a deterministic experiment, what is left of a DoStep
+    /// is its own work, without the interruptions the machine dealt it in some runs.
+    pub fn keep_fastest(&mut self, other: &Latencies) {
+        for (a, b) in self.samples.iter_mut().zip(&other.samples) {
+            *a = a.min(*b);
+        }
+    }
+
+    /// The distribution without the first `warmup` DoSteps; None if no DoStep is left.
+    pub fn distribution(&self, warmup: usize) -> Option<LatencyDistribution> {
+        let warmup = warmup.min(self.samples.len());
+        let (head, rest) = self.samples.split_at(warmup);
+        if rest.is_empty() {
+            return None;
+        }
+        let mut sorted = rest.to_vec();
+        sorted.sort_by(f64::total_cmp);
+        let n = sorted.len();
+        let rank = |p: f64| sorted[((p * n as f64).ceil() as usize).clamp(1, n) - 1];
+        Some(LatencyDistribution {
+            count: n,
+            median: rank(0.5),
+            p99: rank(0.99),
+            p999: rank(0.999),
+            max: sorted[n - 1],
+            warmup,
+            warmup_max: head.iter().copied().fold(0.0, f64::max),
+        })
+    }
+}
+
+impl LatencyDistribution {
+    /// The summary `fmu-build run --timing` prints for DoSteps of `step` [s]: the sample
+    /// count and warm-up, then median, 99 %, 99.9 %, maximum in microseconds, the maximum over
+    /// the median and the worst step's share of the real-time budget (max / step).
+    pub fn report(&self, step: f64) -> String {
+        let us = |s: f64| format!("{:.2} us", s * 1e6);
+        let warmup = if self.warmup == 0 {
+            "no warm-up excluded".to_string()
+        } else {
+            format!(
+                "the first {} excluded as warm-up (their max {})",
+                self.warmup,
+                us(self.warmup_max)
+            )
+        };
+        format!(
+            "DoStep latency over {} DoSteps of {} s ({warmup}):\n  median {}, 99 % {}, 99.9 % {}, max {}; \
+             max / median {:.1}; the worst DoStep takes {:.2} % of the real-time budget (max / step)",
+            self.count,
+            number(step),
+            us(self.median),
+            us(self.p99),
+            us(self.p999),
+            us(self.max),
+            self.max / self.median,
+            100.0 * self.max / step
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -295,5 +395,30 @@ mod tests {
         let mut t = Table::new(vec!["a.b".into()]);
         t.push(0.0, &[1.5]);
         assert_eq!(t.to_csv(), "\"time\",\"a.b\"\n0,1.5\n");
+    }
+
+    #[test]
+    fn percentiles_are_nearest_ranks_after_the_warm_up() {
+        // 1..=1000 after two warm-up samples: the median is the 500th value, the 99th
+        // percentile the 990th, the 99.9th the 999th.
+        let mut samples = vec![50.0, 70.0];
+        samples.extend((1..=1000).rev().map(f64::from));
+        let d = Latencies { samples }.distribution(2).unwrap();
+        assert_eq!(d.count, 1000);
+        assert_eq!(
+            (d.median, d.p99, d.p999, d.max),
+            (500.0, 990.0, 999.0, 1000.0)
+        );
+        assert_eq!((d.warmup, d.warmup_max), (2, 70.0));
+        assert!(Latencies::default().distribution(0).is_none());
+        let one = Latencies { samples: vec![3.0] }.distribution(5);
+        assert!(one.is_none(), "every sample is warm-up");
+        let mut a = Latencies {
+            samples: vec![1.0, 5.0, 3.0],
+        };
+        a.keep_fastest(&Latencies {
+            samples: vec![2.0, 4.0, 3.0],
+        });
+        assert_eq!(a.samples, [1.0, 4.0, 3.0]);
     }
 }
