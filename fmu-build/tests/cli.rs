@@ -234,6 +234,7 @@ fn run_times_every_dostep_and_the_fixed_step_runs_in_both_standards() {
             "{out}"
         );
         for part in [
+            "mean ",
             "median ",
             "99 % ",
             "99.9 % ",

@@ -289,6 +289,8 @@ pub struct Latencies {
 pub struct LatencyDistribution {
     /// DoSteps in the distribution (the warm-up excluded).
     pub count: usize,
+    /// The mean latency [s]: the run's cost per DoStep.
+    pub mean: f64,
     /// The median latency [s].
     pub median: f64,
     /// The 99th and 99.9th percentiles (nearest rank: the smallest latency that at least that
@@ -327,6 +329,7 @@ impl Latencies {
         let rank = |p: f64| sorted[((p * n as f64).ceil() as usize).clamp(1, n) - 1];
         Some(LatencyDistribution {
             count: n,
+            mean: rest.iter().sum::<f64>() / n as f64,
             median: rank(0.5),
             p99: rank(0.99),
             p999: rank(0.999),
@@ -339,8 +342,9 @@ impl Latencies {
 
 impl LatencyDistribution {
     /// The summary `fmu-build run --timing` prints for DoSteps of `step` [s]: the sample
-    /// count and warm-up, then median, 99 %, 99.9 %, maximum in microseconds, the maximum over
-    /// the median and the worst step's share of the real-time budget (max / step).
+    /// count and warm-up, then mean, median, 99 %, 99.9 %, maximum in microseconds, the
+    /// maximum over the median and the worst step's share of the real-time budget (max /
+    /// step).
     pub fn report(&self, step: f64) -> String {
         let us = |s: f64| format!("{:.2} us", s * 1e6);
         let warmup = if self.warmup == 0 {
@@ -353,10 +357,11 @@ impl LatencyDistribution {
             )
         };
         format!(
-            "DoStep latency over {} DoSteps of {} s ({warmup}):\n  median {}, 99 % {}, 99.9 % {}, max {}; \
-             max / median {:.1}; the worst DoStep takes {:.2} % of the real-time budget (max / step)",
+            "DoStep latency over {} DoSteps of {} s ({warmup}):\n  mean {}, median {}, 99 % {}, 99.9 % {}, \
+             max {}; max / median {:.1}; the worst DoStep takes {:.2} % of the real-time budget (max / step)",
             self.count,
             number(step),
+            us(self.mean),
             us(self.median),
             us(self.p99),
             us(self.p999),
@@ -404,7 +409,7 @@ mod tests {
         let mut samples = vec![50.0, 70.0];
         samples.extend((1..=1000).rev().map(f64::from));
         let d = Latencies { samples }.distribution(2).unwrap();
-        assert_eq!(d.count, 1000);
+        assert_eq!((d.count, d.mean), (1000, 500.5));
         assert_eq!(
             (d.median, d.p99, d.p999, d.max),
             (500.0, 990.0, 999.0, 1000.0)
