@@ -15,6 +15,11 @@
 #    measurements of the same moment; it reports medians with their spread, and repeats whole
 #    runs until two in a row agree within 10 % (options: --rounds, --agree, --max-runs).
 #
+# 4. times every DoStep of RPSystem with the adaptive default (DOP853) and with solver.method =
+#    fixed at communication steps 1e-4 and 1e-5 s (`fmu-build run --timing`, each DoStep's
+#    fastest of 5 runs): median, 99 %, 99.9 %, the worst DoStep and its share of the real-time
+#    budget (worst / step); see realtime_latency below.
+#
 # .venv-bench is made from benches/requirements.txt and reused while the stamp file in it holds
 # that file's sha256. Set PYTHON to choose the interpreter that creates it (default: python3).
 # A benchmark, not a test: it asserts nothing about times. Run it on a quiet machine: every
@@ -29,6 +34,22 @@ REQUIREMENTS=$ROOT/benches/requirements.txt
 STAMP=$VENV/.requirements.sha256
 OUT=$ROOT/target/bench
 FMU_DIR=$OUT/fmus
+
+# The real-time rows (issue 29): the latency distribution of every DoStep of $1 (an RPSystem
+# FMU), the same direct start at 50 Hz as the other rows, for both methods and both steps.
+realtime_latency() {
+    local fmu=$1 step method label
+    echo
+    echo "Real time: RPSystem (FMI 2.0), direct start at 50 Hz, 1 s; every DoStep timed around the C call, each DoStep's fastest of 5 runs (fmu-build run --timing --repeat 5)"
+    for step in 1e-4 1e-5; do
+        for method in 2 3; do
+            if [[ $method == 2 ]]; then label="adaptive (dop853)"; else label="fixed (h_fixed 5e-5)"; fi
+            echo "$label, step $step:"
+            cargo run --release -q -p fmu-build -- run "$fmu" --set supply.f=50 --set solver.method=$method \
+                --step $step --output motor.speed --timing --repeat 5 | sed -n '/^DoStep latency/,$p'
+        done
+    done
+}
 
 mkdir -p "$OUT"
 hash_of() { sha256sum "$REQUIREMENTS" | cut -d' ' -f1; }
@@ -69,3 +90,5 @@ for line in sys.stdin:
 echo "Python side (FMPy, SciPy), interleaved with native rounds" >&2
 "$VENV/bin/python" "$ROOT/benches/compare.py" --native "$OUT/native.json" --native-bin "$NATIVE_BIN" \
     --fmu "$FMU_DIR/RPSystem.fmu" "$@"
+
+realtime_latency "$FMU_DIR/RPSystem.fmu"

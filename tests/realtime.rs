@@ -8,6 +8,8 @@
 //! docs/realtime.md.
 
 mod common;
+#[path = "fmi3/harness.rs"]
+mod harness;
 
 use common::Fmu;
 use fmi_sys::fmi2::*;
@@ -476,4 +478,55 @@ fn the_robot_reports_both_motors_applied_voltages_through_the_c_abi() {
         .map(|n| fmu.get(n))
         .sum();
     assert!(sum.abs() < 1e-9 * amplitude, "a balanced supply: {sum}");
+}
+
+/// The times the FMI 3.0 intermediate-update callback saw (one test installs it).
+static UPDATES: std::sync::Mutex<Vec<f64>> = std::sync::Mutex::new(Vec::new());
+
+unsafe extern "C" fn record_update(
+    _env: *mut std::ffi::c_void,
+    t: f64,
+    _set: u8,
+    _get: u8,
+    _finished: u8,
+    _can_return_early: u8,
+    _requested: *mut u8,
+    _requested_time: *mut f64,
+) {
+    UPDATES.lock().unwrap().push(t);
+}
+
+#[test]
+fn fmi3_steps_the_fixed_method_one_substep_per_intermediate_update() {
+    use fmi_sys::fmi3::fmi3OK;
+    use rp_fmu::fmi3::exports::fmi3SetInt64;
+    let fmu = harness::Fmu3::cs_with(
+        ModelKind::RpSystem,
+        harness::CsOptions {
+            intermediate: Some(record_update),
+            ..harness::CsOptions::default()
+        },
+    );
+    let (vr, fixed_method) = (fmu.vr("solver.method"), 3i64);
+    // SAFETY: a live instance; one value reference and one value.
+    assert_eq!(
+        unsafe { fmi3SetInt64(fmu.c, &vr, 1, &fixed_method, 1) },
+        fmi3OK
+    );
+    assert_eq!(fmu.set("solver.h_fixed", 3e-5), fmi3OK);
+    fmu.init();
+    assert_eq!(fmu.step(0.0, H).0, fmi3OK, "{:?}", fmu.log.take());
+    // Substeps of h_fixed, the last one shortened onto the communication point.
+    let seen = UPDATES.lock().unwrap().clone();
+    assert_eq!(seen.len(), 4, "{seen:?}");
+    for (k, t) in seen.iter().take(3).enumerate() {
+        assert!((t - (k + 1) as f64 * 3e-5).abs() < 1e-18, "{seen:?}");
+    }
+    assert_eq!(seen[3], H);
+    // The same trajectory as the plain DoStep's equal substeps, to the order of the method.
+    let mut sim =
+        build::simulation(Variant::System, fixed(Params::default(), 3e-5), 0.0, 1e-6).unwrap();
+    sim.advance_to(H).unwrap();
+    let (a, b) = (fmu.get("motor.i_a"), sim.x()[ix::I_A]);
+    assert!((a - b).abs() < 1e-9 * b.abs(), "{a} against {b}");
 }
