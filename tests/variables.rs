@@ -171,6 +171,7 @@ fn kinematic_outputs_are_the_full_outputs_less_the_rotor_frame() {
             let mut expected = full;
             (expected.a, expected.torque) = (0.0, 0.0);
             (expected.i_d, expected.i_q, expected.u_d, expected.u_q) = (0.0, 0.0, 0.0, 0.0);
+            expected.u = [0.0; 3];
             assert_eq!(kin, expected, "{kind:?} {mode:?}");
             // Served through the table, in any order of reads within one batch.
             let mut ev = variables::Evaluated::default();
