@@ -357,10 +357,14 @@ impl LatencyDistribution {
             )
         };
         format!(
-            "DoStep latency over {} DoSteps of {} s ({warmup}):\n  mean {}, median {}, 99 % {}, 99.9 % {}, \
-             max {}; max / median {:.1}; the worst DoStep takes {:.2} % of the real-time budget (max / step)",
+            concat!(
+                "DoStep latency over {} DoSteps of {} s ({}):\n",
+                "  mean {}, median {}, 99 % {}, 99.9 % {}, max {}; max / median {:.1}; ",
+                "the worst DoStep takes {:.2} % of the real-time budget (max / step)"
+            ),
             self.count,
             number(step),
+            warmup,
             us(self.mean),
             us(self.median),
             us(self.p99),

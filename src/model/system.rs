@@ -1060,7 +1060,8 @@ impl Model {
 
     /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d`,
     /// `u_q` and `u` (the slider acceleration and what is computed in the rotor frame or with
-    /// the supply's phase), which are left 0. (GetReal computes such outputs one by one, [`Model::kinematic_output`].)
+    /// the supply's phase), which are left 0. (GetReal computes such outputs one by one,
+    /// [`Model::kinematic_output`].)
     pub fn kinematic_outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
         self.outputs_in(t, x, inputs, false)
     }
