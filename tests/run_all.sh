@@ -147,7 +147,12 @@ stage_end
 
 stage_begin build
 rm -rf "$FMU_DIR"
-cargo run --release -p fmu-build -- build --out "$FMU_DIR"
+# fmu-build itself in the test profile: cargo-test compiles the same crates in that profile, so
+# they compile once, not a second time with release's LTO and one codegen unit. The FMUs' libraries
+# are release builds whatever fmu-build's profile: it compiles them with cargo build --release.
+cargo build --profile suite -p fmu-build
+export RP_FMU_BUILD=$ROOT/target/suite/fmu-build
+"$RP_FMU_BUILD" build --out "$FMU_DIR"
 for model in RPDrive FlexibleArm RPSystem RPRobot RPAxes fmi3/RPDrive fmi3/FlexibleArm fmi3/RPSystem fmi3/RPRobot fmi3/RPAxes; do
     if [[ ! -f $FMU_DIR/$model.fmu ]]; then
         echo "error: the build did not write $FMU_DIR/$model.fmu" >&2

@@ -197,10 +197,13 @@ def coupled_job(fmu_dir, engine: str, f: float, m_residual: float, arm_uri: str 
 
 
 def fmu_build(*args, check: bool = True) -> subprocess.CompletedProcess:
-    """Runs `cargo run --release -p fmu-build -- ARGS` in the workspace (a no-op build when the
-    binary is current) and returns the finished process; with `check`, a failure is an
-    AssertionError with its output."""
-    cmd = ["cargo", "run", "--release", "--quiet", "-p", "fmu-build", "--", *map(str, args)]
+    """Runs fmu-build ARGS and returns the finished process; with `check`, a failure is an
+    AssertionError with its output. The binary is the one RP_FMU_BUILD names (tests/run_all.sh
+    builds it in the test profile, whose crates cargo-test compiles anyway), else
+    `cargo run --release -p fmu-build` in the workspace (a no-op build when it is current)."""
+    exe = os.environ.get("RP_FMU_BUILD")
+    base = [exe] if exe else ["cargo", "run", "--release", "--quiet", "-p", "fmu-build", "--"]
+    cmd = [*base, *map(str, args)]
     proc = subprocess.run(cmd, cwd=HERE.parents[1], capture_output=True, text=True,
                           stdin=subprocess.DEVNULL, timeout=TIMEOUT)
     if check and proc.returncode != 0:

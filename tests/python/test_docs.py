@@ -70,7 +70,8 @@ def commands(code: str) -> list[str]:
 
 
 def fmu_build_binary() -> Path:
-    exe = ROOT / "target" / "release" / "fmu-build"
+    """The binary RP_FMU_BUILD names (tests/run_all.sh sets it), else the release build's."""
+    exe = Path(os.environ.get("RP_FMU_BUILD") or ROOT / "target" / "release" / "fmu-build")
     if not exe.is_file():
         pytest.fail(f"{exe} is missing: build it with cargo build --release -p fmu-build", pytrace=False)
     return exe
