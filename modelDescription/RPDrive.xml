@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{4ba4c771-7668-08a0-5e88-0b8bd57e6ed3}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{8dd611ed-b2a1-5fe9-b68e-45f1465ae47e}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -467,6 +467,26 @@
     <!-- index 91 -->
     <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="servo.f_sample" valueReference="657" description="Sample rate of the digital drive: the current, speed and position loops run at the instants k / f_sample (time events in model exchange), the inverter holds each voltage command for a period (zero-order hold); 0: the continuous servo" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="servo.delay" valueReference="658" description="Computation delay of the sampled drive in samples: the voltage computed at sample k is applied from sample k + delay on (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="servo.speed_divider" valueReference="659" description="The sampled drive&apos;s speed loop runs every n-th sample, its q-current reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="servo.position_divider" valueReference="660" description="The sampled drive&apos;s position loop runs every n-th sample, its speed reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="encoder.bits" valueReference="661" description="Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop&apos;s period; 0: ideal angle and speed (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{c0cad196-8068-fabe-d21f-ffb3dec513a2}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{d4984863-1f87-6c75-fe3e-4bba6e6f2a3d}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPRobot" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPRobot" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1018,6 +1018,46 @@
     <!-- index 224 -->
     <ScalarVariable name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 225 -->
+    <ScalarVariable name="servo.f_sample" valueReference="657" description="Sample rate of the digital drive: the current, speed and position loops run at the instants k / f_sample (time events in model exchange), the inverter holds each voltage command for a period (zero-order hold); 0: the continuous servo" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 226 -->
+    <ScalarVariable name="servo.delay" valueReference="658" description="Computation delay of the sampled drive in samples: the voltage computed at sample k is applied from sample k + delay on (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="servo.speed_divider" valueReference="659" description="The sampled drive&apos;s speed loop runs every n-th sample, its q-current reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 228 -->
+    <ScalarVariable name="servo.position_divider" valueReference="660" description="The sampled drive&apos;s position loop runs every n-th sample, its speed reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 229 -->
+    <ScalarVariable name="encoder.bits" valueReference="661" description="Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop&apos;s period; 0: ideal angle and speed (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
+      <Integer min="0" max="32" start="0"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="rot.servo.f_sample" valueReference="662" description="Sample rate of motor 1&apos;s digital drive (see servo.f_sample); 0: the continuous servo" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="rot.servo.delay" valueReference="663" description="Computation delay of motor 1&apos;s sampled drive in samples (see servo.delay)" causality="parameter" variability="fixed">
+      <Integer min="0" max="4" start="1"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="rot.servo.speed_divider" valueReference="664" description="Motor 1&apos;s sampled speed loop runs every n-th sample (see servo.speed_divider)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="rot.servo.position_divider" valueReference="665" description="Motor 1&apos;s sampled position loop runs every n-th sample (see servo.position_divider)" causality="parameter" variability="fixed">
+      <Integer min="1" max="1000" start="1"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="rot.encoder.bits" valueReference="666" description="Motor 1&apos;s encoder resolution in bits per revolution of motor 1 (see encoder.bits); 0: ideal" causality="parameter" variability="fixed">
+      <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

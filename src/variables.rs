@@ -6,7 +6,10 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::build;
-use crate::model::params::{Motor, Servo, Supply, MAX_COGGING_ORDER, MAX_MODES};
+use crate::model::params::{
+    Motor, Servo, Supply, MAX_COGGING_ORDER, MAX_DIVIDER, MAX_ENCODER_BITS, MAX_MODES,
+    MAX_SAMPLE_DELAY, MAX_SAMPLE_RATE,
+};
 use crate::model::simulation::{input_value, input_value_mut};
 use crate::model::solver::Method;
 use crate::model::system::{ix, Kinematic, MotorOutputs, NX};
@@ -505,6 +508,13 @@ pub enum Slot {
     ServoIOffsetA,
     ServoIOffsetB,
     ServoIGainB,
+    /// The sampled drive: sample rate, computation delay, the outer loops' dividers, the
+    /// encoder's resolution.
+    ServoFSample,
+    ServoDelay,
+    ServoSpeedDivider,
+    ServoPositionDivider,
+    EncoderBits,
     /// A gain the servo computed: 0 K_p and 1 K_i of the current loops, 2 K_p and 3 K_i of the
     /// speed loop, 4 K_p of the position loop, 5 the shaper's natural frequency, 6 its damping ratio.
     ServoGain(usize),
@@ -941,6 +951,28 @@ const SPECS: &[Spec] = &[
         "Offset of the phase-b current sensor; phase c is computed from a and b"),
     param(129, "servo.i_gain_b", "1", (Some(-0.5), Some(0.5)), MOTOR, Slot::ServoIGainB,
         "Gain error of the phase-b current sensor against phase a: it measures (1 + i_gain_b) i_b (a torque ripple at 2 f_e); 0: exact"),
+    param(657, "servo.f_sample", "Hz", (Some(0.0), Some(MAX_SAMPLE_RATE)), MOTOR, Slot::ServoFSample,
+        "Sample rate of the digital drive: the current, speed and position loops run at the instants k / f_sample (time events in model exchange), the inverter holds each voltage command for a period (zero-order hold); 0: the continuous servo"),
+    Spec {
+        vr: 658, name: "servo.delay", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(0.0), Some(MAX_SAMPLE_DELAY as f64)), models: MOTOR, slot: Slot::ServoDelay,
+        description: "Computation delay of the sampled drive in samples: the voltage computed at sample k is applied from sample k + delay on (servo.f_sample > 0 only)",
+    },
+    Spec {
+        vr: 659, name: "servo.speed_divider", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(MAX_DIVIDER as f64)), models: MOTOR, slot: Slot::ServoSpeedDivider,
+        description: "The sampled drive's speed loop runs every n-th sample, its q-current reference held between (servo.f_sample > 0 only)",
+    },
+    Spec {
+        vr: 660, name: "servo.position_divider", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(MAX_DIVIDER as f64)), models: MOTOR, slot: Slot::ServoPositionDivider,
+        description: "The sampled drive's position loop runs every n-th sample, its speed reference held between (servo.f_sample > 0 only)",
+    },
+    Spec {
+        vr: 661, name: "encoder.bits", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(0.0), Some(MAX_ENCODER_BITS as f64)), models: MOTOR, slot: Slot::EncoderBits,
+        description: "Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop's period; 0: ideal angle and speed (servo.f_sample > 0 only)",
+    },
     real(90, "servo.Kp_i", C::CalculatedParameter, V::Fixed, Some("Ohm"), None, NONE, MOTOR, Slot::ServoGain(0),
         "Current-loop proportional gain L_s 2 pi f_current"),
     real(91, "servo.Ki_i", C::CalculatedParameter, V::Fixed, Some("Ohm/s"), None, NONE, MOTOR, Slot::ServoGain(1),
@@ -1032,6 +1064,28 @@ const SPECS: &[Spec] = &[
         "Radius of the slider from the frame's axis at slider.x = 0; the arm's root is at r = r0 + slider.x (estimate)"),
     param(430, "rot.inverter.U_dc", "V", POS, ROT, Slot::Rot(&Slot::InverterUdc),
         "Motor 1's inverter DC-bus voltage (mode servo)"),
+    param(662, "rot.servo.f_sample", "Hz", (Some(0.0), Some(MAX_SAMPLE_RATE)), ROT, Slot::Rot(&Slot::ServoFSample),
+        "Sample rate of motor 1's digital drive (see servo.f_sample); 0: the continuous servo"),
+    Spec {
+        vr: 663, name: "rot.servo.delay", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(0.0), Some(MAX_SAMPLE_DELAY as f64)), models: ROT, slot: Slot::Rot(&Slot::ServoDelay),
+        description: "Computation delay of motor 1's sampled drive in samples (see servo.delay)",
+    },
+    Spec {
+        vr: 664, name: "rot.servo.speed_divider", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(MAX_DIVIDER as f64)), models: ROT, slot: Slot::Rot(&Slot::ServoSpeedDivider),
+        description: "Motor 1's sampled speed loop runs every n-th sample (see servo.speed_divider)",
+    },
+    Spec {
+        vr: 665, name: "rot.servo.position_divider", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(1.0), Some(MAX_DIVIDER as f64)), models: ROT, slot: Slot::Rot(&Slot::ServoPositionDivider),
+        description: "Motor 1's sampled position loop runs every n-th sample (see servo.position_divider)",
+    },
+    Spec {
+        vr: 666, name: "rot.encoder.bits", ty: Type::Integer, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: (Some(0.0), Some(MAX_ENCODER_BITS as f64)), models: ROT, slot: Slot::Rot(&Slot::EncoderBits),
+        description: "Motor 1's encoder resolution in bits per revolution of motor 1 (see encoder.bits); 0: ideal",
+    },
     param(431, "rot.servo.i_max", "A", POS, ROT, Slot::Rot(&Slot::ServoIMax), "Motor 1's current limit, peak phase current (estimate: 3 x rated)"),
     param(432, "rot.servo.f_current", "Hz", POS, ROT, Slot::Rot(&Slot::ServoFCurrent), "Motor 1's current-loop bandwidth (estimate)"),
     param(433, "rot.servo.f_speed", "Hz", POS, ROT, Slot::Rot(&Slot::ServoFSpeed),
@@ -1513,6 +1567,11 @@ fn axis_value(s: &Supply, m: &Motor, v: &Servo, slot: Slot) -> Option<f64> {
         Slot::ServoIOffsetA => v.i_offset_a,
         Slot::ServoIOffsetB => v.i_offset_b,
         Slot::ServoIGainB => v.i_gain_b,
+        Slot::ServoFSample => v.f_sample,
+        Slot::ServoDelay => f64::from(v.delay),
+        Slot::ServoSpeedDivider => f64::from(v.speed_divider),
+        Slot::ServoPositionDivider => f64::from(v.position_divider),
+        Slot::EncoderBits => f64::from(v.encoder_bits),
         _ => return None,
     })
 }
@@ -1828,6 +1887,22 @@ fn set_axis(
         Slot::ServoIOffsetA => o.i_offset_a = v,
         Slot::ServoIOffsetB => o.i_offset_b = v,
         Slot::ServoIGainB => o.i_gain_b = v,
+        Slot::ServoFSample => o.f_sample = v,
+        Slot::ServoDelay | Slot::ServoSpeedDivider | Slot::ServoPositionDivider | Slot::EncoderBits => {
+            let (name, lo, hi, field) = match slot {
+                Slot::ServoDelay => ("servo.delay", 0, MAX_SAMPLE_DELAY, &mut o.delay),
+                Slot::ServoSpeedDivider => ("servo.speed_divider", 1, MAX_DIVIDER, &mut o.speed_divider),
+                Slot::ServoPositionDivider => {
+                    ("servo.position_divider", 1, MAX_DIVIDER, &mut o.position_divider)
+                }
+                _ => ("encoder.bits", 0, MAX_ENCODER_BITS, &mut o.encoder_bits),
+            };
+            let n = integral(v, &format!("{prefix}{name}"))?;
+            if !(i64::from(lo)..=i64::from(hi)).contains(&n) {
+                return Err(format!("{prefix}{name} must be {lo} to {hi}, got {n}"));
+            }
+            *field = n as u32
+        }
         Slot::ServoShaperTuning => {
             o.shaper_tuning = ShaperTuning::from_i32(enumeration("servo.shaper_tuning")?)
                 .ok_or_else(|| {
@@ -2080,6 +2155,10 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::InverterFSw => "estimate: 10 kHz, a usual servo PWM frequency",
         Slot::InverterIBand => "estimate: 2 C_oss U_dc / t_dead of a 400 W drive's switches",
         Slot::ServoIOffsetA | Slot::ServoIOffsetB | Slot::ServoIGainB => "choice: 0, exact sensors",
+        Slot::ServoFSample => "choice: 0, the continuous servo (drives sample at 8 to 16 kHz)",
+        Slot::ServoDelay => "estimate: one sample, a drive that computes in the period it samples",
+        Slot::ServoSpeedDivider | Slot::ServoPositionDivider => "choice: 1, every sample",
+        Slot::EncoderBits => "choice: 0, an ideal sensor (17 to 23 bits are usual on servo motors)",
         Slot::Rot(inner) => return rotation_source(*inner),
         Slot::GearRatio => "physics.md, the rotation axis: n_g = 50 (estimate)",
         Slot::FrameJ => "physics.md, the rotation axis: J_f = 0.05 kg m^2 (estimate)",

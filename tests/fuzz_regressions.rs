@@ -108,11 +108,12 @@ fn write_state_seeds() {
 /// Reads a reproducer of `fmu_state` and deserializes it as the target does; returns the
 /// status and the messages.
 ///
-/// The reproducers of findings 1 and 2 are written for FMU-state format 7: the FMU's own
+/// The reproducers of findings 1 and 2 are written for FMU-state format 8: the FMU's own
 /// FMI 3.0 RPDrive seed with the one defect each finding names (an input derivative set while
 /// the integrator continues; a stop time of 1 s without its flag), the fuzzers' format-5 inputs
-/// no longer decoding that far (format 7 is format 6 with `solver.h_fixed` after the method in
-/// both parameter copies).
+/// no longer decoding that far (format 8 is format 7 with the sampled drive's settings after
+/// each servo's parameters and its discrete states before the continuous ones; the defects
+/// carried over byte for byte to the new seed).
 fn deserialize_reproducer(name: &str) -> (i32, Vec<abi::Message>) {
     let bytes = std::fs::read(fuzz_dir().join("corpus/fmu_state").join(name)).unwrap();
     let (i, kind) = (state::interface(bytes[0] & 3), state::model_of(bytes[0]));
@@ -189,7 +190,7 @@ fn finding_2_a_stop_time_without_its_flag_is_refused() {
 /// discard that names the budget, the last successful time, and an instance that resets.
 /// Kept out of the libFuzzer corpus (fuzz/regressions/, not fuzz/corpus/), so that the fuzz
 /// stage does not spend a minute on it; the C-ABI targets run with a 300 s timeout.
-/// The reproducer is in FMU-state format 7: the FMU's own RPSystem state after three steps
+/// The reproducer is in FMU-state format 8: the FMU's own RPSystem state after three steps
 /// (the fmu_state seed) with the rotor speed x[3] set to 1e9 rad/s and the integrator told to
 /// restart from x (the format-5 fuzzer input does not decode in format 6).
 #[test]

@@ -494,9 +494,11 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2NewDiscreteStates: nothing discrete; the model's time events (the end of the V/f
-    /// ramp, the servo move's phase boundaries) are announced one at a time.
+    /// fmi2NewDiscreteStates: the sampled drives' samples due now run (their discrete states);
+    /// the model's time events (the end of the V/f ramp, the servo move's phase boundaries,
+    /// the next sample) are announced one at a time.
     pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
+        self.core.update_discrete_states();
         let next = self.core.next_time_event();
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         Ok(fmi2EventInfo {

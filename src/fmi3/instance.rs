@@ -332,9 +332,12 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi3UpdateDiscreteStates: nothing discrete; the end of the V/f ramp is the next time
-    /// event. Returns (valuesOfContinuousStatesChanged, nextEventTime).
+    /// fmi3UpdateDiscreteStates: the sampled drives' samples due now run (their discrete
+    /// states, the sampling the model's own: no clock); the next time event is the end of the
+    /// V/f ramp, a servo move's phase boundary or the next sample. Returns
+    /// (valuesOfContinuousStatesChanged, nextEventTime).
     pub fn update_discrete_states(&mut self) -> CallResult<(bool, Option<f64>)> {
+        self.core.update_discrete_states();
         let next = self.core.next_time_event();
         self.debug(Category::Events, || {
             format!(

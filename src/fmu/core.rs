@@ -550,8 +550,16 @@ impl Core {
         }
     }
 
+    /// Event mode (model exchange; FMI 3.0 co-simulation's event mode too): runs the samples of
+    /// the sampled drives due now, the discrete states' update; the continuous states keep
+    /// their values. Nothing when none is due (a co-simulation step ran them already).
+    pub fn update_discrete_states(&mut self) {
+        self.sim.run_samples();
+    }
+
     /// The next time event [s] still ahead: the end of the V/f ramp, the servo move's phase
-    /// boundaries (see [`crate::model::Model::next_time_event`]).
+    /// boundaries, the sampled drives' next sample (see
+    /// [`crate::model::Model::next_time_event`]).
     pub fn next_time_event(&self) -> Option<f64> {
         self.sim.model.next_time_event(self.sim.t())
     }

@@ -24,6 +24,14 @@ pub const MAX_COGGING_ORDER: u32 = 1000;
 pub const MAX_DEAD_TIME_SHARE: f64 = 0.1;
 /// The largest gain error of the phase-b current sensor [-].
 pub const MAX_GAIN_ERROR: f64 = 0.5;
+/// Most samples of computation delay a sampled servo takes (`servo.delay`).
+pub const MAX_SAMPLE_DELAY: u32 = 4;
+/// Highest sample rate of a sampled servo [Hz] (`servo.f_sample`): 1 MHz, far above any drive's.
+pub const MAX_SAMPLE_RATE: f64 = 1e6;
+/// Most samples between two runs of an outer loop (`servo.speed_divider`, `servo.position_divider`).
+pub const MAX_DIVIDER: u32 = 1000;
+/// Most encoder bits per revolution (`encoder.bits`).
+pub const MAX_ENCODER_BITS: u32 = 32;
 /// The fixed method's default substep [s] (`solver.h_fixed`).
 pub const DEFAULT_H_FIXED: f64 = 5e-5;
 
@@ -275,6 +283,19 @@ pub struct Servo {
     /// Gain error of the phase-b current sensor against phase a [-]: it measures
     /// (1 + i_gain_b) i_b (phase c is computed from the two).
     pub i_gain_b: f64,
+    /// Sample rate of the digital drive [Hz]; 0 is the continuous (analog) servo. Sampled, the
+    /// loops run at k / f_sample and the inverter holds each voltage command for a period.
+    pub f_sample: f64,
+    /// Computation delay of the sampled drive [samples]: the command computed at sample k is
+    /// applied from sample k + delay on (0 to [`MAX_SAMPLE_DELAY`]).
+    pub delay: u32,
+    /// The speed loop runs every `speed_divider`-th sample (sampled only).
+    pub speed_divider: u32,
+    /// The position loop runs every `position_divider`-th sample (sampled only).
+    pub position_divider: u32,
+    /// Encoder resolution [bits per revolution]; 0 is an ideal sensor of angle and speed
+    /// (sampled only: the continuous servo reads the ideal ones).
+    pub encoder_bits: u32,
 }
 
 /// The rotation axis (physics.md, "The rotation axis"): motor 1, the same type as motor 2,
@@ -376,6 +397,11 @@ impl Default for Params {
             i_offset_a: 0.0,
             i_offset_b: 0.0,
             i_gain_b: 0.0,
+            f_sample: 0.0,
+            delay: 1,
+            speed_divider: 1,
+            position_divider: 1,
+            encoder_bits: 0,
         };
         // Motor 1 is motor 2's type (physics.md); by default its winding is shorted (supply
         // external with the voltage inputs at 0: the frame turns freely, braked only by the
@@ -800,6 +826,11 @@ pub struct AxisNames {
     i_offset_a: &'static str,
     i_offset_b: &'static str,
     i_gain_b: &'static str,
+    f_sample: &'static str,
+    delay: &'static str,
+    speed_divider: &'static str,
+    position_divider: &'static str,
+    encoder_bits: &'static str,
 }
 
 /// The translational axis (motor 2).
@@ -837,6 +868,11 @@ pub const TRANSLATION: AxisNames = AxisNames {
     i_offset_a: "servo.i_offset_a",
     i_offset_b: "servo.i_offset_b",
     i_gain_b: "servo.i_gain_b",
+    f_sample: "servo.f_sample",
+    delay: "servo.delay",
+    speed_divider: "servo.speed_divider",
+    position_divider: "servo.position_divider",
+    encoder_bits: "encoder.bits",
 };
 
 /// The rotation axis (motor 1).
@@ -876,6 +912,11 @@ pub const ROTATION: AxisNames = AxisNames {
     i_offset_a: "rot.servo.i_offset_a",
     i_offset_b: "rot.servo.i_offset_b",
     i_gain_b: "rot.servo.i_gain_b",
+    f_sample: "rot.servo.f_sample",
+    delay: "rot.servo.delay",
+    speed_divider: "rot.servo.speed_divider",
+    position_divider: "rot.servo.position_divider",
+    encoder_bits: "rot.encoder.bits",
 };
 
 impl Supply {
@@ -1007,6 +1048,10 @@ impl Servo {
             s.i_offset_b,
             s.i_gain_b,
         ]);
+        e.f64(s.f_sample);
+        for n in [s.delay, s.speed_divider, s.position_divider, s.encoder_bits] {
+            e.u64(u64::from(n));
+        }
     }
 
     fn decode(d: &mut Dec) -> Result<Servo, String> {
@@ -1026,6 +1071,12 @@ impl Servo {
         let shaper_tuning = ShaperTuning::from_i32(i32::from(tuning))
             .ok_or_else(|| format!("bad shaper tuning {tuning}"))?;
         let [t_dead, f_sw, i_band, i_offset_a, i_offset_b, i_gain_b] = d.f64s()?;
+        let f_sample = d.f64()?;
+        let mut int = || -> Result<u32, String> {
+            u32::try_from(d.u64()?).map_err(|_| "sampled servo setting out of range".to_string())
+        };
+        let (delay, speed_divider, position_divider, encoder_bits) =
+            (int()?, int()?, int()?, int()?);
         Ok(Servo {
             u_dc,
             i_max,
@@ -1049,6 +1100,11 @@ impl Servo {
             i_offset_a,
             i_offset_b,
             i_gain_b,
+            f_sample,
+            delay,
+            speed_divider,
+            position_divider,
+            encoder_bits,
         })
     }
 
@@ -1099,6 +1155,33 @@ impl Servo {
                     v.i_gain_b
                 )
             },
-        )
+        )?;
+        check(
+            v.f_sample.is_finite() && (0.0..=MAX_SAMPLE_RATE).contains(&v.f_sample),
+            n.f_sample,
+            || {
+                format!(
+                    "must be 0 (continuous) or a sample rate up to {MAX_SAMPLE_RATE} Hz, got {}",
+                    v.f_sample
+                )
+            },
+        )?;
+        check(v.delay <= MAX_SAMPLE_DELAY, n.delay, || {
+            format!("must be 0 to {MAX_SAMPLE_DELAY} samples, got {}", v.delay)
+        })?;
+        for (div, name) in [
+            (v.speed_divider, n.speed_divider),
+            (v.position_divider, n.position_divider),
+        ] {
+            check((1..=MAX_DIVIDER).contains(&div), name, || {
+                format!("must be 1 to {MAX_DIVIDER}, got {div}")
+            })?;
+        }
+        check(v.encoder_bits <= MAX_ENCODER_BITS, n.encoder_bits, || {
+            format!(
+                "must be 0 (ideal) to {MAX_ENCODER_BITS} bits per revolution, got {}",
+                v.encoder_bits
+            )
+        })
     }
 }

@@ -29,6 +29,8 @@ struct Drive<'a> {
     ratio: f64,
     /// The motor's and inverter's torque-ripple sources (motor 1's are always off).
     ripple: &'a Ripple,
+    /// The phase voltages a sampled drive holds [V] (None: the continuous servo or no servo).
+    held: Option<[f64; 3]>,
 }
 
 /// A motor's state at one instant.
@@ -77,7 +79,10 @@ impl Drive<'_> {
         let (sin_k, cos_k) = pmsm::phase_sin_cos(s.theta * pp);
         let slope = self.ripple.flux_slope(sin_k, &cos_k);
         let e = pmsm::back_emf(pp, m.psi_f, s.speed, &slope);
-        let (u, dz, u_dq) = if self.servo {
+        let (u, dz, u_dq) = if let Some(h) = self.held {
+            let u = self.ripple.inverter_voltages(h.map(T::cst), &s.i);
+            (u, [T::cst(0.0); 3], servo::park(&u, &sin_k, &cos_k))
+        } else if self.servo {
             let (x_cmd, v_cmd) = self.command_at(t, refs[0]);
             let measured = Measured {
                 i: self.ripple.measured_currents(s.i),
@@ -143,6 +148,7 @@ impl Model {
             servo: self.servo(),
             ratio: self.ratio,
             ripple: &self.ripple,
+            held: self.sampling.map(|_| self.digital.applied),
         }
     }
 
@@ -158,6 +164,7 @@ impl Model {
             servo: self.rot_servo(),
             ratio: r.gear_ratio,
             ripple: &self.rot_ripple,
+            held: self.rot_sampling.map(|_| self.rot_digital.applied),
         }
     }
 

@@ -4,13 +4,12 @@
 //! taken as theta lead / 2 pi), with the inverter's voltage limit and the current limit, both
 //! with anti-windup by back-calculation.
 //!
-//! Continuous time with an averaged inverter (the PWM ripple averaged out): a sampled
-//! controller at a drive's 8 to 16 kHz would cost 8 000 to 16 000 events a second in model
-//! exchange and a step-size cap in co-simulation, for the one effect it adds, the computation
-//! and PWM delay of about 1.5 sampling periods (90 us at 16 kHz, some 30 degrees of phase at
-//! a 1 kHz current crossover). The model therefore shows the loops as their tuning rules
-//! intend them; a delay-limited real current loop is slower, and its speed loop's phase
-//! margin at 100 Hz loses about 3 degrees.
+//! Continuous time with an averaged inverter (the PWM ripple averaged out) by default: the
+//! loops as their tuning rules intend them. With `servo.f_sample` > 0 the same loops run as a
+//! digital drive runs them ([`sample`]): at the instants k / f_sample, the command applied
+//! `servo.delay` samples later and held in between (the computation and PWM delay of about
+//! 1.5 periods that limits a real current loop), the outer loops every n-th sample, the angle
+//! from an encoder of finite resolution.
 //!
 //! Gains by the textbook rules (physics.md, "Servo drive and input shaping"), from the loop
 //! bandwidths w = 2 pi f:
@@ -246,4 +245,208 @@ pub fn measured_currents<T: Scalar>(
     let a = i[0] + T::cst(offset_a);
     let b = i[1] * (1.0 + gain_b) + T::cst(offset_b);
     [a, b, -a - b]
+}
+
+/// The sampled drive's settings (`servo.f_sample` > 0), from the parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampling {
+    /// Sample rate [Hz] and period [s].
+    pub f: f64,
+    pub period: f64,
+    /// Computation delay [samples].
+    pub delay: usize,
+    /// The speed and position loops run every n-th sample.
+    pub speed_divider: u64,
+    pub position_divider: u64,
+    /// Encoder resolution [bits per revolution]; 0 ideal.
+    pub encoder_bits: u32,
+}
+
+impl Sampling {
+    /// The sampling of servo `s`, None for the continuous servo (`f_sample` = 0).
+    pub fn of(s: &Servo) -> Option<Sampling> {
+        (s.f_sample > 0.0).then(|| Sampling {
+            f: s.f_sample,
+            period: 1.0 / s.f_sample,
+            delay: s.delay as usize,
+            speed_divider: u64::from(s.speed_divider),
+            position_divider: u64::from(s.position_divider),
+            encoder_bits: s.encoder_bits,
+        })
+    }
+
+    /// The instant of sample `k` [s]: k / f, computed from k, never accumulated.
+    pub fn instant(&self, k: u64) -> f64 {
+        k as f64 / self.f
+    }
+
+    /// The index of the last sample due at `t` [s] (an instant within 1e-9 periods counts as
+    /// reached: communication points carry rounding), or None before sample 0.
+    pub fn last_due(&self, t: f64) -> Option<u64> {
+        let n = (t * self.f + 1e-9).floor();
+        (n >= 0.0).then_some(n as u64)
+    }
+
+    /// The angle the encoder reports for `theta` [rad]: rounded down to 2 pi / 2^bits.
+    pub fn encoder(&self, theta: f64) -> f64 {
+        if self.encoder_bits == 0 {
+            return theta;
+        }
+        let step = 2.0 * PI / (self.encoder_bits as f64).exp2();
+        (theta / step).floor() * step
+    }
+}
+
+/// The sampled drive's discrete state: what it remembers from one sample to the next.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Digital {
+    /// Index of the next sample to run (its instant k / f_sample).
+    pub k: u64,
+    /// Integrators z_d, z_q [V] and z_w [A].
+    pub z: [f64; 3],
+    /// The speed loop's q-current reference [A] and the position loop's speed reference
+    /// [rad/s], held between their runs.
+    pub i_q_ref: f64,
+    pub omega_ref: f64,
+    /// The encoder angle at the last speed-loop run [rad] (the speed from an encoder).
+    pub theta_prev: f64,
+    /// The speed the encoder gave at the last speed-loop run [rad/s].
+    pub omega: f64,
+    /// Commands computed and not yet applied [V], oldest first (`delay` of them in use).
+    pub pending: [[f64; 3]; MAX_DELAY],
+    /// The phase voltages the inverter holds [V].
+    pub applied: [f64; 3],
+}
+
+/// Room in the delay line ([`super::params::MAX_SAMPLE_DELAY`]).
+pub const MAX_DELAY: usize = super::params::MAX_SAMPLE_DELAY as usize;
+
+impl Digital {
+    /// Every value but `k` as f64s (the FMU state).
+    pub fn values(&self) -> [f64; 22] {
+        let mut v = [0.0; 22];
+        v[..3].copy_from_slice(&self.z);
+        v[3] = self.i_q_ref;
+        v[4] = self.omega_ref;
+        v[5] = self.theta_prev;
+        for (j, p) in self.pending.iter().enumerate() {
+            v[6 + 3 * j..9 + 3 * j].copy_from_slice(p);
+        }
+        v[18..21].copy_from_slice(&self.applied);
+        v[21] = self.omega;
+        v
+    }
+
+    /// The state [`Digital::values`] gave, with the sample index `k`.
+    pub fn from_values(v: &[f64; 22], k: u64) -> Digital {
+        let mut d = Digital {
+            k,
+            z: [v[0], v[1], v[2]],
+            i_q_ref: v[3],
+            omega_ref: v[4],
+            theta_prev: v[5],
+            omega: v[21],
+            ..Digital::default()
+        };
+        for (j, p) in d.pending.iter_mut().enumerate() {
+            p.copy_from_slice(&v[6 + 3 * j..9 + 3 * j]);
+        }
+        d.applied.copy_from_slice(&v[18..21]);
+        d
+    }
+}
+
+/// What the drive reads at a sample: the measured phase currents [A], the true rotor angle
+/// [rad] and speed [rad/s] (the encoder model applies [`Sampling::encoder`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Sample {
+    pub i: [f64; 3],
+    pub theta: f64,
+    pub omega: f64,
+}
+
+/// One run of the sampled drive at sample `d.k`: the loops due at it, the new command into the
+/// delay line, the held voltage advanced; `d.k` moves to the next sample.
+///
+/// The discrete equivalents: each PI is the continuous one with its integral by backward
+/// Euler, z_k = z_(k-1) + T K_i e_k (u_k = K_p e_k + z_k: the present error enters at once, no
+/// added delay), and the anti-windup back-calculation as the same Euler step of the continuous
+/// law, z_k += T w (u_sat - u_free). The gains are the continuous tuning rules' (mapped, not
+/// retuned): the current PI's zero z = K_p / (K_p + T K_i) = 1 / (1 + T R / L_s) matches the
+/// sampled winding's pole exp(-T R / L_s) to within (T R / L_s)^2 / 2, 5e-4 at 8 kHz. The speed
+/// loop's period is `speed_divider` T. The voltage vector goes back to phase voltages at the
+/// angle the rotor reaches in the middle of the period the command will be held in, theta_e +
+/// w_e (delay + 1/2) T (the drives' usual delay compensation), so that the held voltage stays
+/// in the rotor frame on average while the rotor turns.
+pub fn sample(g: &Gains, s: &Sampling, d: &mut Digital, m: &Sample, r: &Reference<f64>) {
+    let k = d.k;
+    let t = s.period;
+    let theta = s.encoder(m.theta);
+    let speed_due = k.is_multiple_of(s.speed_divider);
+    let position_due = k.is_multiple_of(s.position_divider);
+    let t_speed = t * s.speed_divider as f64;
+    // The speed: the ideal sensor's, or the encoder angle's change over the speed period (0 at
+    // the first sample, which has no earlier angle).
+    let omega = if s.encoder_bits == 0 {
+        m.omega
+    } else if speed_due {
+        let w = if k == 0 {
+            0.0
+        } else {
+            (theta - d.theta_prev) / t_speed
+        };
+        d.theta_prev = theta;
+        d.omega = w;
+        w
+    } else {
+        // Between speed-loop runs the decoupling uses the last speed measured.
+        d.omega
+    };
+    match g.control {
+        ServoControl::Current => d.i_q_ref = r.i_q.clamp(-g.i_max, g.i_max),
+        ServoControl::Speed | ServoControl::Position => {
+            if g.control == ServoControl::Speed {
+                d.omega_ref = r.omega;
+            } else if position_due {
+                d.omega_ref = (r.theta - theta) * g.kp_x + r.omega_ff * g.k_ff;
+            }
+            if speed_due {
+                let e = d.omega_ref - omega;
+                let z = d.z[2] + t_speed * g.ki_w * e;
+                let free = e * g.kp_w + z;
+                let limited = free.clamp(-g.i_max, g.i_max);
+                d.z[2] = z + t_speed * g.w_s * (limited - free);
+                d.i_q_ref = limited;
+            }
+        }
+    }
+    let theta_e = theta * g.p;
+    let (sin_k, cos_k) = super::pmsm::phase_sin_cos(theta_e);
+    let (i_d, i_q) = park(&m.i, &sin_k, &cos_k);
+    let w_e = omega * g.p;
+    let (e_d, e_q) = (-i_d, d.i_q_ref - i_q);
+    let z_d = d.z[0] + t * g.ki_c * e_d;
+    let z_q = d.z[1] + t * g.ki_c * e_q;
+    let free_d = e_d * g.kp_c + z_d - w_e * i_q * g.l_s;
+    let free_q = e_q * g.kp_c + z_q + w_e * (i_d * g.l_s + g.psi_f);
+    let norm2 = free_d * free_d + free_q * free_q;
+    let (u_d, u_q) = if norm2 > g.u_max * g.u_max {
+        let scale = g.u_max / norm2.sqrt();
+        (free_d * scale, free_q * scale)
+    } else {
+        (free_d, free_q)
+    };
+    d.z[0] = z_d + t * g.w_c * (u_d - free_d);
+    d.z[1] = z_q + t * g.w_c * (u_q - free_q);
+    let lead = w_e * (s.delay as f64 + 0.5) * t;
+    let (sin_a, cos_a) = super::pmsm::phase_sin_cos(theta_e + lead);
+    let command = inverse_park(u_d, u_q, &sin_a, &cos_a);
+    if s.delay == 0 {
+        d.applied = command;
+    } else {
+        d.applied = d.pending[0];
+        d.pending.copy_within(1..s.delay, 0);
+        d.pending[s.delay - 1] = command;
+    }
+    d.k = k + 1;
 }

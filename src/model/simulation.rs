@@ -5,6 +5,7 @@ use super::codec::{Dec, Enc};
 use super::motion::ShaperMode;
 use super::params::Params;
 use super::scalar::Dual;
+use super::servo::Digital;
 use super::solver::dop853::Dop853;
 use super::solver::dopri5::Dopri5;
 use super::solver::rk4::Rk4;
@@ -118,24 +119,25 @@ impl Integrator {
     }
 
     /// Steps from its own time until it has passed or reached `t_end`, landing on every
-    /// breakpoint of `model` on the way and, if `land`, on `t_end` itself; prepares the dense
+    /// breakpoint `next_event` names (the first time event after a time) on the way and, if `land`, on `t_end` itself; prepares the dense
     /// output when it went past `t_end`. The fixed-step method always lands on `t_end`, in
     /// the substeps [`Rk4::advance`] prescribes.
-    fn cover<F>(
+    fn cover<F, E>(
         &mut self,
         f: &mut F,
-        model: &Model,
+        next_event: E,
         t_end: f64,
         land: bool,
         tol: &Tolerance<NX>,
     ) -> Result<(), SolverError>
     where
         F: FnMut(f64, &State, &mut State),
+        E: Fn(f64) -> Option<f64>,
     {
         let mut steps = 0;
         adaptive_or_fixed!(self, s => {
             while s.time() < t_end {
-                let breakpoint = model.next_time_event(s.time());
+                let breakpoint = next_event(s.time());
                 let mut limit = if land { t_end } else { f64::INFINITY };
                 if let Some(b) = breakpoint {
                     limit = limit.min(b);
@@ -154,7 +156,7 @@ impl Integrator {
                 s.dense_output(f);
             }
             Ok(())
-        }, r => r.advance(f, t_end, |t| model.next_time_event(t)))
+        }, r => r.advance(f, t_end, next_event))
     }
 
     /// Writes the integrator's state at `t` into `x` (public order): its own if it stands
@@ -333,7 +335,50 @@ impl Simulation {
     ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.
+    ///
+    /// A sampled drive (`servo.f_sample` > 0) runs each of its samples at its instant: the
+    /// integration stops there, the sample updates the discrete state ([`Model::run_samples`])
+    /// and the next step restarts with the new held voltage. A sample on the end of the call
+    /// (within 1e-9 sample periods) runs at the start of the next call, with the inputs the
+    /// importer sets at that communication point: the outputs there show the voltage held up
+    /// to it, and an input step there acts `servo.delay` samples later.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
+        if !self.model.sampled() {
+            return self.advance_span(t_end, false);
+        }
+        self.run_samples();
+        while let Some(ts) = self.model.next_sample() {
+            if ts >= t_end - 1e-9 * self.sample_period() {
+                break;
+            }
+            self.advance_span(ts, true)?;
+            self.run_samples();
+        }
+        self.advance_span(t_end, false)
+    }
+
+    /// The shortest sample period of the sampled drives [s].
+    fn sample_period(&self) -> f64 {
+        [self.model.sampling, self.model.rot_sampling]
+            .iter()
+            .flatten()
+            .map(|s| s.period)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Runs the samples due at the current time (see [`Model::run_samples`]); a sample that
+    /// ran changes the right-hand side, so the next step restarts.
+    pub fn run_samples(&mut self) -> bool {
+        let ran = self.model.run_samples(self.t, &self.x, &self.inputs);
+        if ran {
+            self.ahead = false;
+        }
+        ran
+    }
+
+    /// [`Simulation::advance_to`] over a span with no sample inside (`sample`: it ends on
+    /// one, where it lands).
+    fn advance_span(&mut self, t_end: f64, sample: bool) -> Result<(), SolverError> {
         let t0 = self.t;
         let derivatives = self.has_input_derivatives();
         let resume = self.continues();
@@ -347,17 +392,28 @@ impl Simulation {
             with!(&mut self.integrator, s => s.restart(t0, &self.model.pack(&self.x)));
         }
         let model = &self.model;
+        // Inside a span the samples are no breakpoints (it ends before or on the next one).
+        let sampled = model.sampled();
+        let next_event = |t| {
+            if sampled {
+                model.next_command_event(t)
+            } else {
+                model.next_time_event(t)
+            }
+        };
         let result = if derivatives {
             let (base, d) = (self.inputs, self.input_derivatives);
             let mut f = |t, x: &State, dx: &mut State| {
                 model.rhs_packed(t, x, &extrapolate_values(&base, &d, t - t0), dx)
             };
-            self.integrator.cover(&mut f, model, t_end, true, &self.tol)
+            self.integrator
+                .cover(&mut f, next_event, t_end, true, &self.tol)
         } else {
             let inputs = &self.inputs;
             let mut f = |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, dx);
+            let land = sample || (!resume && self.restarted);
             self.integrator
-                .cover(&mut f, model, t_end, !resume && self.restarted, &self.tol)
+                .cover(&mut f, next_event, t_end, land, &self.tol)
         };
         self.ahead = false;
         self.restarted = !resume;
@@ -499,6 +555,10 @@ impl Simulation {
         e.f64s(&[rot.shaper_frequency, rot.shaper_zeta]);
         e.f64(self.model.phase_offset());
         e.f64(self.model.rot_phase_offset());
+        for d in self.model.digital() {
+            e.u64(d.k);
+            e.f64s(&d.values());
+        }
         e.f64s(&self.x);
         e.f64(self.t);
         for i in 0..N_INPUTS {
@@ -529,6 +589,15 @@ impl Simulation {
         }
         let phase_offset = d.f64()?;
         let rot_phase_offset = d.f64()?;
+        let mut digital = [Digital::default(); 2];
+        for dig in digital.iter_mut() {
+            let k = d.u64()?;
+            let values: [f64; 22] = d.f64s()?;
+            if !values.iter().all(|v| v.is_finite()) {
+                return Err("non-finite sampled-drive state in the saved state".to_string());
+            }
+            *dig = Digital::from_values(&values, k);
+        }
         let x: State = d.f64s()?;
         let t = d.f64()?;
         let mut inputs = Inputs::default();
@@ -556,6 +625,7 @@ impl Simulation {
         let mut sim = Simulation::new(model, t, rtol);
         sim.model.set_phase_offset(phase_offset);
         sim.model.set_rot_phase_offset(rot_phase_offset);
+        sim.model.set_digital(digital);
         sim.x = x;
         sim.inputs = inputs;
         sim.input_derivatives = input_derivatives;

@@ -13,7 +13,7 @@ use super::params::{
     Motor, ParamError, Params, Servo, ServoControl, Supply, SupplyMode, MAX_MODES,
 };
 use super::scalar::Scalar;
-use super::servo::{self, Action, Gains, Measured, Reference};
+use super::servo::{self, Action, Digital, Gains, Measured, Reference, Sampling};
 pub use super::state::{ix, State, NOMINALS, NX};
 use super::turning::{self, Free, Share};
 use super::{pmsm, screw, supply};
@@ -304,6 +304,12 @@ pub struct Model {
     pub(super) ripple: Ripple,
     /// Motor 1's torque-ripple sources (always off: its ripple fields are not variables).
     pub(super) rot_ripple: Ripple,
+    /// The sampled drives (`servo.f_sample` > 0 in supply mode servo; None: continuous) and
+    /// their discrete states: motor 2's (the translational models' motor) and motor 1's.
+    pub(super) sampling: Option<Sampling>,
+    pub(super) rot_sampling: Option<Sampling>,
+    pub(super) digital: Digital,
+    pub(super) rot_digital: Digital,
 }
 
 /// The torque-ripple sources a model runs with, fixed when it is built: each one off (the
@@ -510,14 +516,25 @@ impl Model {
             modal,
             ripple: Ripple::new(&params),
             rot_ripple: Ripple::of(&rot.supply, &rot.motor, &rot.servo),
+            sampling: (variant != Variant::Arm && params.supply.mode == SupplyMode::Servo)
+                .then(|| Sampling::of(&params.servo))
+                .flatten(),
+            rot_sampling: (rotating && rot.supply.mode == SupplyMode::Servo)
+                .then(|| Sampling::of(&rot.servo))
+                .flatten(),
+            digital: Digital::default(),
+            rot_digital: Digital::default(),
             params,
         })
     }
 
-    /// The same model with every torque-ripple source off ([`Params::without_ripple`]): the
-    /// ideal machine the linear analysis linearizes.
+    /// The same model with every torque-ripple source off ([`Params::without_ripple`]) and the
+    /// continuous servo in place of a sampled one (its loops as the continuous PIs they map):
+    /// the ideal machine the linear analysis linearizes.
     pub fn without_ripple(&self) -> Model {
         let mut m = self.clone();
+        m.sampling = None;
+        m.rot_sampling = None;
         m.params = self.params.without_ripple();
         m.ripple = Ripple::new(&m.params);
         let r = &m.params.rot;
@@ -599,6 +616,20 @@ impl Model {
         if !self.has_drive() {
             return None;
         }
+        let earliest = |a: Option<f64>, b: Option<f64>| match (a, b) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        };
+        let samples = earliest(
+            self.sampling.map(|s| s.instant(self.digital.k)),
+            self.rot_sampling.map(|s| s.instant(self.rot_digital.k)),
+        );
+        earliest(self.next_command_event(t), samples)
+    }
+
+    /// The next time event after `t` [s] of the supplies and the servos' commands (the model's
+    /// time events but the sampled drives' samples).
+    pub(crate) fn next_command_event(&self, t: f64) -> Option<f64> {
         let events = |s: &super::params::Supply, gains: &Gains, command: &Command| match s.mode {
             SupplyMode::Ramp => (t < s.t_ramp * (1.0 - 1e-12)).then_some(s.t_ramp),
             SupplyMode::Servo if gains.control == ServoControl::Position => {
@@ -615,6 +646,87 @@ impl Model {
             (Some(a), Some(b)) => Some(a.min(b)),
             (a, b) => a.or(b),
         }
+    }
+
+    /// Whether a drive is sampled (`servo.f_sample` > 0 on a motor in supply mode servo).
+    pub fn sampled(&self) -> bool {
+        self.sampling.is_some() || self.rot_sampling.is_some()
+    }
+
+    /// The next sample of the sampled drives not yet run [s] (None: no drive is sampled).
+    pub fn next_sample(&self) -> Option<f64> {
+        let a = self.sampling.map(|s| s.instant(self.digital.k));
+        let b = self.rot_sampling.map(|s| s.instant(self.rot_digital.k));
+        match (a, b) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
+    /// The sampled drives' discrete states: motor 2's, motor 1's.
+    pub fn digital(&self) -> [Digital; 2] {
+        [self.digital, self.rot_digital]
+    }
+
+    /// Restores the sampled drives' discrete states.
+    pub fn set_digital(&mut self, d: [Digital; 2]) {
+        [self.digital, self.rot_digital] = d;
+    }
+
+    /// Runs the samples of the sampled drives that are due at `t` [s] and not yet run, with the
+    /// state `x` and `inputs` at `t` (the last one due, once, if several are: a time that jumped
+    /// over samples); returns whether one ran. Each reads the measured currents, the encoder's
+    /// angle and speed and the references at `t` ([`servo::sample`]).
+    pub fn run_samples(&mut self, t: f64, x: &State, inputs: &Inputs) -> bool {
+        let mut ran = false;
+        if let Some(s) = self.sampling {
+            if let Some(k) = s.last_due(t).filter(|k| *k >= self.digital.k) {
+                self.digital.k = k;
+                let i = self
+                    .ripple
+                    .measured_currents(Self::currents::<f64, Public>(x));
+                let m = servo::Sample {
+                    i,
+                    theta: self.rotor_angle::<f64, Public>(x),
+                    omega: x[ix::OMEGA],
+                };
+                let (x_cmd, v_cmd) = self.position_command(t, inputs);
+                let r = Reference {
+                    theta: x_cmd * self.ratio,
+                    omega_ff: v_cmd * self.ratio,
+                    omega: inputs.speed_ref,
+                    i_q: inputs.i_q_ref,
+                };
+                servo::sample(&self.gains, &s, &mut self.digital, &m, &r);
+                ran = true;
+            }
+        }
+        if let Some(s) = self.rot_sampling {
+            if let Some(k) = s.last_due(t).filter(|k| *k >= self.rot_digital.k) {
+                self.rot_digital.k = k;
+                let n_g = self.params.rot.gear_ratio;
+                let (i_a, i_b) = (x[ix::ROT_I_A], x[ix::ROT_I_B]);
+                let i = self.rot_ripple.measured_currents([i_a, i_b, -i_a - i_b]);
+                let m = servo::Sample {
+                    i,
+                    theta: x[ix::PHI] * n_g,
+                    omega: x[ix::FRAME_W] * n_g,
+                };
+                let (x_cmd, v_cmd) = match self.rot_command.at(t) {
+                    Some(c) => c,
+                    None => (inputs.rot_x_ref, 0.0),
+                };
+                let r = Reference {
+                    theta: x_cmd * n_g,
+                    omega_ff: v_cmd * n_g,
+                    omega: inputs.rot_speed_ref,
+                    i_q: inputs.rot_i_q_ref,
+                };
+                servo::sample(&self.rot_gains, &s, &mut self.rot_digital, &m, &r);
+                ran = true;
+            }
+        }
+        ran
     }
 
     /// The state at t = 0: at rest with the screw relaxed at theta0, or, for the ideal start,
@@ -840,6 +952,9 @@ impl Model {
 
     /// Phase voltages [V] at (`t`, `x`): the supply's, or the servo inverter's.
     fn phase_voltages(&self, t: f64, x: &State, inputs: &Inputs) -> [f64; 3] {
+        if self.sampling.is_some() {
+            return self.inverter_voltages(self.digital.applied, &Self::currents::<f64, Public>(x));
+        }
         match self.servo_action_at(t, x, inputs) {
             Some(a) => self.inverter_voltages(a.u, &Self::currents::<f64, Public>(x)),
             None => {
@@ -1008,7 +1123,12 @@ impl Model {
         let (sin_k, cos_k) = pmsm::phase_sin_cos(theta * pp);
         let slope = self.flux_slope(sin_k, &cos_k);
         let e = pmsm::back_emf(pp, p.motor.psi_f, omega, &slope);
-        let u = if self.servo() {
+        let u = if self.sampling.is_some() {
+            for k in [ix::Z_D, ix::Z_Q, ix::Z_W] {
+                dx[L::at(k)] = zero;
+            }
+            self.inverter_voltages(self.digital.applied.map(T::cst), &i)
+        } else if self.servo() {
             let act = self.servo_action::<T, L>(t, x, inputs, i, sin_k, cos_k);
             dx[L::at(ix::Z_D)] = act.dz[0];
             dx[L::at(ix::Z_Q)] = act.dz[1];
@@ -1108,7 +1228,10 @@ impl Model {
             let slope = self.flux_slope(sin_k, &cos_k);
             let t_e = pmsm::torque(pp, self.params.motor.psi_f, &o.i, &slope);
             o.torque = self.magnetic_torque(t_e, o.theta);
-            let (u, (u_d, u_q)) = if self.servo() {
+            let (u, (u_d, u_q)) = if self.sampling.is_some() {
+                let u = self.inverter_voltages(self.digital.applied.map(T::cst), &o.i);
+                (u, servo::park(&u, &sin_k, &cos_k))
+            } else if self.servo() {
                 let act = self.servo_action::<T, Public>(t, x, inputs, o.i, sin_k, cos_k);
                 if self.ripple.has_dead_time() {
                     let u = self.inverter_voltages(act.u, &o.i);
