@@ -498,14 +498,14 @@ impl Instance {
     /// the model's time events (the end of the V/f ramp, the servo move's phase boundaries,
     /// the next sample) are announced one at a time.
     pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
-        self.core.update_discrete_states();
+        let sampled = self.core.update_discrete_states();
         let next = self.core.next_time_event();
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         Ok(fmi2EventInfo {
             newDiscreteStatesNeeded: fmi2False,
             terminateSimulation: fmi2False,
             nominalsOfContinuousStatesChanged: fmi2False,
-            valuesOfContinuousStatesChanged: flag(self.core.take_states_changed()),
+            valuesOfContinuousStatesChanged: flag(self.core.take_states_changed() | sampled),
             nextEventTimeDefined: flag(next.is_some()),
             nextEventTime: next.unwrap_or(0.0),
         })

@@ -337,7 +337,7 @@ impl Instance {
     /// V/f ramp, a servo move's phase boundary or the next sample. Returns
     /// (valuesOfContinuousStatesChanged, nextEventTime).
     pub fn update_discrete_states(&mut self) -> CallResult<(bool, Option<f64>)> {
-        self.core.update_discrete_states();
+        let sampled = self.core.update_discrete_states();
         let next = self.core.next_time_event();
         self.debug(Category::Events, || {
             format!(
@@ -345,7 +345,7 @@ impl Instance {
                 self.core.time()
             )
         });
-        Ok((self.core.take_states_changed(), next))
+        Ok((self.core.take_states_changed() | sampled, next))
     }
 
     // -- Values -----------------------------------------------------------------------------

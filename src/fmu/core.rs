@@ -553,8 +553,11 @@ impl Core {
     /// Event mode (model exchange; FMI 3.0 co-simulation's event mode too): runs the samples of
     /// the sampled drives due now, the discrete states' update; the continuous states keep
     /// their values. Nothing when none is due (a co-simulation step ran them already).
-    pub fn update_discrete_states(&mut self) {
-        self.sim.run_samples();
+    /// Returns whether a sample ran: the right-hand side jumps there, so the layers report
+    /// valuesOfContinuousStatesChanged, and an importer that restarts its integrator only when
+    /// told so (the C fmusim's CVODE) does not integrate across the jump on its history.
+    pub fn update_discrete_states(&mut self) -> bool {
+        self.sim.run_samples()
     }
 
     /// The next time event [s] still ahead: the end of the V/f ramp, the servo move's phase
