@@ -232,9 +232,10 @@ def main():
                 fig[("rhs",)] = nr["rhs"]
                 fig[("threads",)] = nr["threads"]
                 fig[("machine",)] = nr["machine"]
-                ideal, harmonics, servo, inverter = nr["ripple"]
+                ideal, harmonics, servo, inverter, sampled = nr["ripple"]
                 fig[("ripple", "harmonics")] = harmonics / ideal
                 fig[("ripple", "inverter")] = inverter / servo
+                fig[("ripple", "sampled")] = sampled / servo
                 fig[("ripple time", "direct")] = ideal
                 fig[("ripple time", "servo")] = servo
                 system, robot, both = nr["robot"]
@@ -376,6 +377,7 @@ def main():
     for name, what, base in (
         ("harmonics", "flux harmonics 3 %/1 % + cogging", "direct"),
         ("inverter", "dead time 2 us + sensor errors", "servo"),
+        ("sampled", "servo sampled at 8 kHz", "servo"),
     ):
         k = ("ripple", name)
         lo, hi = spread[k]

@@ -425,9 +425,10 @@ fn two_threads(l: &Arc<Loaded>, rounds: usize) -> (Duration, Duration) {
 /// (a) the direct start as row 1 runs it, against the same with the flux harmonics and cogging
 /// of the main job's run-up (5 % and 1 % of 5th and 7th, 0.013 N m at 24 per turn); (b) the
 /// servo's default move, ideal, against the same with the 2 us dead time at 10 kHz (band-limited
-/// sign, no events) and sensor errors of 0.05 A and 1 %. Returns the four times [s], each the
-/// best of `n`.
-fn ripple_cost(n: usize) -> [Duration; 4] {
+/// sign, no events) and sensor errors of 0.05 A and 1 %; (c) the same move with the servo
+/// sampled at 8 kHz (`servo.f_sample`, issue 29: every sample a stop and restart of the
+/// integrator). Returns the five times [s], each the best of `n`.
+fn ripple_cost(n: usize) -> [Duration; 5] {
     use rp_fmu::model::SupplyMode;
     let mut harmonics = params();
     harmonics.motor.psi_5 = 0.03;
@@ -440,7 +441,9 @@ fn ripple_cost(n: usize) -> [Duration; 4] {
     inverter.servo.f_sw = 10e3;
     inverter.servo.i_offset_a = 0.05;
     inverter.servo.i_gain_b = 0.01;
-    [params(), harmonics, servo, inverter]
+    let mut sampled = servo.clone();
+    sampled.servo.f_sample = 8e3;
+    [params(), harmonics, servo, inverter, sampled]
         .map(|p| repeat(n, || run_sim_with(p.clone(), TOL, 1e-4, None).0))
 }
 

@@ -107,9 +107,26 @@ fn experiments_reproduce_the_study_numbers_and_write_every_figure() {
         "servo_moves_tip",
         "servo_shaper_robustness",
         "servo_shaper_tuning",
+        "drive_current_step",
+        "drive_moves",
     ] {
         let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
         assert!(svg.contains("<polyline"), "{fig}");
+    }
+    // The digital drive: the current step's response starts one sample period after the step
+    // (servo.delay = 1; the 2 us grid's next point), the continuous loop's at once.
+    let dead = |rate: &str| {
+        let line = summary
+            .lines()
+            .find(|l| l.starts_with(&format!("| {rate} | ")) && l.ends_with(" % |"))
+            .unwrap_or_else(|| panic!("no current-step row {rate} in\n{summary}"));
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        cells[2].split(' ').next().unwrap().parse::<f64>().unwrap()
+    };
+    assert!(dead("continuous") <= 2.0);
+    for (rate, period) in [("16 kHz", 62.5), ("8 kHz", 125.0), ("4 kHz", 250.0)] {
+        let d = dead(rate);
+        assert!(d > period && d <= period + 4.0, "{rate}: {d} us");
     }
 }
 

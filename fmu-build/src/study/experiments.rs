@@ -65,6 +65,8 @@ pub struct Report {
     pub ripple: crate::study::ripple::RippleReport,
     /// The whole robot: both axes' starts, the split, the polar move, the modes.
     pub robot: crate::study::robot::RobotReport,
+    /// The digital drive: the sampled servo against the continuous one.
+    pub drive: crate::study::drive::DriveReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -100,7 +102,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + 1
         + crate::study::servo_study::WIDTHS.len()
         + 1
-        + crate::study::robot::TICKS;
+        + crate::study::robot::TICKS
+        + crate::study::drive::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -368,7 +371,10 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     tick("torque ripple: Campbell diagram, run-up, forced response");
     let robot = crate::study::robot::run(fmus, out, &mut tick)?;
     files.extend(robot.files.iter().cloned());
+    let drive_study = crate::study::drive::run(fmus, out, &mut tick)?;
+    files.extend(drive_study.files.iter().cloned());
     let report = Report {
+        drive: drive_study,
         rows,
         ramp: ramp_peaks,
         cosim_peak,
@@ -445,5 +451,7 @@ pub fn summary_markdown(r: &Report) -> String {
     s.push_str(&crate::study::ripple::markdown(&r.ripple));
     let _ = writeln!(s);
     s.push_str(&crate::study::robot::markdown(&r.robot));
+    let _ = writeln!(s);
+    s.push_str(&crate::study::drive::markdown(&r.drive));
     s
 }

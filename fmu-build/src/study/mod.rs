@@ -1,7 +1,8 @@
 //! The study's experiments run through the packaged FMUs: the start-up transients, the
-//! servo moves and their shapers, the whole robot's axes, with their figures and summary
+//! servo moves and their shapers, the whole robot's axes, the digital drive, with their figures and summary
 //! table; and parameter sweeps of any FMU on every core.
 
+pub mod drive;
 pub mod experiments;
 pub mod output;
 pub mod ripple;
