@@ -6,7 +6,12 @@
 //! [`retune`] with a [`Slot`], never through the model's fields.
 
 use crate::model::build;
-use crate::model::params::{Motor, Servo, Supply, MAX_COGGING_ORDER, MAX_MODES};
+use crate::model::events::indicator_count;
+use crate::model::friction::{Contact, Mode, Slip};
+use crate::model::params::{
+    Motor, Servo, Supply, MAX_COGGING_ORDER, MAX_FRICTION, MAX_MODES, MAX_STOP_DAMPING,
+    MAX_STOP_STIFFNESS,
+};
 use crate::model::simulation::{input_value, input_value_mut};
 use crate::model::solver::Method;
 use crate::model::system::{ix, Kinematic, MotorOutputs, NX};
@@ -133,6 +138,8 @@ pub enum Variability {
     Fixed,
     /// May also change at communication points.
     Tunable,
+    /// Changes only at events (the friction's held state).
+    Discrete,
     Continuous,
 }
 
@@ -141,6 +148,8 @@ pub enum Variability {
 pub enum Type {
     Real,
     Integer,
+    /// Served as 0 (false) or 1 (true).
+    Boolean,
     /// An enumeration of the named type in [`ENUMERATIONS`].
     Enumeration(&'static str),
 }
@@ -393,6 +402,11 @@ pub const UNITS: &[Unit] = &[
         display: &[],
     },
     Unit {
+        name: "N/m",
+        exponents: Some([1, 0, -2, 0, 0]),
+        display: &[],
+    },
+    Unit {
         name: "N.s/m",
         exponents: Some([1, 0, -1, 0, 0]),
         display: &[],
@@ -578,6 +592,29 @@ pub enum Slot {
     /// The tip's position in the ground frame.
     TipX,
     TipY,
+    /// The slider's friction (guide and nut): Coulomb F_c, static F_s, Stribeck v_s.
+    SliderFC,
+    SliderFS,
+    SliderVS,
+    /// The end stops: on or off, the travel's ends, contact stiffness and damping.
+    SliderStops,
+    SliderXMin,
+    SliderXMax,
+    SliderKStop,
+    SliderDStop,
+    /// The frame bearing's friction: Coulomb T_c, static T_s, Stribeck omega_s.
+    FrameTC,
+    FrameTS,
+    FrameOmegaS,
+    /// The slider's friction force, the stops' force, whether friction holds the slider.
+    FrictionForce,
+    StopForce,
+    SliderStuck,
+    /// The frame bearing's friction torque and whether it holds the frame.
+    FrameFrictionTorque,
+    FrameStuck,
+    /// Event indicator k (see [`crate::model::events::indicator`]).
+    EventIndicator(usize),
 }
 
 /// One public variable.
@@ -1105,6 +1142,49 @@ const SPECS: &[Spec] = &[
     output(523, "arm.I_aa", "kg.m2", None, TURNING, Slot::ArmInertia(4), "State-dependent rotary inertia q.(I - G) q (connect to RPAxes's payload.I_aa)"),
     output(524, "tip.x", "m", Some("mm"), ROBOT, Slot::TipX, "End effector (arm tip) position in the ground frame, x"),
     output(525, "tip.y", "m", Some("mm"), ROBOT, Slot::TipY, "End effector (arm tip) position in the ground frame, y"),
+    // Friction and end stops (physics.md, "Friction and end stops"): every default the smooth
+    // model. F_s comes before F_c and the stops' switch after their ends, so that setting
+    // them in order of value reference meets the relations checked at each set.
+    param(600, "slider.F_s", "N", (Some(0.0), Some(MAX_FRICTION)), MOTOR, Slot::SliderFS,
+        "Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)"),
+    param(601, "slider.F_c", "N", POS, MOTOR, Slot::SliderFC,
+        "Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion"),
+    real(602, "slider.v_s", C::Parameter, V::Fixed, Some("m/s"), Some("mm/s"), POS, MOTOR, Slot::SliderVS,
+        "Stribeck velocity: the friction falls from F_s toward F_c over about v_s"),
+    real(603, "slider.x_min", C::Parameter, V::Fixed, Some("m"), Some("mm"), NONE, MOTOR, Slot::SliderXMin,
+        "Lower end of the travel: the stop there pushes the slider forward while slider.x < x_min (with slider.stops on)"),
+    real(604, "slider.x_max", C::Parameter, V::Fixed, Some("m"), Some("mm"), NONE, MOTOR, Slot::SliderXMax,
+        "Upper end of the travel: the stop there pushes back while slider.x > x_max (with slider.stops on), never pulls"),
+    param(605, "slider.k_stop", "N/m", (Some(0.0), Some(MAX_STOP_STIFFNESS)), MOTOR, Slot::SliderKStop, "Contact stiffness of the end stops"),
+    param(606, "slider.d_stop", "N.s/m", (Some(0.0), Some(MAX_STOP_DAMPING)), MOTOR, Slot::SliderDStop,
+        "Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d'), d the penetration"),
+    Spec {
+        vr: 607, name: "slider.stops", ty: Type::Boolean, causality: C::Parameter, variability: V::Fixed,
+        unit: None, display: None, range: NONE, models: MOTOR, slot: Slot::SliderStops,
+        description: "End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)",
+    },
+    param(610, "rot.frame.T_s", "N.m", (Some(0.0), Some(MAX_FRICTION)), ROT, Slot::FrameTS,
+        "Static friction of the frame bearing: at rest the frame stays held while the rest of the machine turns it with at most T_s (0: no friction)"),
+    param(611, "rot.frame.T_c", "N.m", POS, ROT, Slot::FrameTC,
+        "Coulomb friction of the frame bearing, at most rot.frame.T_s; turning at omega it is T_c + (T_s - T_c) exp(-(omega / omega_s)^2) against the motion"),
+    param(612, "rot.frame.omega_s", "rad/s", POS, ROT, Slot::FrameOmegaS,
+        "Stribeck rate of the frame bearing: the friction falls from T_s toward T_c over about omega_s"),
+    output(620, "slider.F_fr", "N", None, MOTOR, Slot::FrictionForce,
+        "Friction force on the slider (guide and nut, beside slider.R_f): the sliding law's, or while slider.stuck the force that holds it"),
+    output(621, "slider.F_stop", "N", None, MOTOR, Slot::StopForce,
+        "Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)"),
+    Spec {
+        vr: 622, name: "slider.stuck", ty: Type::Boolean, causality: C::Output, variability: V::Discrete,
+        unit: None, display: None, range: NONE, models: MOTOR, slot: Slot::SliderStuck,
+        description: "Whether friction holds the slider (it changes at events only)",
+    },
+    output(623, "rot.frame.T_fr", "N.m", None, ROT, Slot::FrameFrictionTorque,
+        "Friction torque of the frame bearing (beside rot.frame.R_phi): the sliding law's, or while rot.frame.stuck the torque that holds it"),
+    Spec {
+        vr: 624, name: "rot.frame.stuck", ty: Type::Boolean, causality: C::Output, variability: V::Discrete,
+        unit: None, display: None, range: NONE, models: ROT, slot: Slot::FrameStuck,
+        description: "Whether friction holds the frame (it changes at events only)",
+    },
 ];
 
 fn build_table() -> Vec<Variable> {
@@ -1216,6 +1296,26 @@ fn add_states(v: &mut Vec<Variable>) {
             format!("Modal velocity of mode {} (continuous state)", i + 1),
         ));
     }
+    // The event indicators (model exchange: numberOfEventIndicators; FMI 3.0 declares each
+    // by its variable).
+    for (k, (name, models, what)) in [
+        ("slider.z_friction", MOTOR, "the slider's friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s"),
+        ("slider.z_stop_max", MOTOR, "the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12)"),
+        ("slider.z_stop_min", MOTOR, "the stop at slider.x_min, as slider.z_stop_max"),
+        ("rot.frame.z_friction", ROT, "the frame bearing's friction, as slider.z_friction"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        v.push(local(
+            630 + k as u32,
+            name.into(),
+            Some("1"),
+            models,
+            Slot::EventIndicator(k),
+            format!("Event indicator of {what}; positive while the mode holds, 1 while the switch is off"),
+        ));
+    }
     let der_units: [(&str, Option<&'static str>); 9] = [
         ("motor.i_a", Some("A/s")),
         ("motor.i_b", Some("A/s")),
@@ -1291,6 +1391,13 @@ fn add_states(v: &mut Vec<Variable>) {
             format!("Time derivative of arm.qd[{}]", i + 1),
         ));
     }
+}
+
+/// The number of event indicators of `kind`: its variables `slider.z_friction`,
+/// `slider.z_stop_max`, `slider.z_stop_min` and (RPRobot, RPAxes) `rot.frame.z_friction`, in
+/// value-reference order, the order of fmi2GetEventIndicators.
+pub fn event_indicator_count(kind: ModelKind) -> usize {
+    indicator_count(kind.variant())
 }
 
 /// Value reference of der(state i): 300 + i, so that the derivatives' order by value reference
@@ -1427,6 +1534,17 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
         Slot::SolverMethod => p.method as i32 as f64,
+        Slot::SliderFC => p.slider.friction.coulomb,
+        Slot::SliderFS => p.slider.friction.stiction,
+        Slot::SliderVS => p.slider.friction.stribeck,
+        Slot::SliderStops => f64::from(u8::from(p.slider.stops.on)),
+        Slot::SliderXMin => p.slider.stops.x_min,
+        Slot::SliderXMax => p.slider.stops.x_max,
+        Slot::SliderKStop => p.slider.stops.k,
+        Slot::SliderDStop => p.slider.stops.d,
+        Slot::FrameTC => p.rot.friction.coulomb,
+        Slot::FrameTS => p.rot.friction.stiction,
+        Slot::FrameOmegaS => p.rot.friction.stribeck,
         _ => return None,
     })
 }
@@ -1508,6 +1626,11 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
         Slot::VoltageQ => out.u_q,
         Slot::ServoCommand => out.x_cmd,
         Slot::ServoError => out.error,
+        Slot::FrictionForce => out.f_fr,
+        Slot::StopForce => out.f_stop,
+        Slot::SliderStuck => out.stuck,
+        Slot::FrameFrictionTorque => out.t_fr,
+        Slot::FrameStuck => out.frame_stuck,
         _ => return None,
     })
 }
@@ -1581,6 +1704,7 @@ pub fn get(sim: &Simulation, ev: &mut Evaluated, slot: Slot) -> f64 {
         Slot::ServoGain(k) => return servo_gain(sim, k, false),
         Slot::Rot(Slot::ServoGain(k)) => return servo_gain(sim, *k, true),
         Slot::State(i) => return sim.x()[i],
+        Slot::EventIndicator(k) => return sim.event_indicators()[k],
         _ => {}
     }
     // What a co-simulation step reads (speeds, positions, currents, deflections, the base
@@ -1670,6 +1794,23 @@ pub fn set_parameter(
                 p.arm.n_modes = n as usize
             }
             Slot::BaseV0 => p.arm.v0 = v,
+            Slot::SliderFC => p.slider.friction.coulomb = v,
+            Slot::SliderFS => p.slider.friction.stiction = v,
+            Slot::SliderVS => p.slider.friction.stribeck = v,
+            Slot::SliderStops => {
+                p.slider.stops.on = match v {
+                    0.0 => false,
+                    1.0 => true,
+                    _ => return Err(format!("slider.stops must be false or true, got {v}")),
+                }
+            }
+            Slot::SliderXMin => p.slider.stops.x_min = v,
+            Slot::SliderXMax => p.slider.stops.x_max = v,
+            Slot::SliderKStop => p.slider.stops.k = v,
+            Slot::SliderDStop => p.slider.stops.d = v,
+            Slot::FrameTC => p.rot.friction.coulomb = v,
+            Slot::FrameTS => p.rot.friction.stiction = v,
+            Slot::FrameOmegaS => p.rot.friction.stribeck = v,
             Slot::SolverMethod => {
                 p.method =
                     Method::from_i32(integral(v, "solver.method")? as i32).ok_or_else(|| {
@@ -1902,9 +2043,32 @@ fn probe_dependencies(kind: ModelKind) -> Dependencies {
             configs.push(p);
         }
     }
+    // Friction and stops on, in each combination of held and sliding axes, a stop in contact:
+    // a held axis's friction output is the force the rest puts on it, inputs included.
+    let mut configs: Vec<(Params, Option<Mode>)> = configs.into_iter().map(|p| (p, None)).collect();
+    let mut switched = Params::default();
+    switched.supply.mode = SupplyMode::External;
+    switched.rot.supply.mode = SupplyMode::External;
+    for f in [&mut switched.slider.friction, &mut switched.rot.friction] {
+        (f.coulomb, f.stiction) = (15.0, 25.0);
+    }
+    switched.slider.stops.on = true;
+    for (slider, frame) in [
+        (Slip::Forward, Slip::Forward),
+        (Slip::Stuck, Slip::Forward),
+        (Slip::Forward, Slip::Stuck),
+        (Slip::Stuck, Slip::Stuck),
+    ] {
+        let mode = Mode {
+            slider,
+            contact: Contact::Max,
+            frame,
+        };
+        configs.push((switched.clone(), Some(mode)));
+    }
     let mut deps: Dependencies = Vec::new();
-    for p in configs {
-        for (u, d) in probe_dependencies_with(kind, p) {
+    for (p, mode) in configs {
+        for (u, d) in probe_dependencies_with(kind, p, mode) {
             match deps.iter_mut().find(|(v, _)| *v == u) {
                 Some((_, all)) => {
                     for k in d {
@@ -1923,11 +2087,14 @@ fn probe_dependencies(kind: ModelKind) -> Dependencies {
     deps
 }
 
-fn probe_dependencies_with(kind: ModelKind, mut p: Params) -> Dependencies {
+fn probe_dependencies_with(kind: ModelKind, mut p: Params, mode: Option<Mode>) -> Dependencies {
     p.arm.n_modes = MAX_MODES;
     let Ok(mut sim) = build::simulation(kind.variant(), p, 0.0123, 1e-6) else {
         return Vec::new();
     };
+    if let Some(m) = mode {
+        sim.set_mode(m);
+    }
     for (i, x) in sim.x_mut().iter_mut().enumerate() {
         *x = crate::model::system::NOMINALS[i] * (0.37 + 0.11 * i as f64);
     }
@@ -2039,6 +2206,19 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::PayloadM => "set to FlexibleArm's arm.m when coupled",
         Slot::PayloadS => "set to FlexibleArm's arm.s_residual when coupled",
         Slot::PayloadJ => "set to FlexibleArm's arm.J_residual when coupled",
+        Slot::SliderFS => {
+            "choice: 0, no friction (physics.md estimates 25 N for a preloaded guide and ball nut)"
+        }
+        Slot::SliderFC => "choice: 0, no friction (physics.md estimates 15 N)",
+        Slot::SliderVS => "physics.md: 5 mm/s (estimate)",
+        Slot::SliderStops => "choice: false, unlimited travel",
+        Slot::SliderXMin | Slot::SliderXMax => {
+            "estimate: the 0.4 m screw less the nut and its bearings, centred on x = 0"
+        }
+        Slot::SliderKStop => "physics.md: 1e6 N/m (estimate)",
+        Slot::SliderDStop => "physics.md: 200 N s/m (estimate)",
+        Slot::FrameTS | Slot::FrameTC => "choice: 0, no friction",
+        Slot::FrameOmegaS => "estimate: a hundredth of the frame's 1 rad/s at 9 r/min",
         _ => return None,
     })
 }

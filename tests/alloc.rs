@@ -81,6 +81,7 @@ fn the_counter_counts() {
 fn outputs(fmu: &Fmu) -> Vec<u32> {
     rp_fmu::variables::variables(fmu.kind)
         .filter(|v| v.causality == rp_fmu::variables::Causality::Output)
+        .filter(|v| v.ty == rp_fmu::variables::Type::Real)
         .map(|v| v.vr)
         .collect()
 }
@@ -180,6 +181,7 @@ fn fmi3_do_step_and_get_float64_allocate_nothing_after_initialization() {
         let vrs: Vec<u32> = rp_fmu::fmi3::arrays::variables3(kind)
             .iter()
             .filter(|v| v.first().causality == rp_fmu::variables::Causality::Output)
+            .filter(|v| v.first().ty == rp_fmu::variables::Type::Real)
             .map(|v| v.vr)
             .collect();
         let n: usize = rp_fmu::fmi3::arrays::variables3(kind)

@@ -13,7 +13,7 @@ const H: f64 = 1e-3;
 
 fn outputs(fmu: &Fmu) -> Vec<f64> {
     let vrs: Vec<u32> = variables::variables(fmu.kind)
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.ty == variables::Type::Real)
         .map(|v| v.vr)
         .collect();
     let mut out = vec![0.0; vrs.len()];
@@ -391,7 +391,7 @@ fn directional_derivatives_match_central_differences(set: &[(&str, f64)], rel: f
             .copied()
             .chain(
                 variables::variables(kind)
-                    .filter(|v| v.causality == Causality::Output)
+                    .filter(|v| v.causality == Causality::Output && v.ty == variables::Type::Real)
                     .map(|v| v.vr),
             )
             .collect();
@@ -714,10 +714,18 @@ fn model_exchange_by_explicit_integration_matches_co_simulation() {
             "{name}: ME {a}, CS {b}"
         );
     }
+    // The friction's and stops' indicators, off: 1 each.
+    let mut z = [0.0; 3];
     assert_eq!(
-        unsafe { fmi2GetEventIndicators(me.c, ptr::null_mut(), 0) },
+        unsafe { fmi2GetEventIndicators(me.c, z.as_mut_ptr(), 3) },
         fmi2OK
     );
+    assert_eq!(z, [1.0; 3]);
+    assert_eq!(
+        unsafe { fmi2GetEventIndicators(me.c, ptr::null_mut(), 0) },
+        fmi2Error
+    );
+    me.expect_log("has 3 event indicators, not 0");
     assert_eq!(
         unsafe { fmi2GetContinuousStates(me.c, x.as_mut_ptr(), 3) },
         fmi2Error

@@ -525,6 +525,90 @@ fn cases() -> Vec<Case> {
             call: |f| unsafe { fmi3SetTime(f.c, f64::NAN) },
         },
         Case {
+            name: "GetEventIndicators (the model's number)",
+            allowed: |i, s| i == Iface::Me && matches!(s, St::Im | St::Em | St::Ct | St::T),
+            expect: OK,
+            call: |f| unsafe {
+                let n = rp_fmu::variables::event_indicator_count(f.kind);
+                let mut z = [f64::NAN; 8];
+                let st = fmi3GetEventIndicators(f.c, z.as_mut_ptr(), n);
+                if st == fmi3OK {
+                    // Friction and stops off: every indicator stays at 1.
+                    assert!(z[..n].iter().all(|v| *v == 1.0), "{z:?}");
+                }
+                st
+            },
+        },
+        Case {
+            name: "GetEventIndicators one too many",
+            allowed: |i, s| i == Iface::Me && matches!(s, St::Im | St::Em | St::Ct | St::T),
+            expect: ERR,
+            call: |f| unsafe {
+                let n = rp_fmu::variables::event_indicator_count(f.kind) + 1;
+                let mut z = [0.0; 8];
+                fmi3GetEventIndicators(f.c, z.as_mut_ptr(), n)
+            },
+        },
+        Case {
+            name: "GetNumberOfEventIndicators",
+            allowed: |i, s| i == Iface::Me && s != St::Sm,
+            expect: OK,
+            call: |f| unsafe {
+                let mut n = usize::MAX;
+                let st = fmi3GetNumberOfEventIndicators(f.c, &mut n);
+                if st == fmi3OK {
+                    assert_eq!(n, rp_fmu::variables::event_indicator_count(f.kind));
+                }
+                st
+            },
+        },
+        Case {
+            name: "GetBoolean slider.stuck, slider.stops",
+            allowed: GETTABLE,
+            expect: OK,
+            call: |f| unsafe {
+                if f.kind == ModelKind::FlexibleArm {
+                    return fmi3GetBoolean(f.c, ptr::null(), 0, ptr::null_mut(), 0);
+                }
+                let vrs = [f.vr("slider.stuck"), f.vr("slider.stops")];
+                let mut b = [7u8; 2];
+                let st = fmi3GetBoolean(f.c, vrs.as_ptr(), 2, b.as_mut_ptr(), 2);
+                if st == fmi3OK {
+                    assert_eq!(b, [fmi3False; 2]);
+                }
+                st
+            },
+        },
+        Case {
+            name: "SetBoolean slider.stops",
+            allowed: SETTABLE,
+            expect: |k, _, s| {
+                if k == ModelKind::FlexibleArm || matches!(s, St::I | St::Im) {
+                    fmi3OK
+                } else {
+                    fmi3Error
+                }
+            },
+            call: |f| unsafe {
+                if f.kind == ModelKind::FlexibleArm {
+                    return fmi3SetBoolean(f.c, ptr::null(), 0, ptr::null(), 0);
+                }
+                let vr = f.vr("slider.stops");
+                fmi3SetBoolean(f.c, &vr, 1, &fmi3True, 1)
+            },
+        },
+        Case {
+            name: "SetFloat64 slider.F_c above slider.F_s",
+            allowed: SETTABLE,
+            expect: ERR,
+            call: |f| {
+                if f.kind == ModelKind::FlexibleArm {
+                    return set1(f, fixed_param(f), -1.0);
+                }
+                set1(f, f.vr("slider.F_c"), 30.0)
+            },
+        },
+        Case {
             name: "GetNumberOfContinuousStates",
             allowed: |i, s| i == Iface::Me && s != St::Sm,
             expect: OK,

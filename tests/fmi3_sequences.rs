@@ -42,6 +42,16 @@ enum Op {
     FreeState(u8),
     Roundtrip(u8, u8),
     Undeclared,
+    /// nz = the model's number plus this.
+    GetEventIndicators(i8),
+    /// slider.stuck (and slider.stops) where the model has them.
+    GetBoolean,
+    /// Friction and end stops on (a light friction that breaks away at once in a direct
+    /// start, the upper stop 20 um ahead: a step or two crosses both).
+    Switches,
+    /// The legal call that moves the instance on along the usual path (initialize, leave event
+    /// mode, step, reset), so that sequences get deep.
+    Advance,
 }
 
 fn value() -> impl Strategy<Value = f64> {
@@ -74,6 +84,10 @@ fn op() -> impl Strategy<Value = Op> {
         1 => (0u8..4).prop_map(Op::FreeState),
         1 => (0u8..3, 0u8..3).prop_map(|(a, b)| Op::Roundtrip(a, b)),
         1 => Just(Op::Undeclared),
+        1 => (-1i8..2).prop_map(Op::GetEventIndicators),
+        1 => Just(Op::GetBoolean),
+        2 => Just(Op::Switches),
+        24 => Just(Op::Advance),
     ]
 }
 
@@ -82,9 +96,13 @@ struct Run {
     fmu: Fmu3,
     me: bool,
     events: bool,
+    /// Co-simulation with early return allowed.
+    early: bool,
     state: State,
     /// Time of the next communication point (co-simulation).
     t: f64,
+    /// State events (mode changes of friction and stops) in the successful steps.
+    switched: u64,
     /// FMU states and the machine state each holds.
     slots: [Option<(fmi3FMUState, State, f64)>; 3],
     pool: Vec<u32>,
@@ -228,11 +246,22 @@ impl Run {
                 }
                 Op::DoStep(kind) => {
                     let h = [1e-3, 1e-3, 5e-4, 0.0, -1e-3, 10.0][*kind as usize];
-                    let (st, [_, _, early], last) = self.fmu.step(self.t, h);
+                    let events = || {
+                        // SAFETY: a live instance created by the harness; read between calls.
+                        (&*(self.fmu.c as *const Instance))
+                            .simulation()
+                            .state_events()
+                    };
+                    let before = events();
+                    let (st, [handling, _, early], last) = self.fmu.step(self.t, h);
                     let ok_here = !self.me && s == StepMode && h > 0.0 && self.t + h <= 1.0 + 1e-9;
                     if st == fmi3OK {
                         prop_assert!(early || (last - (self.t + h)).abs() < 1e-12);
+                        // Early only when allowed, and then at an event to handle.
+                        prop_assert!(!early || (self.early && handling));
+                        prop_assert!(!handling || self.events);
                         self.t = last;
+                        self.switched += events() - before;
                     }
                     self.after("DoStep", st, ok_here, s)
                 }
@@ -319,6 +348,80 @@ impl Run {
                     false,
                     s,
                 ),
+                Op::GetEventIndicators(dn) => {
+                    let nz = rp_fmu::variables::event_indicator_count(self.fmu.kind);
+                    let m = (nz as isize + isize::from(*dn)).max(0) as usize;
+                    let mut z = vec![f64::NAN; nz + 1];
+                    let st = fmi3GetEventIndicators(c, z.as_mut_ptr(), m);
+                    let ok = self.me
+                        && matches!(
+                            s,
+                            InitializationMode | EventMode | ContinuousTimeMode | Terminated
+                        );
+                    if st == fmi3OK {
+                        prop_assert_eq!(m, nz);
+                        prop_assert!(z[..nz].iter().all(|v| v.is_finite()), "{z:?}");
+                    }
+                    self.after("GetEventIndicators", st, ok, s)
+                }
+                Op::Advance => {
+                    let next = match s {
+                        Instantiated => Op::EnterInit,
+                        InitializationMode => Op::ExitInit,
+                        EventMode if self.me => Op::EnterContinuousTimeMode,
+                        EventMode => Op::EnterStepMode,
+                        StepMode => Op::DoStep(0),
+                        ContinuousTimeMode => Op::EnterEventMode,
+                        _ => Op::Reset,
+                    };
+                    self.apply(&next)
+                }
+                Op::GetBoolean => {
+                    let vrs: Vec<u32> = ["slider.stuck", "slider.stops"]
+                        .iter()
+                        .filter_map(|n| variables3(self.fmu.kind).iter().find(|v| v.name == *n))
+                        .map(|v| v.vr)
+                        .collect();
+                    let mut b = vec![2u8; vrs.len()];
+                    let st = fmi3GetBoolean(c, vrs.as_ptr(), vrs.len(), b.as_mut_ptr(), b.len());
+                    prop_assert_eq!(st, fmi3OK);
+                    prop_assert!(b.iter().all(|x| *x <= 1), "{b:?}");
+                    self.after("GetBoolean", st, true, s)
+                }
+                Op::Switches => {
+                    let kind = self.fmu.kind;
+                    let find = |n: &str| variables3(kind).iter().find(|v| v.name == n);
+                    let Some(f_s) = find("slider.F_s") else {
+                        return Ok(());
+                    };
+                    let vrs = [
+                        f_s.vr,
+                        find("slider.F_c").unwrap().vr,
+                        find("slider.x_max").unwrap().vr,
+                    ];
+                    let vals = [0.5, 0.3, 2e-5];
+                    let st = fmi3SetFloat64(c, vrs.as_ptr(), 3, vals.as_ptr(), 3);
+                    let fixed = matches!(s, Instantiated | InitializationMode);
+                    // A random slider.x_min above the new x_max with the stops on is refused.
+                    self.after("SetFloat64 (friction)", st, fixed, s)?;
+                    if st != fmi3OK {
+                        return Ok(());
+                    }
+                    let stops = find("slider.stops").unwrap().vr;
+                    let st = fmi3SetBoolean(c, &stops, 1, &fmi3True, 1);
+                    // Refused only for a random slider.x_min at or above slider.x_max.
+                    if st != fmi3OK {
+                        let log = self.fmu.log.take();
+                        prop_assert!(
+                            log.iter().any(|m| m.text.contains("slider.x_min")),
+                            "{log:?}"
+                        );
+                        self.calls += 1;
+                        self.state = Terminated;
+                        return Ok(());
+                    }
+                    self.after("SetBoolean (stops)", st, true, s)
+                }
             }
         }
     }
@@ -338,12 +441,15 @@ fn random_fmi3_call_sequences_keep_the_state_machine() {
     let calls = std::cell::Cell::new(0u64);
     let strategy = (
         0usize..ModelKind::ALL.len(),
-        0u8..3,
+        0u8..4,
         prop::collection::vec(op(), 1..120),
     );
+    let switched = std::cell::Cell::new(0u64);
     let result = runner.run(&strategy, |(k, iface, ops)| {
         let kind = ModelKind::ALL[k];
-        let (me, events) = (iface == 2, iface == 1);
+        // 0 co-simulation, 1 with Event Mode, 2 model exchange, 3 with Event Mode and early
+        // return (a step stops at a state event).
+        let (me, events, early) = (iface == 2, iface == 1 || iface == 3, iface == 3);
         let fmu = if me {
             Fmu3::me(kind, true)
         } else {
@@ -352,6 +458,7 @@ fn random_fmi3_call_sequences_keep_the_state_machine() {
                 CsOptions {
                     logging_on: true,
                     event_mode_used: events,
+                    early_return_allowed: early,
                     ..CsOptions::default()
                 },
             )
@@ -362,8 +469,10 @@ fn random_fmi3_call_sequences_keep_the_state_machine() {
             fmu,
             me,
             events,
+            early,
             state: State::Instantiated,
             t: 0.0,
+            switched: 0,
             slots: [None; 3],
             pool,
             calls: 0,
@@ -376,11 +485,17 @@ fn random_fmi3_call_sequences_keep_the_state_machine() {
             }
         }
         calls.set(calls.get() + run.calls);
+        switched.set(switched.get() + run.switched);
         outcome
     });
     if let Err(e) = result {
         panic!("{e}");
     }
-    println!("2000 sequences, {} calls", calls.get());
+    println!(
+        "2000 sequences, {} calls, {} state events in the steps",
+        calls.get(),
+        switched.get()
+    );
     assert!(calls.get() > 60_000);
+    assert!(switched.get() > 20, "{} state events", switched.get());
 }

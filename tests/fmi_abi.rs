@@ -236,7 +236,7 @@ fn unknown_value_reference_and_wrong_type() {
         unsafe { fmi2GetBoolean(fmu.c, &n_modes, 1, &mut b) },
         fmi2Error
     );
-    fmu.expect_log("no Boolean variables");
+    fmu.expect_log("not reachable with fmi2GetBoolean");
 }
 
 #[test]

@@ -89,16 +89,15 @@ fn state_seeds_are_current() {
 }
 
 /// Writes the `fmu_state` seeds (RP_FUZZ_WRITE_SEEDS=1): a state of every interface and
-/// model after initialization and three steps.
+/// model after initialization and three steps, and of RPSystem and RPRobot with friction and
+/// stops on after six (see `state::seeds`).
 #[test]
 #[ignore = "writes fuzz/corpus/fmu_state: run with RP_FUZZ_WRITE_SEEDS=1"]
 fn write_state_seeds() {
     if std::env::var("RP_FUZZ_WRITE_SEEDS").as_deref() != Ok("1") {
         return;
     }
-    for seed in state::seeds() {
-        let (i, kind) = (state::interface(seed[0] & 3), state::model_of(seed[0]));
-        let name = format!("seed-{i:?}-{}", kind.identifier());
+    for (name, seed) in state::seeds() {
         std::fs::write(fuzz_dir().join("corpus/fmu_state").join(name), seed).unwrap();
     }
 }

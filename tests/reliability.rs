@@ -415,17 +415,24 @@ fn random_call_sequences() {
         100..300,
     );
     println!(
-        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps); \
-         calls per state {:?}; {:.2} s",
+        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps, \
+         {} state events); calls per state {:?}; {:.2} s",
         counts.sequences,
         counts.calls,
         counts.ok,
         counts.not_ok,
         counts.steps,
+        counts.state_events,
         counts.by_state,
         start.elapsed().as_secs_f64()
     );
     assert!(counts.calls >= 100_000, "only {} calls", counts.calls);
+    // The friction and stops switch on the way (their mode is saved, restored, serialized).
+    assert!(
+        counts.state_events > 100,
+        "{} state events",
+        counts.state_events
+    );
 }
 
 // -- 3. Memory: the workload that tests/valgrind.sh runs under memcheck -------------------------

@@ -130,6 +130,13 @@ fn start_values_are_the_model_defaults_and_the_instance_serves_them() {
             let start = v.start().unwrap();
             let served = if v.ty == Type::Real {
                 fmu.get(&v.name)
+            } else if v.ty == Type::Boolean {
+                let mut b = 0;
+                assert_eq!(
+                    unsafe { rp_fmu::fmi2::exports::fmi2GetBoolean(fmu.c, &v.vr, 1, &mut b) },
+                    fmi2OK
+                );
+                f64::from(b)
             } else {
                 let mut i = 0;
                 assert_eq!(

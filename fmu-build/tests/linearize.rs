@@ -79,7 +79,7 @@ fn jacobian_matches(prefix: &str, standard: &str, kind: ModelKind) {
         .filter_map(|v| input_index(v.slot).map(|i| (i, v.name.as_str())))
         .collect();
     let outputs: Vec<_> = variables::variables(kind)
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.ty == variables::Type::Real)
         .collect();
     let derivative = |i: usize| {
         variables::variables(kind)

@@ -638,9 +638,15 @@ impl Run {
                     self.finite("fmi2GetDerivatives", st, &v);
                 }
                 Call::GetEventIndicators { n, pass } => {
-                    let mut v = vec![0.0; self.count(*n)];
+                    // Count::States stands for the model's own number of indicators here.
+                    let m = match n {
+                        Count::States => variables::event_indicator_count(self.kind),
+                        Count::Other(k) => usize::from(*k),
+                    };
+                    let mut v = vec![0.0; m];
                     let (p, n) = pass.of_mut(&mut v);
-                    self.check("fmi2GetEventIndicators", fmi2GetEventIndicators(c, p, n));
+                    let st = self.check("fmi2GetEventIndicators", fmi2GetEventIndicators(c, p, n));
+                    self.finite("fmi2GetEventIndicators", st, &v);
                 }
                 Call::GetContinuousStates { n, pass } => {
                     let mut v = vec![0.0; self.count(*n)];

@@ -839,9 +839,13 @@ impl Run {
                     self.finite("fmi3GetContinuousStateDerivatives", st, &v);
                 }
                 Call::GetEventIndicators { n, pass } => {
-                    let mut v = vec![0.0; usize::from(*n)];
+                    // The high bit asks for the model's own number of indicators.
+                    let nz = variables::event_indicator_count(self.kind);
+                    let m = if *n & 0x80 != 0 { nz } else { usize::from(*n) };
+                    let mut v = vec![0.0; m];
                     let (p, n) = pass.of_mut(&mut v);
-                    self.check("fmi3GetEventIndicators", fmi3GetEventIndicators(c, p, n));
+                    let st = self.check("fmi3GetEventIndicators", fmi3GetEventIndicators(c, p, n));
+                    self.finite("fmi3GetEventIndicators", st, &v);
                 }
                 Call::GetContinuousStates { n, pass } => {
                     let mut v = vec![0.0; self.states(*n)];
@@ -876,7 +880,7 @@ impl Run {
                         fmi3GetNumberOfEventIndicators(c, p),
                     ) == fmi3OK
                     {
-                        assert_eq!(n, 0);
+                        assert_eq!(n, variables::event_indicator_count(self.kind));
                     }
                 }
                 Call::NumberOfContinuousStates { null } => {

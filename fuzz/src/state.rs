@@ -154,6 +154,47 @@ impl Instance {
         status
     }
 
+    /// Friction and end stops on, before initialization (the seeds with a discrete state):
+    /// physics.md's slider friction (F_c 15 N, F_s 25 N), its stops with the upper one 20 um
+    /// ahead, and on the robot the frame bearing's friction.
+    pub fn switch_on(&self) {
+        use rp_fmu::{fmi2::exports as f2, fmi3::exports as f3};
+        let vr = |name: &str| {
+            variables::variables(self.kind)
+                .find(|v| v.name == name)
+                .map(|v| v.vr)
+        };
+        let mut reals: Vec<(u32, f64)> = [
+            ("slider.F_s", 25.0),
+            ("slider.F_c", 15.0),
+            ("slider.x_max", 2e-5),
+            ("rot.frame.T_s", 0.5),
+            ("rot.frame.T_c", 0.3),
+        ]
+        .into_iter()
+        .filter_map(|(n, x)| Some((vr(n)?, x)))
+        .collect();
+        reals.sort_by_key(|(v, _)| *v);
+        let (vrs, xs): (Vec<u32>, Vec<f64>) = reals.into_iter().unzip();
+        let Some(stops) = vr("slider.stops") else {
+            return;
+        };
+        // SAFETY: a live instance; arrays of the lengths given.
+        unsafe {
+            if self.fmi2() {
+                let st = f2::fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr());
+                assert_eq!(self.check("fmi2SetReal", st), 0);
+                let st = f2::fmi2SetBoolean(self.c, &stops, 1, &1);
+                assert_eq!(self.check("fmi2SetBoolean", st), 0);
+            } else {
+                let st = f3::fmi3SetFloat64(self.c, vrs.as_ptr(), vrs.len(), xs.as_ptr(), xs.len());
+                assert_eq!(self.check("fmi3SetFloat64", st), 0);
+                let st = f3::fmi3SetBoolean(self.c, &stops, 1, &1, 1);
+                assert_eq!(self.check("fmi3SetBoolean", st), 0);
+            }
+        }
+    }
+
     /// Enter and exit initialization mode with the default experiment.
     pub fn initialize(&self) {
         use rp_fmu::{fmi2::exports as f2, fmi3::exports as f3};
@@ -418,29 +459,44 @@ pub fn run(data: &[u8]) {
     inst.reset();
 }
 
-/// Real states of every interface and model, at a point where each has run a little: the seed
-/// corpus (selector byte and payload), made by the FMU itself.
-pub fn seeds() -> Vec<Vec<u8>> {
+/// Real states of every interface and model, at a point where each has run a little, and of
+/// RPSystem and RPRobot with friction and stops on (after their first events: the slider
+/// broken away and pressed into the stop, the frame held): the seed corpus (a name, the
+/// selector byte and payload), made by the FMU itself.
+pub fn seeds() -> Vec<(String, Vec<u8>)> {
     let mut out = Vec::new();
     for (ik, i) in (0..4).map(|k| (k, interface(k))) {
         for (mk, kind) in ModelKind::ALL.into_iter().enumerate() {
-            let inst = Instance::new(i, kind);
-            inst.initialize();
-            if !inst.is_me() {
-                // Leave FMI 3.0's event mode if the instance were in it; a few steps.
-                let mut t = 0.0;
-                for _ in 0..3 {
-                    assert_eq!(inst.advance(t), 0);
-                    t += 1e-3;
+            for switched in [false, true] {
+                if switched && !matches!(kind, ModelKind::RpSystem | ModelKind::RpRobot) {
+                    continue;
                 }
+                let inst = Instance::new(i, kind);
+                if switched {
+                    inst.switch_on();
+                }
+                inst.initialize();
+                if !inst.is_me() {
+                    // Leave FMI 3.0's event mode if the instance were in it; a few steps.
+                    let mut t = 0.0;
+                    for _ in 0..if switched { 6 } else { 3 } {
+                        assert_eq!(inst.advance(t), 0);
+                        t += 1e-3;
+                    }
+                }
+                let s = inst.get_state();
+                let bytes = inst.serialize(s);
+                inst.free_state(s);
+                let sel = ik | model_bits(mk);
+                let mut seed = vec![sel];
+                seed.extend_from_slice(payload_of(&bytes));
+                let name = format!(
+                    "seed-{i:?}-{}{}",
+                    kind.identifier(),
+                    if switched { "-switched" } else { "" }
+                );
+                out.push((name, seed));
             }
-            let s = inst.get_state();
-            let bytes = inst.serialize(s);
-            inst.free_state(s);
-            let sel = ik | model_bits(mk);
-            let mut seed = vec![sel];
-            seed.extend_from_slice(payload_of(&bytes));
-            out.push(seed);
         }
     }
     out

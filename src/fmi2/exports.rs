@@ -343,7 +343,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     })
 }
 
-/// Boolean and String: the models have no such variables, so any value reference is wrong.
+/// String: the models have no such variables, so any value reference is wrong.
 fn no_variables_of_type(inst: &mut Instance, vrs: &[fmi2ValueReference], ty: &str) -> CallResult {
     match vrs.first() {
         None => Ok(()),
@@ -365,10 +365,10 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> fmi2Status {
     call(c, "fmi2GetBoolean", Function::GetValues, |inst| {
         // SAFETY: FMI contract for the array arguments.
-        let vrs = unsafe { slice(vr, nvr, "vr")? };
-        // SAFETY: as above.
-        unsafe { slice_mut(value, nvr, "value")? };
-        no_variables_of_type(inst, vrs, "Boolean")
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice_mut(value, nvr, "value")?) };
+        inst.get(vrs, Type::Boolean, |k, v| {
+            values[k] = if v != 0.0 { fmi2True } else { fmi2False }
+        })
     })
 }
 
@@ -433,10 +433,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     call(c, "fmi2SetBoolean", Function::SetDiscreteValues, |inst| {
         // SAFETY: FMI contract for the array arguments.
-        let vrs = unsafe { slice(vr, nvr, "vr")? };
-        // SAFETY: as above.
-        unsafe { slice(value, nvr, "value")? };
-        no_variables_of_type(inst, vrs, "Boolean")
+        let (vrs, values) = unsafe { (slice(vr, nvr, "vr")?, slice(value, nvr, "value")?) };
+        // C's truth: any non-zero fmi2Boolean is true.
+        inst.set(vrs, Type::Boolean, |k| {
+            f64::from(u8::from(values[k] != fmi2False))
+        })
     })
 }
 
@@ -811,7 +812,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
                     out(terminate, "terminateSimulation")?,
                 )
             };
-            // No state events and no step events.
+            // No step events: the state events have their indicators.
             *e = fmi2False;
             *t = fmi2False;
             Ok(())
@@ -877,8 +878,8 @@ pub unsafe extern "C" fn fmi2GetEventIndicators(
         Function::GetStateValues,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            unsafe { slice_mut(z, nz, "eventIndicators") }?;
-            inst.core().event_indicators(nz)
+            let z = unsafe { slice_mut(z, nz, "eventIndicators") }?;
+            inst.core().event_indicators(z)
         },
     )
 }

@@ -341,7 +341,7 @@ impl Instance {
     /// fmi2DoStep from `t` over `h`.
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
         let t_end = self.core.check_step(t, h)?;
-        let result = self.core.advance(t_end, false);
+        let result = self.core.advance(t_end, false, false).map(|_| ());
         self.debug(Category::Solver, || {
             format!(
                 "t = {}: {:?}",
@@ -497,18 +497,33 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2NewDiscreteStates: nothing discrete; the model's time events (the end of the V/f
-    /// ramp, the servo move's phase boundaries) are announced one at a time.
+    /// fmi2NewDiscreteStates: one round of the event iteration of the friction and stops
+    /// (newDiscreteStatesNeeded while a round changes a mode; an axis set to rest changes the
+    /// continuous states); the model's time events (the end of the V/f ramp, the servo move's
+    /// phase boundaries) are announced one at a time. A Zeno sequence asks the importer to
+    /// terminate, with a warning.
     pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
-        let next = self.core.next_time_event();
+        let d = self.core.update_discrete_states()?;
+        if let Some(why) = &d.terminate {
+            self.warn("fmi2NewDiscreteStates", why);
+        }
+        self.debug(Category::Solver, || {
+            format!(
+                "fmi2NewDiscreteStates at t = {}: mode {:?}, again {}, next time event {:?}",
+                self.core.time(),
+                self.core.simulation().mode(),
+                d.needs_update,
+                d.next_time_event
+            )
+        });
         let flag = |b: bool| if b { fmi2True } else { fmi2False };
         Ok(fmi2EventInfo {
-            newDiscreteStatesNeeded: fmi2False,
-            terminateSimulation: fmi2False,
+            newDiscreteStatesNeeded: flag(d.needs_update && d.terminate.is_none()),
+            terminateSimulation: flag(d.terminate.is_some()),
             nominalsOfContinuousStatesChanged: fmi2False,
-            valuesOfContinuousStatesChanged: flag(self.core.take_states_changed()),
-            nextEventTimeDefined: flag(next.is_some()),
-            nextEventTime: next.unwrap_or(0.0),
+            valuesOfContinuousStatesChanged: flag(d.states_changed),
+            nextEventTimeDefined: flag(d.next_time_event.is_some()),
+            nextEventTime: d.next_time_event.unwrap_or(0.0),
         })
     }
 }
@@ -518,6 +533,8 @@ fn function_name(want: Type, verb: &str) -> &'static str {
     match (want, verb) {
         (Type::Real, "Get") => "fmi2GetReal",
         (Type::Real, _) => "fmi2SetReal",
+        (Type::Boolean, "Get") => "fmi2GetBoolean",
+        (Type::Boolean, _) => "fmi2SetBoolean",
         (_, "Get") => "fmi2GetInteger",
         _ => "fmi2SetInteger",
     }
@@ -533,6 +550,7 @@ fn typed(
     let var = crate::fmu::core::lookup(kind, vr)?;
     let ok = match want {
         Type::Real => var.ty == Type::Real,
+        Type::Boolean => var.ty == Type::Boolean,
         _ => matches!(var.ty, Type::Integer | Type::Enumeration(_)),
     };
     if ok {

@@ -126,11 +126,13 @@ pub fn of_row(kind: ModelKind, row_vr: u32) -> Option<(&'static Variable3, usize
     })
 }
 
-/// The FMI 3.0 type name of a row: `Float64`, `Int32` or `Enumeration` (through Int64).
+/// The FMI 3.0 type name of a row: `Float64`, `Int32`, `Boolean` or `Enumeration` (through
+/// Int64).
 pub fn type_name(ty: Type) -> &'static str {
     match ty {
         Type::Real => "Float64",
         Type::Integer => "Int32",
+        Type::Boolean => "Boolean",
         Type::Enumeration(_) => "Enumeration",
     }
 }

@@ -52,7 +52,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusDiscard", "Calls that return fmi3Discard"),
     ("logStatusError", "Calls that return fmi3Error"),
     ("logStatusFatal", "Calls that return fmi3Fatal"),
-    ("logEvents", "Time events: the end of the V/f ramp"),
+    (
+        "logEvents",
+        "Events: time events, and the switches of friction and end stops",
+    ),
     ("logCalls", "Every FMI call"),
     ("logSolver", "Integrator statistics after each step"),
 ];

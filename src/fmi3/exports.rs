@@ -334,7 +334,7 @@ pub unsafe extern "C" fn fmi3Reset(c: fmi3Instance) -> fmi3Status {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Getting and setting values: Float64 (reals), Int32 (integers), Int64 (enumerations)
+// Getting and setting values: Float64 (reals), Int32 (integers), Int64 (enumerations), Boolean
 
 macro_rules! served_type {
     ($get:ident, $set:ident, $t:ty, $ty3:expr) => {
@@ -390,6 +390,7 @@ macro_rules! served_type {
 served_type!(fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, Type3::Float64);
 served_type!(fmi3GetInt32, fmi3SetInt32, fmi3Int32, Type3::Int32);
 served_type!(fmi3GetInt64, fmi3SetInt64, fmi3Int64, Type3::Int64);
+served_type!(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, Type3::Boolean);
 
 /// The models have no variables of this type: every value reference is wrong.
 fn no_variables_of_type(inst: &Instance, vrs: &[u32], function: &str) -> CallResult {
@@ -454,7 +455,6 @@ unserved_type!(fmi3GetInt16, fmi3SetInt16, fmi3Int16, fmi3Int16);
 unserved_type!(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16, fmi3UInt16);
 unserved_type!(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32, fmi3UInt32);
 unserved_type!(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64, fmi3UInt64);
-unserved_type!(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, fmi3Boolean);
 unserved_type!(fmi3GetString, fmi3SetString, fmi3String, fmi3String);
 
 /// # Safety
@@ -899,13 +899,13 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
                     out(next_event_time, "nextEventTime")?,
                 )
             };
-            let (changed, next) = inst.update_discrete_states()?;
-            *outs.0 = fmi3False;
-            *outs.1 = fmi3False;
+            let d = inst.update_discrete_states()?;
+            *outs.0 = flag(d.needs_update && d.terminate.is_none());
+            *outs.1 = flag(d.terminate.is_some());
             *outs.2 = fmi3False;
-            *outs.3 = flag(changed);
-            *outs.4 = flag(next.is_some());
-            *outs.5 = next.unwrap_or(0.0);
+            *outs.3 = flag(d.states_changed);
+            *outs.4 = flag(d.next_time_event.is_some());
+            *outs.5 = d.next_time_event.unwrap_or(0.0);
             Ok(())
         },
     )
@@ -947,7 +947,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
                     out(terminate_simulation, "terminateSimulation")?,
                 )
             };
-            // No state events and no step events.
+            // No step events: the state events have their indicators.
             (*e, *t) = (fmi3False, fmi3False);
             Ok(())
         },
@@ -1017,8 +1017,8 @@ pub unsafe extern "C" fn fmi3GetEventIndicators(
         Function::GetStateValues,
         |inst| {
             // SAFETY: FMI contract for the array argument.
-            unsafe { slice_mut(z, nz, "eventIndicators") }?;
-            inst.core().event_indicators(nz)
+            let z = unsafe { slice_mut(z, nz, "eventIndicators") }?;
+            inst.core().event_indicators(z)
         },
     )
 }
@@ -1074,9 +1074,9 @@ pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
         c,
         "fmi3GetNumberOfEventIndicators",
         Function::GetNumbers,
-        |_| {
+        |inst| {
             // SAFETY: FMI contract for the out-pointer.
-            *unsafe { out(n, "nEventIndicators") }? = 0;
+            *unsafe { out(n, "nEventIndicators") }? = inst.core().event_indicator_count();
             Ok(())
         },
     )
@@ -1232,8 +1232,9 @@ unsafe fn step_with_updates(
         let mut now = 0.0;
         let mut early_allowed = false;
         let mut update = None;
+        let mut stopped = None;
         let status = call(c, "fmi3DoStep", Function::DoStep, |inst| {
-            inst.advance(target, true)?;
+            stopped = inst.advance(target, true)?;
             now = inst.core().time();
             early_allowed = inst.early_return_allowed();
             update = Some(inst.intermediate);
@@ -1268,18 +1269,26 @@ unsafe fn step_with_updates(
         let status = call(c, "fmi3DoStep", Function::IntermediateReturn, |inst| {
             inst.set_state(State::StepMode);
             let early_requested = requested != fmi3False && early_allowed;
-            if early_requested && requested_time > now && requested_time < target {
+            if stopped.is_none()
+                && early_requested
+                && requested_time > now
+                && requested_time < target
+            {
                 // The importer asked to stop ahead of the current time: compute up to it.
-                inst.advance(requested_time, false)?;
+                stopped = inst.advance(requested_time, false)?;
             }
             let at_target = inst.core().time() >= target;
-            if early_requested || (at_target && target < t_end && early_allowed) {
+            if let Some(ts) = stopped {
+                // A state event left to Event Mode (early return is allowed, or the importer
+                // drives Event Mode without it and the step never stops).
+                finished = Some(inst.step_end(true, ts < t_end));
+            } else if early_requested || (at_target && target < t_end && early_allowed) {
                 finished = Some(inst.step_end(at_target && event.is_some(), true));
             } else if at_target && target < t_end {
                 // The ramp end without early return: go on to t + h, report the event then.
                 target = t_end;
             } else if at_target {
-                finished = Some(inst.step_end(event.is_some(), false));
+                finished = Some(inst.step_end(event.is_some() || inst.switched_in_step(), false));
             }
             if let Some(end) = &finished {
                 // SAFETY: the caller's contract.

@@ -9,7 +9,7 @@
 use super::arrays::{by_vr3, of_row, Variable3};
 use super::description::token;
 use super::logger::{Category, Logger};
-use crate::fmu::core::wrong_type;
+use crate::fmu::core::{wrong_type, Discrete};
 use crate::fmu::serial::Interface;
 use crate::fmu::store::{Framing, Snapshot, Store};
 use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
@@ -149,6 +149,7 @@ pub enum Type3 {
     Int32,
     /// Enumerations, through fmi3Get/SetInt64.
     Int64,
+    Boolean,
 }
 
 /// How a co-simulation step ended (fmi3DoStep's out-arguments).
@@ -180,6 +181,8 @@ pub struct Instance {
     state: State,
     core: Core,
     saved: Store<Snapshot<State>>,
+    /// The friction's and stops' mode changes when the current DoStep began.
+    step_events: u64,
 }
 
 impl Instance {
@@ -201,6 +204,7 @@ impl Instance {
             state: State::Instantiated,
             core: Core::new(kind)?,
             saved: Store::default(),
+            step_events: 0,
         })
     }
 
@@ -332,17 +336,31 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi3UpdateDiscreteStates: nothing discrete; the end of the V/f ramp is the next time
-    /// event. Returns (valuesOfContinuousStatesChanged, nextEventTime).
-    pub fn update_discrete_states(&mut self) -> CallResult<(bool, Option<f64>)> {
-        let next = self.core.next_time_event();
+    /// fmi3UpdateDiscreteStates: one round of the event iteration of the friction and stops
+    /// (discreteStatesNeedUpdate while a round changes a mode), and the next time event (the
+    /// end of the V/f ramp, the servo move's phase boundaries). A Zeno sequence asks the
+    /// importer to terminate, with the reason logged as a warning.
+    pub fn update_discrete_states(&mut self) -> CallResult<Discrete> {
+        let d = self.core.update_discrete_states()?;
+        if let Some(why) = &d.terminate {
+            if self.logger.wants(Category::Warning) {
+                self.logger.log(
+                    fmi3Warning,
+                    Category::Warning,
+                    &format!("fmi3UpdateDiscreteStates: {why}"),
+                );
+            }
+        }
         self.debug(Category::Events, || {
             format!(
-                "fmi3UpdateDiscreteStates at t = {}: next time event {next:?}",
-                self.core.time()
+                "fmi3UpdateDiscreteStates at t = {}: mode {:?}, again {}, next time event {:?}",
+                self.core.time(),
+                self.core.simulation().mode(),
+                d.needs_update,
+                d.next_time_event
             )
         });
-        Ok((self.core.take_states_changed(), next))
+        Ok(d)
     }
 
     // -- Values -----------------------------------------------------------------------------
@@ -435,6 +453,7 @@ impl Instance {
     /// end t + h.
     pub fn begin_step(&mut self, t: f64, h: f64) -> CallResult<(Option<f64>, f64)> {
         let t_end = self.core.check_step(t, h)?;
+        self.step_events = self.core.state_events();
         // Only an importer that uses event mode hears of time events (and pays for asking).
         let event = if self.event_mode_used {
             self.core.next_time_event().filter(|&te| te <= t_end)
@@ -444,9 +463,17 @@ impl Instance {
         Ok((event, t_end))
     }
 
-    /// Integrates to `t_end`, one internal step only if `one_step`.
-    pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
-        let r = self.core.advance(t_end, one_step);
+    /// Whether DoStep stops at a state event and leaves its switch to Event Mode: the importer
+    /// drives Event Mode and allows early return (else the step handles the event itself and
+    /// goes on).
+    fn stops_at_events(&self) -> bool {
+        self.event_mode_used && self.early_return_allowed
+    }
+
+    /// Integrates to `t_end`, one internal step only if `one_step`; returns the time of the
+    /// state event it stopped at ([`Instance::stops_at_events`]).
+    pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult<Option<f64>> {
+        let r = self.core.advance(t_end, one_step, self.stops_at_events());
         self.debug(Category::Solver, || {
             format!(
                 "t = {}: {:?}",
@@ -457,19 +484,31 @@ impl Instance {
         r
     }
 
-    /// fmi3DoStep without intermediate update: to the ramp end and on (the importer learns of
-    /// the event through eventHandlingNeeded), or only to the ramp end if early return is
-    /// allowed.
+    /// fmi3DoStep without intermediate update: to a time event and on (the importer learns of
+    /// the event through eventHandlingNeeded), or only to the time event if early return is
+    /// allowed; a state event of the friction or the stops ends the step there, unswitched,
+    /// when the importer drives Event Mode and allows early return, else the step switches
+    /// and goes on (and, with Event Mode, tells the importer at its end).
     pub fn do_step(&mut self, t: f64, h: f64) -> CallResult<StepEnd> {
         let (event, t_end) = self.begin_step(t, h)?;
         if let Some(te) = event {
-            self.advance(te, false)?;
+            if let Some(ts) = self.advance(te, false)? {
+                return Ok(self.step_end(true, ts < t_end));
+            }
             if self.early_return_allowed && te < t_end * (1.0 - 1e-15) {
                 return Ok(self.step_end(true, true));
             }
         }
-        self.advance(t_end, false)?;
-        Ok(self.step_end(event.is_some(), false))
+        if let Some(ts) = self.advance(t_end, false)? {
+            return Ok(self.step_end(true, ts < t_end));
+        }
+        Ok(self.step_end(event.is_some() || self.switched_in_step(), false))
+    }
+
+    /// With Event Mode, whether the friction or the stops switched inside the current step
+    /// (their discrete outputs changed there): the importer is told at the step's end.
+    pub fn switched_in_step(&self) -> bool {
+        self.event_mode_used && self.core.state_events() != self.step_events
     }
 
     /// The out-arguments of a step that reached the current time.
@@ -664,6 +703,7 @@ fn typed(kind: ModelKind, vr: u32, want: Type3, function: &str) -> CallResult<&'
         (Type3::Float64, Type::Real)
             | (Type3::Int32, Type::Integer)
             | (Type3::Int64, Type::Enumeration(_))
+            | (Type3::Boolean, Type::Boolean)
     );
     if !ok {
         return Err(wrong_type(var.first(), function));

@@ -143,9 +143,11 @@ impl Core {
         Ok(())
     }
 
-    /// The end of initialization: the simulation built and its outputs finite.
+    /// The end of initialization: the simulation built, its friction and stops in the mode the
+    /// initial state and inputs imply, and its outputs finite.
     pub fn finish_initialization(&mut self) -> CallResult {
         self.rebuild_if_stale()?;
+        self.sim.reset_mode();
         let o = self.sim.outputs();
         let finite = [o.speed, o.theta, o.torque, o.x, o.v, o.a, o.w_tip, o.f_base]
             .iter()
@@ -290,20 +292,28 @@ impl Core {
         Ok(t_end)
     }
 
-    /// Integrates to `t_end` (one internal step only, if `one_step`): a failure is a discard
-    /// that names the last successful time.
-    pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
+    /// Integrates to `t_end` (one internal step only, if `one_step`), or, if `stop_at_event`,
+    /// to the first state event before it, whose time it returns with the switch left to event
+    /// mode: a failure is a discard that names the last successful time (a Zeno sequence asks
+    /// the importer to terminate).
+    pub fn advance(
+        &mut self,
+        t_end: f64,
+        one_step: bool,
+        stop_at_event: bool,
+    ) -> CallResult<Option<f64>> {
         let t = self.sim.t();
         let result = if one_step {
-            self.sim.advance_one_step(t_end).map(|_| ())
+            self.sim.advance_one_step(t_end, stop_at_event)
         } else {
-            self.sim.advance_to(t_end)
+            self.sim.advance(t_end, stop_at_event)
         };
         // The integrator accepted only finite states; an output that still overflows (from an
         // absurd input) is refused where it is read, with a discard, so the step does not pay
         // for evaluating every output.
         result.map_err(|e| {
-            self.terminate_requested = matches!(e, SolverError::NonFinite { .. });
+            self.terminate_requested =
+                matches!(e, SolverError::NonFinite { .. } | SolverError::Zeno { .. });
             Fail::discard(format!(
                 "integration from {t} to {t_end} stopped: {e}; the last successful time is {}",
                 self.sim.t()
@@ -355,10 +365,10 @@ impl Core {
                 Slot::Derivative(i) => dx[i].d,
                 Slot::State(i) => seed_x[i],
                 s => match variables::output_value(&outputs, s) {
-                    Some(v) if var.causality == Causality::Output => v.d,
+                    Some(v) if var.causality == Causality::Output && var.ty == Type::Real => v.d,
                     _ => {
                         return Err(Fail::error(format!(
-                            "unknown {} (vr {}) is neither an output nor a state derivative",
+                            "unknown {} (vr {}) is neither a real output nor a state derivative",
                             var.name, var.vr
                         )))
                     }
@@ -538,16 +548,62 @@ impl Core {
         Ok(())
     }
 
-    /// Event indicators: the models have none.
-    pub fn event_indicators(&self, n: usize) -> CallResult {
-        if n == 0 {
-            Ok(())
-        } else {
-            Err(Fail::error(format!(
-                "{} has no event indicators, not {n}",
-                self.kind.identifier()
-            )))
+    /// The number of event indicators ([`variables::event_indicator_count`]).
+    pub fn event_indicator_count(&self) -> usize {
+        variables::event_indicator_count(self.kind)
+    }
+
+    /// The event indicators into `z`, which must hold all of them: the friction's and the
+    /// stops', each positive while its mode holds (a switch that is off reads 1).
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        let n = self.event_indicator_count();
+        if z.len() != n {
+            return Err(Fail::error(format!(
+                "{} has {n} event indicators, not {}",
+                self.kind.identifier(),
+                z.len()
+            )));
         }
+        self.rebuild_if_stale()?;
+        z.copy_from_slice(&self.sim.event_indicators()[..n]);
+        if let Some(k) = z.iter().position(|v| !v.is_finite()) {
+            return Err(Fail::discard(format!(
+                "event indicator {k} is not finite at t = {}",
+                self.sim.t()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Event mode's discrete-state update (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates):
+    /// one round of the event iteration. Each axis whose indicator has crossed takes its next
+    /// mode; while a round changes something the importer must call again. A Zeno sequence
+    /// (more than [`crate::model::simulation::ZENO_EVENTS`] switches within a microsecond)
+    /// asks the importer to terminate, with the reason.
+    pub fn update_discrete_states(&mut self) -> CallResult<Discrete> {
+        self.rebuild_if_stale()?;
+        let (round, terminate) = match self.sim.update_mode() {
+            Ok(round) => (round, None),
+            Err(e) => {
+                self.terminate_requested = true;
+                (
+                    crate::model::events::Round::default(),
+                    Some(format!("at t = {}: {e}", self.sim.t())),
+                )
+            }
+        };
+        let states_changed = round.reinit | self.take_states_changed();
+        Ok(Discrete {
+            needs_update: round.changed,
+            states_changed,
+            terminate,
+            next_time_event: self.next_time_event(),
+        })
+    }
+
+    /// The number of mode changes of the friction and stops so far.
+    pub fn state_events(&self) -> u64 {
+        self.sim.state_events()
     }
 
     /// The next time event [s] still ahead: the end of the V/f ramp, the servo move's phase
@@ -611,6 +667,19 @@ impl Core {
             states_changed,
         })
     }
+}
+
+/// What an event-mode update found ([`Core::update_discrete_states`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Discrete {
+    /// A mode changed: update again (newDiscreteStatesNeeded, discreteStatesNeedUpdate).
+    pub needs_update: bool,
+    /// The continuous states changed (an axis set to rest, a retune).
+    pub states_changed: bool,
+    /// Why the importer should stop (a Zeno sequence), if it should.
+    pub terminate: Option<String>,
+    /// The next time event [s].
+    pub next_time_event: Option<f64>,
 }
 
 /// The variable of `kind` with value reference `vr` (in the table's numbering).

@@ -4,6 +4,8 @@
 pub mod arm;
 pub mod build;
 pub mod codec;
+pub mod events;
+pub mod friction;
 pub mod linear;
 pub mod motion;
 pub mod params;

@@ -126,6 +126,46 @@ pub struct Slider {
     pub m_payload: f64,
     /// Radius of the slider at S = 0, from the frame's axis [m] (Robot and Axes); estimate.
     pub r0: f64,
+    /// Coulomb and Stribeck friction of the guide and the nut [N, m/s], beside `r_f`.
+    pub friction: Friction,
+    /// The end stops of the travel.
+    pub stops: Stops,
+}
+
+/// Coulomb and Stribeck friction of an axis (physics.md, "Friction and end stops"), in force
+/// [N] and speed [m/s] for the slider, in torque [N m] and rate [rad/s] for the frame: sliding
+/// at speed v it opposes the motion with F_c + (F_s - F_c) exp(-(v / v_s)^2); at rest it holds
+/// the axis while the rest of the system pushes with at most F_s. F_s = 0 (and so F_c = 0) is
+/// no friction: the smooth model exactly.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Friction {
+    /// Coulomb (sliding) friction F_c, 0 <= F_c <= F_s.
+    pub coulomb: f64,
+    /// Static (breakaway) friction F_s.
+    pub stiction: f64,
+    /// Stribeck velocity v_s > 0: the friction falls from F_s toward F_c over about v_s.
+    pub stribeck: f64,
+}
+
+impl Friction {
+    /// Whether the axis has friction beyond its viscous loss.
+    pub fn is_on(&self) -> bool {
+        self.stiction > 0.0
+    }
+}
+
+/// One-sided end stops of the slider's travel: at x_max the stop pushes back with
+/// max(0, k d + d_stop d'), d = S - x_max, and mirrored at x_min; it never pulls.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Stops {
+    /// Whether the travel has stops at all (false: unlimited travel, the smooth model).
+    pub on: bool,
+    /// Lower and upper end of the travel [m].
+    pub x_min: f64,
+    pub x_max: f64,
+    /// Contact stiffness [N/m] and damping [N s/m].
+    pub k: f64,
+    pub d: f64,
 }
 
 /// Flexible arm (clamped-free Euler–Bernoulli beam) parameters.
@@ -294,6 +334,8 @@ pub struct Rotation {
     pub frame_j: f64,
     /// Frame bearing viscous loss [N m s/rad]; estimate.
     pub r_phi: f64,
+    /// The frame bearing's Coulomb and Stribeck friction [N m, rad/s], beside `r_phi`.
+    pub friction: Friction,
 }
 
 /// The arm's rigid-body share that RPAxes carries (FlexibleArm's calculated parameters give it;
@@ -395,6 +437,13 @@ impl Default for Params {
             gear_ratio: 50.0,
             frame_j: 0.05,
             r_phi: 0.01,
+            // Off by default; the Stribeck rate is an estimate (a hundredth of the frame's
+            // 1 rad/s at 9 r/min).
+            friction: Friction {
+                coulomb: 0.0,
+                stiction: 0.0,
+                stribeck: 0.01,
+            },
         };
         Params {
             supply,
@@ -409,6 +458,22 @@ impl Default for Params {
                 r_f: 20.0,
                 m_payload: 0.0,
                 r0: 0.20,
+                // Off by default (physics.md's estimates for a preloaded guide and ball nut:
+                // F_c 15 N, F_s 25 N); the Stribeck velocity is physics.md's 5 mm/s.
+                friction: Friction {
+                    coulomb: 0.0,
+                    stiction: 0.0,
+                    stribeck: 0.005,
+                },
+                // Off by default. The travel is an estimate: the 0.4 m screw less the nut and
+                // the end bearings, centred on x = 0; the contact physics.md's estimates.
+                stops: Stops {
+                    on: false,
+                    x_min: -0.15,
+                    x_max: 0.15,
+                    k: 1e6,
+                    d: 200.0,
+                },
             },
             arm: Arm {
                 length: 0.350,
@@ -492,6 +557,12 @@ impl Params {
         r.servo.encode(e);
         e.f64s(&[r.gear_ratio, r.frame_j, r.r_phi]);
         e.f64s(&[p.payload.m, p.payload.s, p.payload.j]);
+        let (f, st) = (&p.slider.friction, &p.slider.stops);
+        e.f64s(&[f.coulomb, f.stiction, f.stribeck]);
+        e.u8(u8::from(st.on));
+        e.f64s(&[st.x_min, st.x_max, st.k, st.d]);
+        let f = &r.friction;
+        e.f64s(&[f.coulomb, f.stiction, f.stribeck]);
     }
 
     /// Reads what [`Params::encode`] wrote and validates it.
@@ -518,6 +589,22 @@ impl Params {
         let rot_servo = Servo::decode(d)?;
         let [gear_ratio, frame_j, r_phi] = d.f64s()?;
         let [payload_m, payload_s, payload_j] = d.f64s()?;
+        let friction = |d: &mut Dec| -> Result<Friction, String> {
+            let [coulomb, stiction, stribeck] = d.f64s()?;
+            Ok(Friction {
+                coulomb,
+                stiction,
+                stribeck,
+            })
+        };
+        let slider_friction = friction(d)?;
+        let on = match d.u8()? {
+            0 => false,
+            1 => true,
+            v => return Err(format!("bad end-stop flag {v}")),
+        };
+        let [x_min, x_max, k_stop, d_stop] = d.f64s()?;
+        let frame_friction = friction(d)?;
         let p = Params {
             supply,
             motor,
@@ -531,6 +618,14 @@ impl Params {
                 r_f,
                 m_payload,
                 r0,
+                friction: slider_friction,
+                stops: Stops {
+                    on,
+                    x_min,
+                    x_max,
+                    k: k_stop,
+                    d: d_stop,
+                },
             },
             arm: Arm {
                 length,
@@ -551,6 +646,7 @@ impl Params {
                 gear_ratio,
                 frame_j,
                 r_phi,
+                friction: frame_friction,
             },
             payload: Payload {
                 m: payload_m,
@@ -591,6 +687,8 @@ impl Params {
             format!("must be finite, got {}", a.v0)
         })?;
         self.servo.validate(&TRANSLATION)?;
+        self.slider.friction.validate(&SLIDER_FRICTION)?;
+        self.slider.stops.validate()?;
         self.validate_derived()?;
         self.validate_rotation()
     }
@@ -605,6 +703,7 @@ impl Params {
         positive(r.gear_ratio, "rot.gear.ratio")?;
         positive(r.frame_j, "rot.frame.J")?;
         non_negative(r.r_phi, "rot.frame.R_phi")?;
+        r.friction.validate(&FRAME_FRICTION)?;
         check(self.slider.r0.is_finite(), "slider.r0", || {
             format!("must be finite, got {}", self.slider.r0)
         })?;
@@ -864,6 +963,96 @@ pub const ROTATION: AxisNames = AxisNames {
     i_offset_b: "rot.servo.i_offset_b",
     i_gain_b: "rot.servo.i_gain_b",
 };
+
+/// The public names of one axis's friction parameters and their unit, for the messages.
+pub struct FrictionNames {
+    coulomb: &'static str,
+    stiction: &'static str,
+    stribeck: &'static str,
+    unit: &'static str,
+}
+
+/// The slider's friction.
+pub const SLIDER_FRICTION: FrictionNames = FrictionNames {
+    coulomb: "slider.F_c",
+    stiction: "slider.F_s",
+    stribeck: "slider.v_s",
+    unit: "N",
+};
+
+/// The frame bearing's friction.
+pub const FRAME_FRICTION: FrictionNames = FrictionNames {
+    coulomb: "rot.frame.T_c",
+    stiction: "rot.frame.T_s",
+    stribeck: "rot.frame.omega_s",
+    unit: "N m",
+};
+
+/// The largest static friction [N or N m]: far beyond what any guide or bearing of this
+/// machine holds (its motor pushes the slider with about 800 N at the rated torque), and small
+/// enough that every force the friction law computes stays far from overflow.
+pub const MAX_FRICTION: f64 = 1e5;
+
+impl Friction {
+    fn validate(&self, n: &FrictionNames) -> Result<(), ParamError> {
+        check(
+            self.stiction.is_finite() && (0.0..=MAX_FRICTION).contains(&self.stiction),
+            n.stiction,
+            || {
+                format!(
+                    "must be in [0, {MAX_FRICTION}] {}, got {}",
+                    n.unit, self.stiction
+                )
+            },
+        )?;
+        non_negative(self.coulomb, n.coulomb)?;
+        check(self.coulomb <= self.stiction, n.coulomb, || {
+            format!(
+                "must be at most {} = {} {} (sliding friction cannot exceed the static one), got {}",
+                n.stiction, self.stiction, n.unit, self.coulomb
+            )
+        })?;
+        positive(self.stribeck, n.stribeck)
+    }
+}
+
+/// The largest contact stiffness of a stop [N/m] and damping [N s/m]: stiffer than a steel
+/// block, and bounded so that the contact's natural frequency stays within what the integrator
+/// resolves in a handful of steps.
+pub const MAX_STOP_STIFFNESS: f64 = 1e10;
+/// See [`MAX_STOP_STIFFNESS`].
+pub const MAX_STOP_DAMPING: f64 = 1e6;
+
+impl Stops {
+    fn validate(&self) -> Result<(), ParamError> {
+        for (v, name) in [(self.x_min, "slider.x_min"), (self.x_max, "slider.x_max")] {
+            check(v.is_finite() && v.abs() <= 1e3, name, || {
+                format!("must be finite and within 1000 m, got {v}")
+            })?;
+        }
+        check(
+            self.k.is_finite() && self.k > 0.0 && self.k <= MAX_STOP_STIFFNESS,
+            "slider.k_stop",
+            || format!("must be in (0, {MAX_STOP_STIFFNESS}] N/m, got {}", self.k),
+        )?;
+        check(
+            self.d.is_finite() && (0.0..=MAX_STOP_DAMPING).contains(&self.d),
+            "slider.d_stop",
+            || format!("must be in [0, {MAX_STOP_DAMPING}] N s/m, got {}", self.d),
+        )?;
+        // The travel's ends are related only while the stops are on: they may be set in any
+        // order before slider.stops switches them on.
+        if self.on {
+            check(self.x_min < self.x_max, "slider.x_min", || {
+                format!(
+                    "must be below slider.x_max = {} m while slider.stops is on, got {}",
+                    self.x_max, self.x_min
+                )
+            })?;
+        }
+        Ok(())
+    }
+}
 
 impl Supply {
     fn encode(&self, e: &mut Enc) {

@@ -8,12 +8,15 @@
 // Index loops over several arrays at once read like the equations.
 #![allow(clippy::needless_range_loop)]
 
+use super::friction::{self, Mode, Slip};
 use super::motion::Command;
 use super::params::{Motor, ServoControl, Supply, MAX_MODES};
 use super::scalar::Scalar;
 use super::servo::{self, Gains, Measured, Reference};
 use super::system::{ix, Inputs, Model, Outputs, Power, Ripple, State, Variant, NX};
-use super::turning::{accelerations, velocity_steps, ArmTerms, Base, Free, Wrench, PUBLIC};
+use super::turning::{
+    accelerations_and_held, velocity_steps, ArmTerms, Base, Free, Wrench, PUBLIC,
+};
 use super::{pmsm, screw, supply};
 
 /// One motor's position command, servo and supply, as the robot's two axes use them.
@@ -128,6 +131,13 @@ struct Evaluation<T> {
     wrench: Wrench<T>,
     motor2: Option<Electrical<T>>,
     motor1: Option<Electrical<T>>,
+    /// The slider's friction and stop forces [N], the frame's friction torque [N m] (sliding;
+    /// 0 while held), and what the friction of a held axis holds, F_a [N] and T_a [N m].
+    f_fr: T,
+    f_stop: T,
+    t_fr: T,
+    f_held: T,
+    t_held: T,
 }
 
 impl Model {
@@ -195,6 +205,7 @@ impl Model {
         x: &[T; NX],
         inputs: &Inputs<T>,
         at: &[usize; NX],
+        mode: &Mode,
         dx: Option<&mut [T; NX]>,
     ) -> Evaluation<T> {
         let p = &self.params;
@@ -213,6 +224,8 @@ impl Model {
         set(ix::X, v);
         // Motor 2, the screw and the forces on the slider along it.
         let mut f_r = zero;
+        let (mut f_fr, mut f_stop, mut t_fr) = (zero, zero, zero);
+        let sw = self.switches;
         let mut motor2 = None;
         if self.free.translation {
             let s = self.shaft2(x, at);
@@ -240,6 +253,15 @@ impl Model {
             if self.variant == Variant::Robot {
                 f_r += inputs.force;
             }
+            if sw.stops {
+                let (st, x_s) = (&p.slider.stops, x[at[ix::X]]);
+                f_stop = friction::stop_force(st, mode.contact, x_s, v);
+                f_r += f_stop;
+            }
+            if sw.slider_friction && mode.slider != Slip::Stuck {
+                f_fr = friction::sliding_force(&p.slider.friction, mode.slider, v);
+                f_r += f_fr;
+            }
             motor2 = Some(el);
         } else {
             for k in [ix::I_A, ix::I_B, ix::TWIST, ix::OMEGA] {
@@ -264,6 +286,10 @@ impl Model {
             set(ix::ROT_I_B, el.di[1]);
             let n_g = rot.gear_ratio;
             q_phi = el.torque * n_g - w * (rot.motor.r_b * n_g * n_g + rot.r_phi);
+            if sw.frame_friction && mode.frame != Slip::Stuck {
+                t_fr = friction::sliding_force(&rot.friction, mode.frame, w);
+                q_phi += t_fr;
+            }
             motor1 = Some(el);
         } else {
             set(ix::ROT_I_A, zero);
@@ -304,8 +330,14 @@ impl Model {
             f_r,
             q_phi,
         };
-        let (rdd, alpha) =
-            accelerations(p.slider.m, self.j0, &self.share, &wrench, &base, self.free);
+        // An axis held by its friction does not accelerate, like a kinematic one.
+        let free = Free {
+            translation: self.free.translation
+                && !(sw.slider_friction && mode.slider == Slip::Stuck),
+            rotation: self.free.rotation && !(sw.frame_friction && mode.frame == Slip::Stuck),
+        };
+        let ((rdd, alpha), (f_held, t_held)) =
+            accelerations_and_held(p.slider.m, self.j0, &self.share, &wrench, &base, free);
         set(ix::V, rdd);
         set(ix::FRAME_W, alpha);
         let a_x = rdd - w * w * r;
@@ -325,6 +357,11 @@ impl Model {
             wrench,
             motor2,
             motor1,
+            f_fr,
+            f_stop,
+            t_fr,
+            f_held,
+            t_held,
         }
     }
 
@@ -335,10 +372,25 @@ impl Model {
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
+        mode: &Mode,
         dx: &mut [T; NX],
         at: &[usize; NX],
     ) {
-        self.robot_eval(t, x, inputs, at, Some(dx));
+        self.robot_eval(t, x, inputs, at, mode, Some(dx));
+    }
+
+    /// The forces the friction of the held axes holds at (`t`, `x`) in `mode` (public order):
+    /// F_a on the slider [N], T_a on the frame [N m]; 0 for an axis that is not held.
+    #[inline(always)]
+    pub(super) fn robot_held_forces<T: Scalar>(
+        &self,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        mode: &Mode,
+    ) -> (T, T) {
+        let e = self.robot_eval(t, x, inputs, &PUBLIC, mode, None);
+        (e.f_held, e.t_held)
     }
 
     /// The outputs of Robot and Axes (the rotor-frame ones only if `rotor_frame`).
@@ -347,11 +399,25 @@ impl Model {
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
+        mode: &Mode,
         rotor_frame: bool,
     ) -> Outputs<T> {
         let p = &self.params;
         let mut o = Outputs::<T>::default();
-        let e = self.robot_eval(t, x, inputs, &PUBLIC, None);
+        let e = self.robot_eval(t, x, inputs, &PUBLIC, mode, None);
+        let sw = self.switches;
+        let one = |held: bool| T::cst(if held { 1.0 } else { 0.0 });
+        if sw.slider_friction {
+            let held = mode.slider == Slip::Stuck;
+            o.f_fr = if held { -e.f_held } else { e.f_fr };
+            o.stuck = one(held);
+        }
+        o.f_stop = e.f_stop;
+        if sw.frame_friction {
+            let held = mode.frame == Slip::Stuck;
+            o.t_fr = if held { -e.t_held } else { e.t_fr };
+            o.frame_stuck = one(held);
+        }
         let s2 = self.shaft2(x, &PUBLIC);
         o.speed = s2.speed;
         o.theta = s2.theta;
@@ -478,9 +544,9 @@ impl Model {
     /// Input and dissipated power of Robot and Axes at (`t`, `x`) [W]: both motors'
     /// electrical power and the external force's, the resistive, viscous and modal losses
     /// (Axes: without the arm's, whose reaction does work this does not count).
-    pub(super) fn robot_power(&self, t: f64, x: &State, inputs: &Inputs) -> Power {
+    pub(super) fn robot_power(&self, t: f64, x: &State, inputs: &Inputs, mode: &Mode) -> Power {
         let p = &self.params;
-        let e = self.robot_eval(t, x, inputs, &PUBLIC, None);
+        let e = self.robot_eval(t, x, inputs, &PUBLIC, mode, None);
         let mut input = 0.0;
         let mut loss = 0.0;
         let (w, rd) = (x[ix::FRAME_W], x[ix::V]);

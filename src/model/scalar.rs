@@ -20,6 +20,8 @@ pub trait Scalar:
     fn sin_cos(self) -> (Self, Self);
     /// Square root.
     fn sqrt(self) -> Self;
+    /// The exponential ([`libm::exp`]: the same bits on every platform).
+    fn exp(self) -> Self;
     /// The value without derivative.
     fn value(self) -> f64;
     /// Whether it is exactly zero, derivative included (a zero input whose derivative is
@@ -42,6 +44,10 @@ impl Scalar for f64 {
     #[inline(always)]
     fn sqrt(self) -> Self {
         f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn exp(self) -> Self {
+        libm::exp(self)
     }
     #[inline(always)]
     fn value(self) -> f64 {
@@ -137,6 +143,10 @@ impl Scalar for Dual {
     fn sqrt(self) -> Self {
         let r = self.v.sqrt();
         Dual::new(r, self.d / (2.0 * r))
+    }
+    fn exp(self) -> Self {
+        let e = libm::exp(self.v);
+        Dual::new(e, e * self.d)
     }
     fn value(self) -> f64 {
         self.v

@@ -2,12 +2,14 @@
 //! that advances them.
 
 use super::codec::{Dec, Enc};
+use super::events::{Round, MAX_INDICATORS};
+use super::friction::Mode;
 use super::motion::ShaperMode;
 use super::params::Params;
 use super::scalar::Dual;
 use super::solver::dop853::Dop853;
 use super::solver::dopri5::Dopri5;
-use super::solver::{first_non_finite, Method, SolverError, Stats, Tolerance};
+use super::solver::{first_non_finite, locate_crossing, Method, SolverError, Stats, Tolerance};
 use super::system::{Inputs, Kinematic, Model, Outputs, State, Variant, NOMINALS, NX};
 
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration, servo position, speed
@@ -18,6 +20,14 @@ pub const N_INPUTS: usize = 25;
 
 /// Highest input derivative order used to extrapolate inputs over a step.
 pub const MAX_INPUT_ORDER: usize = 3;
+
+/// The bound on state events that ends a Zeno sequence: more than [`ZENO_EVENTS`] mode
+/// changes within [`ZENO_WINDOW`] of simulated time stop the run with
+/// [`SolverError::Zeno`] (a rate of 1e8 switches per second, four orders of magnitude beyond
+/// the fastest contact or stick-slip this machine has).
+pub const ZENO_EVENTS: u64 = 100;
+/// See [`ZENO_EVENTS`] [s].
+pub const ZENO_WINDOW: f64 = 1e-6;
 
 /// Input `i` (in the order of [`N_INPUTS`]) of `inputs`, to write.
 pub fn input_value_mut<T>(inputs: &mut Inputs<T>, i: usize) -> &mut T {
@@ -95,22 +105,34 @@ impl Integrator {
         with!(self, s => s.time())
     }
 
-    /// Steps from its own time until it has passed or reached `t_end`, landing on every
-    /// breakpoint of `model` on the way and, if `land`, on `t_end` itself; prepares the dense
-    /// output when it went past `t_end`.
-    fn cover<F>(
+    /// Steps from its own time until it has passed or reached `t_end`, stopping on the next
+    /// breakpoint of `model` (a time event) and, if `land`, landing on `t_end` itself;
+    /// prepares the dense output when it went past `t_end`. With `crossing` (the least event
+    /// indicator of the mode, in the packed order) it stops at the first state event: a step
+    /// whose end has an indicator at or below zero, having started above, has the crossing
+    /// located on its dense output to the step's tolerance and is cut back there. A crossing
+    /// beyond `t_end` cuts the step back to `t_end` instead: the integrator never stands past
+    /// an event it has not handled. `steps` counts the tries against the step budget.
+    #[allow(clippy::too_many_arguments)]
+    fn cover<F, Z>(
         &mut self,
         f: &mut F,
+        mut crossing: Option<&mut Z>,
         model: &Model,
         t_end: f64,
         land: bool,
         tol: &Tolerance<NX>,
-    ) -> Result<(), SolverError>
+        steps: &mut u64,
+    ) -> Result<Covered, SolverError>
     where
         F: FnMut(f64, &State, &mut State),
+        Z: FnMut(f64, &State) -> f64,
     {
-        let mut steps = 0;
         with!(self, s => {
+            let mut z_start = match crossing.as_mut() {
+                Some(z) => z(s.time(), s.state()),
+                None => 0.0,
+            };
             while s.time() < t_end {
                 let breakpoint = model.next_time_event(s.time());
                 let mut limit = if land { t_end } else { f64::INFINITY };
@@ -120,18 +142,42 @@ impl Integrator {
                 // While spanning, t_end is where the state will be read: a step passing it
                 // just barely lands there instead (cheaper than DOP853's dense output).
                 let point = if land { f64::INFINITY } else { t_end };
-                s.step(f, limit, point, tol, &mut steps)?;
+                s.step(f, limit, point, tol, steps)?;
+                if let Some(z) = crossing.as_mut() {
+                    let z_end = z(s.time(), s.state());
+                    if z_start > 0.0 && z_end <= 0.0 {
+                        s.dense_output(f);
+                        let (a, b) = (s.step_start(), s.time());
+                        let tol_t = (tol.rtol * (b - a)).max(4.0 * f64::EPSILON * b.abs());
+                        let mut x = *s.state();
+                        let mut at = |t: f64, x: &mut State| {
+                            s.interpolate(t, x);
+                            z(t, x)
+                        };
+                        let te = locate_crossing(|t| at(t, &mut x), a, z_start, b, z_end, tol_t);
+                        if te <= t_end {
+                            s.truncate(te);
+                            return Ok(Covered::StateEvent(te));
+                        }
+                        s.truncate(t_end);
+                        return Ok(Covered::End);
+                    }
+                    z_start = z_end;
+                }
                 if Some(s.time()) == breakpoint {
-                    // The right-hand side may jump there: the next step starts from its value
-                    // after the breakpoint.
-                    s.forget_first_stage();
+                    return Ok(Covered::TimeEvent);
                 }
             }
             if s.time() > t_end {
                 s.dense_output(f);
             }
-            Ok(())
+            Ok(Covered::End)
         })
+    }
+
+    /// Moves to (`t`, `x`) (packed order), keeping the step-size memory.
+    fn restart(&mut self, t: f64, x: &State) {
+        with!(self, s => s.restart(t, x))
     }
 
     /// Writes the integrator's state at `t` into `x` (public order): its own if it stands
@@ -150,6 +196,23 @@ impl Integrator {
             }
         })
     }
+}
+
+/// Where [`Integrator::cover`] stopped.
+enum Covered {
+    /// At or past its end.
+    End,
+    /// On a breakpoint of the model before its end, a time event.
+    TimeEvent,
+    /// At a state event located at this time [s], the integrator cut back there.
+    StateEvent(f64),
+}
+
+/// The count that ends a Zeno sequence ([`ZENO_EVENTS`]): mode changes since `start` [s].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Zeno {
+    start: f64,
+    count: u64,
 }
 
 /// A running model. Plain data: cloning it saves everything needed to continue bit-identically.
@@ -185,6 +248,12 @@ pub struct Simulation {
     /// The last `advance_to` restarted: a change in two calls in a row says the importer
     /// changes something every step, so the next restart lands exactly on its end.
     restarted: bool,
+    /// The discrete state: the branches of the friction laws and the stops' contact, fixed
+    /// between events.
+    mode: Mode,
+    /// Mode changes so far, and the window that bounds them.
+    state_events: u64,
+    zeno: Zeno,
 }
 
 impl Simulation {
@@ -195,7 +264,11 @@ impl Simulation {
         let x = model.initial_state();
         let integrator = Integrator::new(model.params().method, model.packed_active());
         let tol = Tolerance::from_nominals(rtol, &model.pack(&NOMINALS));
+        let mode = model.implied_mode(t0, &x, &Inputs::default());
         Simulation {
+            mode,
+            state_events: 0,
+            zeno: Zeno::default(),
             model,
             x,
             t: t0,
@@ -283,8 +356,16 @@ impl Simulation {
         self.integrator.time()
     }
 
-    /// Brings the simulation to `t_end` [s]. On error the simulation holds the integrator's
-    /// last accepted step.
+    /// Brings the simulation to `t_end` [s] (see [`Simulation::advance`]), handling every
+    /// event on the way.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
+        self.advance(t_end, false).map(|_| ())
+    }
+
+    /// Brings the simulation to `t_end` [s], or, if `stop_at_event`, to the first state event
+    /// before it, whose time it returns: the crossing located, the switch not yet made (the
+    /// importer's event mode makes it, [`Simulation::update_mode`]). On error the simulation
+    /// holds the integrator's last accepted step.
     ///
     /// When nothing changed since the last call ([`Simulation::continues`]), the integrator
     /// goes on with its natural step size from where it stands, possibly past `t_end`, and
@@ -292,47 +373,98 @@ impl Simulation {
     /// previous call restarted too (the importer changes something every step), it lands
     /// exactly on `t_end`, so that such an importer gets exactly its steps integrated, and
     /// else it takes natural steps from `t` (the first call, a change once in a while). Steps
-    /// land on every breakpoint of the model (the end of the V/f ramp) and never span one.
+    /// stop on every breakpoint of the model (the end of the V/f ramp) and never span one.
     /// With input derivatives the inputs follow their Taylor polynomial from `t`, so every
     /// call restarts and lands.
     ///
+    /// Events: at a time event or a located state event the discrete state is updated and
+    /// the integrator restarts there ([`Simulation::event_at`]); no step spans either. A
+    /// crossing already due at `t` (an input or a state set across a switch) is handled
+    /// before the first step.
+    ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.
-    pub fn advance_to(&mut self, t_end: f64) -> Result<(), SolverError> {
+    pub fn advance(&mut self, t_end: f64, stop_at_event: bool) -> Result<Option<f64>, SolverError> {
         let t0 = self.t;
         let derivatives = self.has_input_derivatives();
-        let resume = self.continues();
         if t_end <= t0 {
             return match first_non_finite(&self.x) {
                 Some(index) => Err(SolverError::NonFinite { t: t0, index }),
-                None => Ok(()),
+                None => Ok(None),
             };
         }
+        let events = self.model.has_state_events();
+        if events && self.model.switch_due(t0, &self.x, &self.inputs, &self.mode) {
+            if stop_at_event {
+                return Ok(Some(t0));
+            }
+            let inputs = self.inputs;
+            self.settle(t0, &inputs)?;
+            self.ahead = false;
+        }
+        let resume = self.continues();
         if !resume {
-            with!(&mut self.integrator, s => s.restart(t0, &self.model.pack(&self.x)));
+            self.integrator.restart(t0, &self.model.pack(&self.x));
         }
-        let model = &self.model;
-        let result = if derivatives {
-            let (base, d) = (self.inputs, self.input_derivatives);
-            let mut f = |t, x: &State, dx: &mut State| {
-                model.rhs_packed(t, x, &extrapolate_values(&base, &d, t - t0), dx)
+        let land = derivatives || (!resume && self.restarted);
+        let (base, d) = (self.inputs, self.input_derivatives);
+        let inputs_at = |t: f64| {
+            if derivatives {
+                extrapolate_values(&base, &d, t - t0)
+            } else {
+                base
+            }
+        };
+        let mut steps = 0;
+        let mut stopped = None;
+        let result = loop {
+            let model = &self.model;
+            let mode = self.mode;
+            let covered = if derivatives {
+                let mut f =
+                    |t, x: &State, dx: &mut State| model.rhs_packed(t, x, &inputs_at(t), &mode, dx);
+                let mut z = |t, x: &State| model.least_indicator_packed(t, x, &inputs_at(t), &mode);
+                let crossing = events.then_some(&mut z);
+                self.integrator
+                    .cover(&mut f, crossing, model, t_end, land, &self.tol, &mut steps)
+            } else {
+                let inputs = &self.inputs;
+                let mut f =
+                    |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, &mode, dx);
+                let mut z = |t, x: &State| model.least_indicator_packed(t, x, inputs, &mode);
+                let crossing = events.then_some(&mut z);
+                self.integrator
+                    .cover(&mut f, crossing, model, t_end, land, &self.tol, &mut steps)
             };
-            self.integrator.cover(&mut f, model, t_end, true, &self.tol)
-        } else {
-            let inputs = &self.inputs;
-            let mut f = |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, dx);
-            self.integrator
-                .cover(&mut f, model, t_end, !resume && self.restarted, &self.tol)
+            match covered {
+                Err(e) => break Err(e),
+                Ok(Covered::End) => break Ok(()),
+                Ok(Covered::TimeEvent) => {
+                    let t = self.integrator.time();
+                    if let Err(e) = self.event_at(t, &inputs_at(t)) {
+                        break Err(e);
+                    }
+                }
+                Ok(Covered::StateEvent(te)) => {
+                    if stop_at_event {
+                        stopped = Some(te);
+                        break Ok(());
+                    }
+                    if let Err(e) = self.event_at(te, &inputs_at(te)) {
+                        break Err(e);
+                    }
+                }
+            }
         };
         self.ahead = false;
         self.restarted = !resume;
         let public = self.model.public_index();
-        match result {
-            Ok(()) => {
+        match (&result, stopped) {
+            (Ok(()), None) => {
                 self.integrator.write_state_at(t_end, &mut self.x, public);
                 self.t = t_end;
             }
-            Err(_) => {
+            _ => {
                 self.t = self.integrator.time();
                 self.integrator.write_state_at(self.t, &mut self.x, public);
             }
@@ -345,14 +477,134 @@ impl Simulation {
         } else {
             self.ahead = result.is_ok();
         }
-        result
+        result.map(|()| stopped)
+    }
+
+    /// An event at the integrator's time `t` [s] (a time event of the model or a located
+    /// crossing) with the inputs there: the simulation moves to it, the discrete state is
+    /// brought up to date (the event iteration, [`Simulation::settle`]) and the integrator
+    /// restarts from (`t`, `x`), the right-hand side evaluated afresh after the event. Every
+    /// discrete state a model has goes through here, time events' too.
+    fn event_at(&mut self, t: f64, inputs: &Inputs) -> Result<(), SolverError> {
+        let public = self.model.public_index();
+        self.integrator.write_state_at(t, &mut self.x, public);
+        self.t = t;
+        if self.model.switch_due(t, &self.x, inputs, &self.mode) {
+            self.settle(t, inputs)?;
+        }
+        self.integrator.restart(t, &self.model.pack(&self.x));
+        Ok(())
+    }
+
+    /// The event iteration at `t` [s]: rounds of [`Model::update_mode`] until one changes
+    /// nothing, each change counted against the Zeno bound.
+    fn settle(&mut self, t: f64, inputs: &Inputs) -> Result<(), SolverError> {
+        loop {
+            let round = self
+                .model
+                .update_mode(t, &mut self.x, inputs, &mut self.mode);
+            if !round.changed {
+                return Ok(());
+            }
+            self.count_event(t)?;
+        }
+    }
+
+    /// Counts a mode change at `t` [s]; more than [`ZENO_EVENTS`] within [`ZENO_WINDOW`] are
+    /// a Zeno sequence, which ends the run.
+    fn count_event(&mut self, t: f64) -> Result<(), SolverError> {
+        self.state_events += 1;
+        if !(t - self.zeno.start <= ZENO_WINDOW && t >= self.zeno.start) {
+            self.zeno = Zeno { start: t, count: 0 };
+        }
+        self.zeno.count += 1;
+        if self.zeno.count > ZENO_EVENTS {
+            return Err(SolverError::Zeno {
+                t,
+                events: self.zeno.count,
+            });
+        }
+        Ok(())
+    }
+
+    /// The discrete state: the friction branches and the stops' contact.
+    pub fn mode(&self) -> &Mode {
+        &self.mode
+    }
+
+    /// The number of mode changes so far (state events; an event whose iteration changed two
+    /// modes counts twice).
+    pub fn state_events(&self) -> u64 {
+        self.state_events
+    }
+
+    /// The event indicators at the current time ([`Model::event_indicators`]).
+    pub fn event_indicators(&self) -> [f64; MAX_INDICATORS] {
+        self.model
+            .event_indicators(self.t, &self.x, &self.inputs, &self.mode)
+    }
+
+    /// One round of the event iteration at the current time (model exchange and event mode:
+    /// the importer calls again while a round changes something); a change restarts the next
+    /// step. A Zeno sequence is an error.
+    pub fn update_mode(&mut self) -> Result<Round, SolverError> {
+        let round = self
+            .model
+            .update_mode(self.t, &mut self.x, &self.inputs, &mut self.mode);
+        if round.changed || round.reinit {
+            self.ahead = false;
+        }
+        if round.changed {
+            self.count_event(self.t)?;
+        }
+        Ok(round)
+    }
+
+    /// Sets the mode (the next step restarts): for probing the equations in a given mode. The
+    /// parts of a law or stop the model does not have stay at their default.
+    pub fn set_mode(&mut self, mode: Mode) {
+        let sw = self.model.switches();
+        let default = Mode::default();
+        self.ahead = false;
+        self.mode = Mode {
+            slider: if sw.slider_friction {
+                mode.slider
+            } else {
+                default.slider
+            },
+            contact: if sw.stops {
+                mode.contact
+            } else {
+                default.contact
+            },
+            frame: if sw.frame_friction {
+                mode.frame
+            } else {
+                default.frame
+            },
+        };
+    }
+
+    /// Sets the mode to the one the current state implies ([`Model::implied_mode`]): at the
+    /// end of initialization, with the inputs as set.
+    pub fn reset_mode(&mut self) {
+        let mode = self.model.implied_mode(self.t, &self.x, &self.inputs);
+        if mode != self.mode {
+            self.ahead = false;
+            self.mode = mode;
+        }
     }
 
     /// Advances by one internal step of the integrator's own size, or to `t_end` if that is
-    /// nearer; returns the time reached [s]. Before the first step, when no step size is known
-    /// yet, it advances by a sixteenth of the way (the integrator may take a few steps there).
-    /// For importers that watch every internal step (FMI 3.0 intermediate update).
-    pub fn advance_one_step(&mut self, t_end: f64) -> Result<f64, SolverError> {
+    /// nearer, or to a state event before that if `stop_at_event` (whose time it returns, as
+    /// [`Simulation::advance`]). Before the first step, when no step size is known yet, it
+    /// advances by a sixteenth of the way (the integrator may take a few steps there). For
+    /// importers that watch every internal step (FMI 3.0 intermediate update).
+    pub fn advance_one_step(
+        &mut self,
+        t_end: f64,
+        stop_at_event: bool,
+    ) -> Result<Option<f64>, SolverError> {
         let h = with!(&self.integrator, s => s.next_step_size());
         let h = if h > 0.0 { h } else { (t_end - self.t) / 16.0 };
         // The same 1 % stretch as the integrator's, so no sliver is left before t_end.
@@ -361,19 +613,20 @@ impl Simulation {
         } else {
             t_end
         };
-        self.advance_to(target)?;
-        Ok(self.t)
+        self.advance(target, stop_at_event)
     }
 
     /// Outputs at the current time.
     pub fn outputs(&self) -> Outputs {
-        self.model.outputs(self.t, &self.x, &self.inputs)
+        self.model
+            .outputs_in_mode(&self.mode, self.t, &self.x, &self.inputs)
     }
 
     /// Outputs at the current time without the slider acceleration and the rotor-frame ones
     /// (see [`Model::kinematic_outputs`]).
     pub fn kinematic_outputs(&self) -> Outputs {
-        self.model.kinematic_outputs(self.t, &self.x, &self.inputs)
+        self.model
+            .kinematic_outputs_in_mode(&self.mode, self.t, &self.x, &self.inputs)
     }
 
     /// The output `k` at the current time (see [`Model::kinematic_output`]).
@@ -385,8 +638,20 @@ impl Simulation {
     /// State derivatives at the current time.
     pub fn derivatives(&self) -> State {
         let mut dx = [0.0; NX];
-        self.model.rhs(self.t, &self.x, &self.inputs, &mut dx);
+        self.model
+            .rhs_in_mode(&self.mode, self.t, &self.x, &self.inputs, &mut dx);
         dx
+    }
+
+    /// Stored energy at the current time [J] ([`Model::energy_in_mode`]).
+    pub fn energy(&self) -> f64 {
+        self.model.energy_in_mode(&self.mode, &self.x)
+    }
+
+    /// Input and dissipated power at the current time [W] ([`Model::power_in_mode`]).
+    pub fn power(&self) -> super::system::Power {
+        self.model
+            .power_in_mode(&self.mode, self.t, &self.x, &self.inputs)
     }
 
     /// Directional derivative at the current point: outputs and state derivatives with their
@@ -405,9 +670,10 @@ impl Simulation {
         for (i, s) in seed_u.iter().enumerate() {
             *input_mut(&mut u, i) = Dual::new(input(&self.inputs, i), *s);
         }
+        // The mode stays as it is: the derivatives of the equations between events.
         let mut dx = [Dual::default(); NX];
-        self.model.rhs_t(self.t, &x, &u, &mut dx);
-        (self.model.outputs_t(self.t, &x, &u), dx)
+        self.model.rhs_in_mode(&self.mode, self.t, &x, &u, &mut dx);
+        (self.model.outputs_in_mode(&self.mode, self.t, &x, &u), dx)
     }
 
     /// First time derivatives of the outputs at the current time: dy/dt = dy/dx f + dy/du du/dt.
@@ -474,6 +740,10 @@ impl Simulation {
         with!(&self.integrator, s => s.save(e));
         e.u8(u8::from(self.continues()));
         e.u8(u8::from(self.restarted));
+        self.mode.encode(e);
+        e.u64(self.state_events);
+        e.f64(self.zeno.start);
+        e.u64(self.zeno.count);
     }
 
     /// Reads a simulation of `variant` that [`Simulation::encode`] wrote, checking every value.
@@ -552,6 +822,26 @@ impl Simulation {
             1 => true,
             v => return Err(format!("bad restart flag {v}")),
         };
+        let mode = Mode::decode(d)?;
+        // A mode the model cannot be in (a branch of a law that is off) is not a saved one.
+        let sw = sim.model.switches();
+        let off = |on: bool, is_default: bool| !on && !is_default;
+        if off(sw.slider_friction, mode.slider == Mode::default().slider)
+            || off(sw.stops, mode.contact == Mode::default().contact)
+            || off(sw.frame_friction, mode.frame == Mode::default().frame)
+        {
+            return Err(format!(
+                "the saved mode {mode:?} has a branch of a friction law or stop that is off"
+            ));
+        }
+        sim.mode = mode;
+        sim.state_events = d.u64()?;
+        let start = d.f64()?;
+        let count = d.u64()?;
+        if !start.is_finite() || count > ZENO_EVENTS {
+            return Err("event count out of range in the saved state".to_string());
+        }
+        sim.zeno = Zeno { start, count };
         Ok(sim)
     }
 }

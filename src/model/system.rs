@@ -8,6 +8,7 @@
 //! — a function of the arm's states only — as an input; the Arm takes S'' as an input.
 
 use super::arm::Modal;
+use super::friction::{self, Mode, Slip, Switches};
 use super::motion::{Command, ShaperMode};
 use super::params::{
     Motor, ParamError, Params, Servo, ServoControl, Supply, SupplyMode, MAX_MODES,
@@ -201,6 +202,16 @@ pub struct Outputs<T = f64> {
     /// The tip's position in the ground frame [m] (Robot).
     pub tip_x: T,
     pub tip_y: T,
+    /// The friction force on the slider [N]: the sliding law's, or while the slider is stuck
+    /// the force that holds it (0 without friction).
+    pub f_fr: T,
+    /// The end stops' force on the slider [N] (0 out of contact).
+    pub f_stop: T,
+    /// 1 while friction holds the slider, else 0.
+    pub stuck: T,
+    /// The frame bearing's friction torque [N m] and 1 while it holds the frame (Robot, Axes).
+    pub t_fr: T,
+    pub frame_stuck: T,
 }
 
 /// A motor's outputs (motor 1's in [`Outputs::rot`]).
@@ -299,6 +310,9 @@ pub struct Model {
     pub(super) ripple: Ripple,
     /// Motor 1's torque-ripple sources (always off: its ripple fields are not variables).
     pub(super) rot_ripple: Ripple,
+    /// The friction laws and stops that act (none: the smooth model, computed as before it
+    /// had any).
+    pub(super) switches: Switches,
 }
 
 /// The torque-ripple sources a model runs with, fixed when it is built: each one off (the
@@ -483,6 +497,12 @@ impl Model {
         let layout = rotating.then(|| {
             turning::Layout::new(&turning::used_states(&params, variant == Variant::Robot))
         });
+        let slider_free = variant != Variant::Arm && free.translation;
+        let switches = Switches {
+            slider_friction: slider_free && params.slider.friction.is_on(),
+            stops: slider_free && params.slider.stops.on,
+            frame_friction: rotating && free.rotation && rot.friction.is_on(),
+        };
         Ok(Model {
             gains: Gains::new(&params, m_rigid),
             command: Command::new(&params.servo, modes[0], x0),
@@ -505,6 +525,7 @@ impl Model {
             modal,
             ripple: Ripple::new(&params),
             rot_ripple: Ripple::of(&rot.supply, &rot.motor, &rot.servo),
+            switches,
             params,
         })
     }
@@ -844,26 +865,48 @@ impl Model {
         }
     }
 
-    /// The right-hand side: `dx` = dx/dt at (`t`, `x`) with `inputs`.
+    /// The right-hand side: `dx` = dx/dt at (`t`, `x`) with `inputs`, in the mode of friction
+    /// and stops the state implies ([`Model::implied_mode`]).
     pub fn rhs(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) {
         self.rhs_t(t, x, inputs, dx)
     }
 
     /// The right-hand side in any [`Scalar`] (with [`super::scalar::Dual`]: its directional
-    /// derivative).
+    /// derivative), in the mode the state's values imply.
     pub fn rhs_t<T: Scalar>(&self, t: f64, x: &[T; NX], inputs: &Inputs<T>, dx: &mut [T; NX]) {
+        let mode = self.implied_mode_t(t, x, inputs);
+        self.rhs_in_mode(&mode, t, x, inputs, dx)
+    }
+
+    /// The right-hand side with the friction and stops in `mode` (held fixed, as between
+    /// events: the equations are smooth in the state).
+    pub fn rhs_in_mode<T: Scalar>(
+        &self,
+        mode: &Mode,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        dx: &mut [T; NX],
+    ) {
         if self.layout.is_some() {
-            return self.robot_rhs(t, x, inputs, dx, &turning::PUBLIC);
+            return self.robot_rhs(t, x, inputs, mode, dx, &turning::PUBLIC);
         }
-        self.rhs_in::<T, Public>(t, x, inputs, dx)
+        self.rhs_in::<T, Public>(t, x, inputs, mode, dx)
     }
 
     /// The right-hand side on states in the packed order ([`Packed`]): what the integrator
     /// calls. Writes the derivatives of the states in [`Model::packed_active`] only.
-    pub(crate) fn rhs_packed(&self, t: f64, x: &State, inputs: &Inputs, dx: &mut State) {
+    pub(crate) fn rhs_packed(
+        &self,
+        t: f64,
+        x: &State,
+        inputs: &Inputs,
+        mode: &Mode,
+        dx: &mut State,
+    ) {
         match &self.layout {
-            None => self.rhs_in::<f64, Packed>(t, x, inputs, dx),
-            Some(l) => self.robot_rhs(t, x, inputs, dx, &l.at),
+            None => self.rhs_in::<f64, Packed>(t, x, inputs, mode, dx),
+            Some(l) => self.robot_rhs(t, x, inputs, mode, dx, &l.at),
         }
     }
 
@@ -874,10 +917,11 @@ impl Model {
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
+        mode: &Mode,
         dx: &mut [T; NX],
     ) {
         let a = if self.has_drive() {
-            self.drive_rhs::<T, L>(t, x, inputs, dx)
+            self.drive_rhs::<T, L>(t, x, inputs, mode, dx)
         } else {
             inputs.base_a
         };
@@ -946,14 +990,39 @@ impl Model {
         }
     }
 
-    /// Slider acceleration from the screw, friction, the external force and (System) the
-    /// modes' force `modal` (see [`Model::modal_force`]); not for the ideal start.
+    /// Slider acceleration from the screw, the viscous friction, the external force, (System)
+    /// the modes' force `modal` (see [`Model::modal_force`]) and the friction and stops in
+    /// `mode`; not for the ideal start. Zero while friction holds the slider.
     #[inline(always)]
     fn slider_acceleration<T: Scalar, L: Layout>(
         &self,
         x: &[T; NX],
         inputs: &Inputs<T>,
         modal: Option<T>,
+        mode: &Mode,
+    ) -> T {
+        let force = self.slider_force::<T, L>(x, inputs, modal, mode);
+        let sw = &self.switches;
+        if !sw.slider_friction {
+            return force * self.inv_m_eff;
+        }
+        if mode.slider == Slip::Stuck {
+            return T::cst(0.0);
+        }
+        let f = &self.params.slider.friction;
+        (force + friction::sliding_force(f, mode.slider, x[L::at(ix::V)])) * self.inv_m_eff
+    }
+
+    /// The force on the slider from everything but its friction (guide and nut) [N]: the
+    /// screw, the viscous loss, the external force, (System) the modes' force `modal` and the
+    /// stops in `mode`. While the slider is stuck this is F_a, the force its friction holds.
+    #[inline(always)]
+    fn slider_force<T: Scalar, L: Layout>(
+        &self,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        modal: Option<T>,
+        mode: &Mode,
     ) -> T {
         let p = &self.params;
         let mut force = screw::nut_force(self.ratio, p.screw.k, x[L::at(ix::TWIST)])
@@ -962,7 +1031,28 @@ impl Model {
         if let Some(f) = modal {
             force += f;
         }
-        force * self.inv_m_eff
+        if self.switches.stops {
+            force += friction::stop_force(
+                &p.slider.stops,
+                mode.contact,
+                x[L::at(ix::X)],
+                x[L::at(ix::V)],
+            );
+        }
+        force
+    }
+
+    /// The force the rest of the machine puts on the slider beside its friction (see
+    /// [`Model::slider_force`]), in the public order (the translational models).
+    #[inline(always)]
+    pub(super) fn translational_held_force<T: Scalar>(
+        &self,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+        mode: &Mode,
+    ) -> T {
+        let modal = self.arm_force::<T, Public>(x);
+        self.slider_force::<T, Public>(x, inputs, modal, mode)
     }
 
     /// The modes' force on the base where there are modes (System), else None.
@@ -978,6 +1068,7 @@ impl Model {
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
+        mode: &Mode,
         dx: &mut [T; NX],
     ) -> T {
         let p = &self.params;
@@ -1021,7 +1112,7 @@ impl Model {
         dx[L::at(ix::OMEGA)] =
             screw::rotor_acceleration(self.j_total, t_m, p.motor.r_b, omega, p.screw.k, twist);
         dx[L::at(ix::TWIST)] = screw::twist_rate(omega, self.ratio, v);
-        let a = self.slider_acceleration::<T, L>(x, inputs, self.arm_force::<T, L>(x));
+        let a = self.slider_acceleration::<T, L>(x, inputs, self.arm_force::<T, L>(x), mode);
         dx[L::at(ix::V)] = a;
         a
     }
@@ -1038,26 +1129,50 @@ impl Model {
         }
     }
 
-    /// Outputs at (`t`, `x`) with `inputs`.
+    /// Outputs at (`t`, `x`) with `inputs`, in the mode the state implies.
     pub fn outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
         self.outputs_t(t, x, inputs)
     }
 
-    /// Outputs in any [`Scalar`].
+    /// Outputs in any [`Scalar`], in the mode the state's values imply.
     pub fn outputs_t<T: Scalar + Default>(
         &self,
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
     ) -> Outputs<T> {
-        self.outputs_in(t, x, inputs, true)
+        let mode = self.implied_mode_t(t, x, inputs);
+        self.outputs_in(t, x, inputs, &mode, true)
+    }
+
+    /// Outputs in any [`Scalar`] with the friction and stops in `mode`.
+    pub fn outputs_in_mode<T: Scalar + Default>(
+        &self,
+        mode: &Mode,
+        t: f64,
+        x: &[T; NX],
+        inputs: &Inputs<T>,
+    ) -> Outputs<T> {
+        self.outputs_in(t, x, inputs, mode, true)
     }
 
     /// The outputs that need no trigonometry: all but `a`, `torque`, `i_d`, `i_q`, `u_d` and
     /// `u_q` (the slider acceleration and what is computed in the rotor frame), which are
     /// left 0. (GetReal computes such outputs one by one, [`Model::kinematic_output`].)
     pub fn kinematic_outputs(&self, t: f64, x: &State, inputs: &Inputs) -> Outputs {
-        self.outputs_in(t, x, inputs, false)
+        let mode = self.implied_mode(t, x, inputs);
+        self.kinematic_outputs_in_mode(&mode, t, x, inputs)
+    }
+
+    /// [`Model::kinematic_outputs`] with the friction and stops in `mode`.
+    pub fn kinematic_outputs_in_mode(
+        &self,
+        mode: &Mode,
+        t: f64,
+        x: &State,
+        inputs: &Inputs,
+    ) -> Outputs {
+        self.outputs_in(t, x, inputs, mode, false)
     }
 
     /// The outputs, those of the rotor frame only if `rotor_frame`.
@@ -1066,10 +1181,11 @@ impl Model {
         t: f64,
         x: &[T; NX],
         inputs: &Inputs<T>,
+        mode: &Mode,
         rotor_frame: bool,
     ) -> Outputs<T> {
         if self.has_rotation() {
-            return self.robot_outputs(t, x, inputs, rotor_frame);
+            return self.robot_outputs(t, x, inputs, mode, rotor_frame);
         }
         // The slider acceleration is the right-hand side's expression without the supply and
         // the current derivatives (it depends on neither, nor on the time), and one sin_cos
@@ -1093,10 +1209,14 @@ impl Model {
             let w = turning::ArmTerms::new(&self.arm_data(), &q, &qd, inputs.base_omega).wrench;
             (o.f_axial, o.m_base, o.inertia) = (w.f_y, w.m, w.inertia);
         }
+        if self.switches.any() {
+            self.slider_switch_outputs(&mut o, x, inputs, mode);
+        }
         if !self.has_drive() {
             o.a = inputs.base_a;
         } else if !self.ideal() && rotor_frame {
-            o.a = self.slider_acceleration::<T, Public>(x, inputs, self.arm_force::<T, Public>(x));
+            let modal = self.arm_force::<T, Public>(x);
+            o.a = self.slider_acceleration::<T, Public>(x, inputs, modal, mode);
             let pp = f64::from(self.params.motor.p);
             let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
             let slope = self.flux_slope(sin_k, &cos_k);
@@ -1173,9 +1293,20 @@ impl Model {
             .f_x
     }
 
-    /// Stored energy [J]: magnetic + kinetic + elastic (screw and arm) + the cogging
-    /// (reluctance) energy.
+    /// Stored energy [J]: magnetic + kinetic + elastic (screw, arm and a stop in contact in
+    /// the mode the state implies) + the cogging (reluctance) energy.
     pub fn energy(&self, x: &State) -> f64 {
+        let mode = self.implied_mode(0.0, x, &Inputs::default());
+        self.energy_in_mode(&mode, x)
+    }
+
+    /// [`Model::energy`] with the stops' contact in `mode`.
+    pub fn energy_in_mode(&self, mode: &Mode, x: &State) -> f64 {
+        self.stop_energy(mode, x) + self.smooth_energy(x)
+    }
+
+    /// The stored energy without the stops'.
+    fn smooth_energy(&self, x: &State) -> f64 {
         if self.has_rotation() {
             return self.robot_energy(x);
         }
@@ -1205,10 +1336,24 @@ impl Model {
     }
 
     /// Input and dissipated power at (`t`, `x`) [W] (Drive and System; the Arm's base motion
-    /// does work that this does not count).
+    /// does work that this does not count), in the mode the state implies.
     pub fn power(&self, t: f64, x: &State, inputs: &Inputs) -> Power {
+        let mode = self.implied_mode(t, x, inputs);
+        self.power_in_mode(&mode, t, x, inputs)
+    }
+
+    /// [`Model::power`] with the friction and stops in `mode`: their losses (the friction's
+    /// work, the stop's damping) count as dissipated.
+    pub fn power_in_mode(&self, mode: &Mode, t: f64, x: &State, inputs: &Inputs) -> Power {
+        let mut p = self.smooth_power(t, x, inputs, mode);
+        p.loss += self.switch_loss(mode, x);
+        p
+    }
+
+    /// The power without the losses of friction and stops.
+    fn smooth_power(&self, t: f64, x: &State, inputs: &Inputs, mode: &Mode) -> Power {
         if self.has_rotation() {
-            return self.robot_power(t, x, inputs);
+            return self.robot_power(t, x, inputs, mode);
         }
         let p = &self.params;
         let mut input = 0.0;

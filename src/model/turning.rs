@@ -173,20 +173,24 @@ pub struct Free {
     pub rotation: bool,
 }
 
-/// (r'', alpha) [m/s^2, rad/s^2] from the symmetric 2 x 2 system of the slider and the frame,
-/// with the slider mass `m_s` [kg], the frame's own inertia `j0` = J_f + n_g^2 J_m1 [kg m^2],
-/// the arm's constant share and its reaction `wrench`. A kinematic axis has zero acceleration;
-/// the other then solves its own row.
+/// The symmetric 2 x 2 system of the slider and the frame, M [r'', alpha] = [rhs1, rhs2].
+#[derive(Clone, Copy)]
+struct System2<T> {
+    mx: f64,
+    m12: T,
+    m22: T,
+    rhs1: T,
+    rhs2: T,
+}
+
 #[inline(always)]
-pub fn accelerations<T: Scalar>(
+fn system2<T: Scalar>(
     m_s: f64,
     j0: f64,
     share: &Share,
     wrench: &Wrench<T>,
     b: &Base<T>,
-    free: Free,
-) -> (T, T) {
-    let zero = T::cst(0.0);
+) -> System2<T> {
     let [i_xy, i_yy, i_xa, i_ya, i_aa] = wrench.inertia;
     let mx = m_s + share.m_x;
     let my = i_yy + T::cst(m_s + share.m_y);
@@ -197,6 +201,41 @@ pub fn accelerations<T: Scalar>(
     let rhs1 = b.f_r + wrench.f_x + w2 * b.r * mx - coriolis * i_xy;
     let rhs2 =
         b.q_phi + wrench.m + b.r * wrench.f_y + m12 * w2 * b.r - (b.r * my + i_ya) * coriolis;
+    System2 {
+        mx,
+        m12,
+        m22,
+        rhs1,
+        rhs2,
+    }
+}
+
+/// (r'', alpha) [m/s^2, rad/s^2] from the symmetric 2 x 2 system of the slider and the frame,
+/// with the slider mass `m_s` [kg], the frame's own inertia `j0` = J_f + n_g^2 J_m1 [kg m^2],
+/// the arm's constant share and its reaction `wrench`. An axis that is not free (kinematic, or
+/// held by friction) has zero acceleration; the other then solves its own row.
+#[inline(always)]
+pub fn accelerations<T: Scalar>(
+    m_s: f64,
+    j0: f64,
+    share: &Share,
+    wrench: &Wrench<T>,
+    b: &Base<T>,
+    free: Free,
+) -> (T, T) {
+    solve(&system2(m_s, j0, share, wrench, b), free)
+}
+
+#[inline(always)]
+fn solve<T: Scalar>(s: &System2<T>, free: Free) -> (T, T) {
+    let zero = T::cst(0.0);
+    let System2 {
+        mx,
+        m12,
+        m22,
+        rhs1,
+        rhs2,
+    } = *s;
     match (free.translation, free.rotation) {
         (true, true) => {
             let inv = T::cst(1.0) / (m22 * mx - m12 * m12);
@@ -209,6 +248,34 @@ pub fn accelerations<T: Scalar>(
         (false, true) => (zero, rhs2 / m22),
         (false, false) => (zero, zero),
     }
+}
+
+/// [`accelerations`] and the generalized forces the rest of the system puts on the axes that
+/// are not free [N, N m]: what the friction of a held axis must hold (F_a, T_a of physics.md),
+/// the residual of its row at the accelerations found; zero for a free axis.
+#[inline(always)]
+pub fn accelerations_and_held<T: Scalar>(
+    m_s: f64,
+    j0: f64,
+    share: &Share,
+    wrench: &Wrench<T>,
+    b: &Base<T>,
+    free: Free,
+) -> ((T, T), (T, T)) {
+    let s = system2(m_s, j0, share, wrench, b);
+    let (rdd, alpha) = solve(&s, free);
+    let zero = T::cst(0.0);
+    let f_a = if free.translation {
+        zero
+    } else {
+        s.rhs1 - s.m12 * alpha
+    };
+    let t_a = if free.rotation {
+        zero
+    } else {
+        s.rhs2 - s.m12 * rdd
+    };
+    ((rdd, alpha), (f_a, t_a))
 }
 
 /// The velocity jumps [m/s, rad/s] of (r', w) when the kinematic axes step by `dv` (their

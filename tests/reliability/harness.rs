@@ -286,7 +286,7 @@ pub fn status_name(s: fmi2Status) -> &'static str {
 
 /// The instance behind the component pointer (white-box: the state the test models is checked
 /// against the one the instance is really in).
-fn instance(fmu: &Fmu) -> &Instance {
+pub fn instance(fmu: &Fmu) -> &Instance {
     // SAFETY: `fmu.c` came from fmi2Instantiate, is not freed while `fmu` lives, and no FMI call
     // runs while this reference is used.
     unsafe { &*(fmu.c as *const Instance) }
@@ -321,7 +321,7 @@ pub fn has_motor(kind: ModelKind) -> bool {
 
 pub fn outputs(kind: ModelKind) -> Vec<u32> {
     variables::variables(kind)
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.ty == variables::Type::Real)
         .map(|v| v.vr)
         .collect()
 }
@@ -342,6 +342,11 @@ pub fn ints(kind: ModelKind) -> Vec<u32> {
 
 pub fn nx(kind: ModelKind) -> usize {
     variables::state_indices(kind).len()
+}
+
+/// The number of event indicators.
+pub fn nz(kind: ModelKind) -> usize {
+    variables::event_indicator_count(kind)
 }
 
 /// A value reference that another model has but `kind` does not.

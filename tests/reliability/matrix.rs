@@ -499,7 +499,21 @@ pub fn cases() -> Vec<Case> {
         )
     });
 
-    // fmi2GetBoolean, fmi2GetString: the models have no such variables.
+    // fmi2GetBoolean (slider.stuck, rot.frame.stuck, slider.stops), fmi2GetString (none).
+    v.push(Case::new(
+        Api::GetBoolean,
+        "slider.stuck and slider.stops (false: no friction, no stops)",
+        |e| has_motor(e.kind).then_some(fmi2OK),
+        |c| {
+            let vrs = [vr_of(c.kind, "slider.stuck"), vr_of(c.kind, "slider.stops")];
+            let mut b = [-1; 2];
+            let s = unsafe { fmi2GetBoolean(c.fmu.c, vrs.as_ptr(), 2, b.as_mut_ptr()) };
+            if s == fmi2OK {
+                assert_eq!(b, [fmi2False; 2]);
+            }
+            s
+        },
+    ));
     case!(GetBoolean, "nvr = 0, NULL arrays", ok, |c| {
         fmi2GetBoolean(c.fmu.c, null(), 0, null_mut())
     });
@@ -640,6 +654,35 @@ pub fn cases() -> Vec<Case> {
             set_real(c, vr_of(c.kind, name), value)
         }));
     }
+    // Friction and stops: each limit refused at the set, naming it.
+    for (arg, name, value) in [
+        ("slider.F_c above slider.F_s", "slider.F_c", 30.0),
+        ("negative slider.F_s", "slider.F_s", -1.0),
+        ("zero slider.v_s", "slider.v_s", 0.0),
+        ("negative slider.k_stop", "slider.k_stop", -1e6),
+        ("negative slider.d_stop", "slider.d_stop", -1.0),
+    ] {
+        v.push(Case::new(Api::SetReal, arg, motor_err, move |c| {
+            set_real(c, vr_of(c.kind, name), value)
+        }));
+    }
+    for (arg, name, value) in [
+        ("rot.frame.T_c above rot.frame.T_s", "rot.frame.T_c", 1.0),
+        ("zero rot.frame.omega_s", "rot.frame.omega_s", 0.0),
+    ] {
+        v.push(Case::new(
+            Api::SetReal,
+            arg,
+            |e| named(e.kind, "rot.frame.T_c").map(|_| fmi2Error),
+            move |c| set_real(c, vr_of(c.kind, name), value),
+        ));
+    }
+    v.push(Case::new(
+        Api::SetReal,
+        "friction slider.F_s = 25 (the static friction of physics.md)",
+        settable_verdict(|k| named(k, "slider.F_s")),
+        |c| set_real(c, vr_of(c.kind, "slider.F_s"), 25.0),
+    ));
     case!(SetReal, "an output", err, |c| {
         set_real(c, output(c.kind).vr, 1.0)
     });
@@ -739,6 +782,25 @@ pub fn cases() -> Vec<Case> {
     });
 
     // fmi2SetBoolean, fmi2SetString
+    v.push(Case::new(
+        Api::SetBoolean,
+        "slider.stops = true",
+        settable_verdict(|k| named(k, "slider.stops")),
+        |c| unsafe { fmi2SetBoolean(c.fmu.c, &vr_of(c.kind, "slider.stops"), 1, &fmi2True) },
+    ));
+    v.push(Case::new(
+        Api::SetBoolean,
+        "slider.stops = true with slider.x_min above slider.x_max",
+        motor_err,
+        |c| {
+            // Accepted while the stops are off (where fixed parameters may be set at all).
+            set_real(c, vr_of(c.kind, "slider.x_min"), 0.2);
+            unsafe { fmi2SetBoolean(c.fmu.c, &vr_of(c.kind, "slider.stops"), 1, &fmi2True) }
+        },
+    ));
+    case!(SetBoolean, "an output (slider.stuck)", motor_err, |c| {
+        fmi2SetBoolean(c.fmu.c, &vr_of(c.kind, "slider.stuck"), 1, &fmi2True)
+    });
     case!(SetBoolean, "nvr = 0, NULL arrays", ok, |c| {
         fmi2SetBoolean(c.fmu.c, null(), 0, null())
     });
@@ -1108,6 +1170,7 @@ pub fn cases() -> Vec<Case> {
                 _ => {
                     k = find(c.kind, |v| {
                         v.causality == Causality::Output
+                            && v.ty == Type::Real
                             && rp_fmu::variables::state_index(v.slot).is_none()
                     })
                     .unwrap()
@@ -1394,16 +1457,37 @@ pub fn cases() -> Vec<Case> {
             f(c.fmu.c, null_mut(), nx(c.kind))
         }));
     }
-    case!(GetEventIndicators, "nz = 0", ok, |c| {
-        fmi2GetEventIndicators(c.fmu.c, null_mut(), 0)
+    // Event indicators: exactly the model's number (the friction's and stops'; 1 while off).
+    case!(GetEventIndicators, "nz = the model's number", ok, |c| {
+        let n = nz(c.kind);
+        let mut z = vec![f64::NAN; n + 1];
+        let s = fmi2GetEventIndicators(c.fmu.c, z.as_mut_ptr(), n);
+        if s == fmi2OK {
+            assert!(z[..n].iter().all(|v| *v == 1.0), "{z:?}");
+        }
+        s
     });
-    case!(GetEventIndicators, "nz = 1", err, |c| {
-        let mut z = 0.0;
-        fmi2GetEventIndicators(c.fmu.c, &mut z, 1)
-    });
-    case!(GetEventIndicators, "NULL, nz = 1", err, |c| {
-        fmi2GetEventIndicators(c.fmu.c, null_mut(), 1)
-    });
+    v.push(Case::new(
+        Api::GetEventIndicators,
+        "nz = 0",
+        |e| Some(if nz(e.kind) == 0 { fmi2OK } else { fmi2Error }),
+        |c| unsafe { fmi2GetEventIndicators(c.fmu.c, null_mut(), 0) },
+    ));
+    case!(
+        GetEventIndicators,
+        "nz one more than the model's",
+        err,
+        |c| {
+            let mut z = vec![0.0; nz(c.kind) + 1];
+            fmi2GetEventIndicators(c.fmu.c, z.as_mut_ptr(), z.len())
+        }
+    );
+    v.push(Case::new(
+        Api::GetEventIndicators,
+        "NULL, nz = the model's number",
+        |e| (nz(e.kind) > 0).then_some(fmi2Error),
+        |c| unsafe { fmi2GetEventIndicators(c.fmu.c, null_mut(), nz(c.kind)) },
+    ));
     v
 }
 

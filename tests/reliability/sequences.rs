@@ -88,7 +88,11 @@ pub enum Op {
         which: u8,
         dn: i8,
     },
-    GetEventIndicators(u8),
+    /// nz = the model's number plus this.
+    GetEventIndicators(i8),
+    /// Friction and end stops on (a light friction that breaks away within a millisecond of a
+    /// direct start, the upper stop 0.2 mm ahead).
+    Switches,
     /// Free the instance and instantiate again (GUID 0 same, 1 another model, 2 garbage).
     Reinstantiate {
         guid: u8,
@@ -148,11 +152,11 @@ fn op() -> impl Strategy<Value = Op> {
         4 => Just(Op::Reset),
         8 => vrs.clone().prop_map(Op::GetReal),
         2 => vrs.clone().prop_map(Op::GetInteger),
-        1 => (0u8..2).prop_map(Op::GetBoolean),
+        1 => (0u8..3).prop_map(Op::GetBoolean),
         1 => (0u8..2).prop_map(Op::GetString),
         8 => prop::collection::vec((any::<u16>(), value()), 0..3).prop_map(Op::SetReal),
         2 => prop::collection::vec((any::<u16>(), int_value()), 0..3).prop_map(Op::SetInteger),
-        1 => (0u8..2).prop_map(Op::SetBoolean),
+        1 => (0u8..3).prop_map(Op::SetBoolean),
         1 => (0u8..2).prop_map(Op::SetString),
         2 => (0u8..4).prop_map(Op::GetState),
         2 => (0u8..4).prop_map(Op::SetState),
@@ -176,7 +180,8 @@ fn op() -> impl Strategy<Value = Op> {
         3 => (small_delta(), prop_oneof![6 => -10.0..10.0f64, 1 => prop::sample::select(vec![f64::NAN, f64::INFINITY])])
             .prop_map(|(dn, r)| Op::SetStates { dn, r }),
         4 => (0u8..3, small_delta()).prop_map(|(which, dn)| Op::GetVector { which, dn }),
-        1 => (0u8..2).prop_map(Op::GetEventIndicators),
+        2 => small_delta().prop_map(Op::GetEventIndicators),
+        1 => Just(Op::Switches),
         120 => any::<u8>().prop_map(Op::Advance),
         1 => (prop_oneof![6 => Just(0u8), 1 => Just(1u8), 1 => Just(2u8)],
               prop_oneof![6 => 0..2i32, 1 => Just(5i32)])
@@ -214,6 +219,8 @@ pub struct Counts {
     pub not_ok: u64,
     /// Successful steps.
     pub steps: u64,
+    /// Mode changes of friction and stops (state events) in the successful steps.
+    pub state_events: u64,
     /// Calls made in each state (instantiated, initializationMode, stepComplete, stepFailed,
     /// terminated, error, eventMode, continuousTimeMode).
     pub by_state: [u64; 8],
@@ -230,6 +237,9 @@ struct Run<'a> {
     /// A parameter holds an extreme value (below 1e-200 or above 1e200 in magnitude), which the
     /// FMU accepts and which can make values non-finite (finding F1b).
     extreme: bool,
+    /// slider.x_min or x_max was set to a random value at some time: switching the stops on
+    /// may then be refused (x_min >= x_max).
+    ends_moved: bool,
     slots: [Option<(fmi2FMUstate, Snap)>; 3],
     pool: Vec<u32>,
     counts: &'a Cell<Counts>,
@@ -477,8 +487,13 @@ impl Run<'_> {
                 } else {
                     Api::GetString
                 };
-                let n = usize::from(*n);
-                let vrs = [self.pool[0]];
+                // 0: none; 1: time (not Boolean); 2: slider.stuck where the model has it.
+                let stuck = named(kind, "slider.stuck").filter(|_| api == Api::GetBoolean);
+                let (n, vrs) = match (*n, stuck) {
+                    (2, Some(v)) => (1, [v.vr]),
+                    (n, _) => (usize::from(n.min(1)), [self.pool[0]]),
+                };
+                let good = n == 0 || stuck.is_some_and(|v| v.vr == vrs[0]);
                 let got = unsafe {
                     if api == Api::GetBoolean {
                         let mut b = [0];
@@ -488,7 +503,7 @@ impl Run<'_> {
                         fmi2GetString(c, vrs.as_ptr(), n, s.as_mut_ptr())
                     }
                 };
-                let exp = self.expect(api, &[if n == 0 { fmi2OK } else { fmi2Error }]);
+                let exp = self.expect(api, &[if good { fmi2OK } else { fmi2Error }]);
                 self.check(api, &exp, got, None)
             }
             Op::SetReal(items) => {
@@ -496,9 +511,13 @@ impl Run<'_> {
                 let mut vrs = Vec::new();
                 let mut vals = Vec::new();
                 let mut extreme = false;
+                let mut ends = false;
                 for (i, v) in items {
                     let vr = self.vr(*i);
                     let mut v = *v;
+                    ends |= self
+                        .var(vr)
+                        .is_some_and(|var| matches!(var.slot, Slot::SliderXMin | Slot::SliderXMax));
                     match self.var(vr) {
                         Some(var) if var.ty == Type::Real && settable(var, self.state) => {
                             if var.causality == Causality::Parameter {
@@ -530,6 +549,7 @@ impl Run<'_> {
                 let exp = self.expect(Api::SetReal, ok);
                 self.check(Api::SetReal, &exp, got, None)?;
                 self.extreme |= got == fmi2OK && extreme;
+                self.ends_moved |= got == fmi2OK && ends;
                 Ok(())
             }
             Op::SetInteger(items) => {
@@ -592,8 +612,18 @@ impl Run<'_> {
                 } else {
                     Api::SetString
                 };
-                let n = usize::from(*n);
-                let vrs = [self.pool[0]];
+                // 0: none; 1: time (not Boolean); 2: slider.stops where the model has it
+                // (its ends at their defaults: switching the stops on is accepted).
+                let stops = named(kind, "slider.stops").filter(|_| api == Api::SetBoolean);
+                let (n, vrs) = match (*n, stops) {
+                    (2, Some(v)) => (1, [v.vr]),
+                    (n, _) => (usize::from(n.min(1)), [self.pool[0]]),
+                };
+                let good = n == 0
+                    || stops.is_some_and(|v| {
+                        v.vr == vrs[0] && settable(v, self.state) && !self.ends_moved
+                    });
+                let unsure = stops.is_some_and(|v| v.vr == vrs[0] && self.ends_moved);
                 let got = unsafe {
                     if api == Api::SetBoolean {
                         fmi2SetBoolean(c, vrs.as_ptr(), n, [fmi2True].as_ptr())
@@ -601,7 +631,14 @@ impl Run<'_> {
                         fmi2SetString(c, vrs.as_ptr(), n, [c"x".as_ptr()].as_ptr())
                     }
                 };
-                let exp = self.expect(api, &[if n == 0 { fmi2OK } else { fmi2Error }]);
+                let ok: &[fmi2Status] = if good {
+                    &[fmi2OK]
+                } else if unsure && settable(stops.unwrap(), self.state) {
+                    &[fmi2OK, fmi2Error]
+                } else {
+                    &[fmi2Error]
+                };
+                let exp = self.expect(api, ok);
                 self.check(api, &exp, got, None)
             }
             Op::GetState(k) => {
@@ -719,7 +756,7 @@ impl Run<'_> {
                 });
                 let unknown_ok = self.var(u).is_some_and(|v| {
                     matches!(v.slot, Slot::Derivative(_) | Slot::State(_))
-                        || v.causality == Causality::Output
+                        || (v.causality == Causality::Output && v.ty == Type::Real)
                 });
                 let good = seed.is_finite() && known_ok && unknown_ok;
                 let mut d = f64::NAN;
@@ -789,7 +826,14 @@ impl Run<'_> {
                     && t.is_finite()
                     && (t - now).abs() <= eps
                     && self.stop.is_none_or(|s| t + h <= s + eps);
+                let events = || {
+                    crate::harness::instance(&self.fmu)
+                        .simulation()
+                        .state_events()
+                };
+                let before = events();
                 let got = unsafe { fmi2DoStep(c, t, h, 1) };
+                let switched = events() - before;
                 let ok: &[fmi2Status] = if valid {
                     &[fmi2OK, fmi2Discard]
                 } else {
@@ -805,7 +849,10 @@ impl Run<'_> {
                             self.t,
                             "a step ends at t + h exactly"
                         );
-                        bump(self.counts, |c| c.steps += 1);
+                        bump(self.counts, |c| {
+                            c.steps += 1;
+                            c.state_events += switched;
+                        });
                     }
                     fmi2Discard => self.t = sim_time(&self.fmu),
                     _ => {}
@@ -858,7 +905,8 @@ impl Run<'_> {
             Op::NewDiscreteStates => {
                 let mut info = fmi2EventInfo::default();
                 let got = unsafe { fmi2NewDiscreteStates(c, &mut info) };
-                let exp = self.expect(Api::NewDiscreteStates, &[fmi2OK]);
+                // A Zeno sequence asks to terminate, with a warning.
+                let exp = self.expect(Api::NewDiscreteStates, &[fmi2OK, fmi2Warning]);
                 self.check(Api::NewDiscreteStates, &exp, got, None)
             }
             Op::EnterContinuousTimeMode => {
@@ -933,14 +981,51 @@ impl Run<'_> {
                 }
                 Ok(())
             }
-            Op::GetEventIndicators(n) => {
-                let mut z = [0.0];
-                let got = unsafe { fmi2GetEventIndicators(c, z.as_mut_ptr(), usize::from(*n)) };
+            Op::GetEventIndicators(dn) => {
+                let nz = variables::event_indicator_count(kind);
+                let m = (nz as isize + isize::from(*dn)).max(0) as usize;
+                let mut z = vec![f64::NAN; nz + 1];
+                let got = unsafe { fmi2GetEventIndicators(c, z.as_mut_ptr(), m) };
+                // Indicators of states blown up by extreme values are refused with a Discard.
                 let exp = self.expect(
                     Api::GetEventIndicators,
-                    &[if *n == 0 { fmi2OK } else { fmi2Error }],
+                    if m == nz {
+                        &[fmi2OK, fmi2Discard]
+                    } else {
+                        &[fmi2Error]
+                    },
                 );
-                self.check(Api::GetEventIndicators, &exp, got, None)
+                self.check(Api::GetEventIndicators, &exp, got, None)?;
+                if got == fmi2OK {
+                    prop_assert!(z[..nz].iter().all(|v| v.is_finite()), "{z:?}");
+                }
+                Ok(())
+            }
+            Op::Switches => {
+                // Friction and stops on where they are settable; a model without them refuses
+                // the names (the calls go through the usual Set ops' checks).
+                let Some(f_s) = named(kind, "slider.F_s") else {
+                    return Ok(());
+                };
+                let index_of = |vr: u32| self.pool.iter().position(|p| *p == vr).unwrap() as u16;
+                let reals = vec![
+                    (index_of(f_s.vr), 5.0),
+                    (index_of(named(kind, "slider.F_c").unwrap().vr), 3.0),
+                    (index_of(named(kind, "slider.x_max").unwrap().vr), 2e-4),
+                ];
+                if !settable(f_s, self.state) {
+                    return self.apply(&Op::SetReal(reals));
+                }
+                // Set exactly (not around the default, as SetReal's random values are).
+                let vrs: Vec<u32> = reals.iter().map(|(i, _)| self.vr(*i)).collect();
+                let vals: Vec<f64> = reals.iter().map(|(_, v)| *v).collect();
+                let got = unsafe { fmi2SetReal(c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) };
+                // Refused when a random slider.F_s or F_c left them out of order.
+                self.check(Api::SetReal, &[fmi2OK, fmi2Error], got, None)?;
+                if got == fmi2OK {
+                    self.apply(&Op::SetBoolean(2))?;
+                }
+                Ok(())
             }
             Op::Advance(v) => self.advance(*v),
             Op::Reinstantiate { guid: g, ty } => {
@@ -994,6 +1079,8 @@ impl Run<'_> {
             .collect();
         let next = match self.state {
             // The external supply makes the voltage inputs count.
+            // Friction and stops on: the run crosses their events.
+            Instantiated | InitializationMode if v % 8 == 6 => Op::Switches,
             Instantiated | InitializationMode if v % 8 == 5 => {
                 match named(self.kind(), "supply.mode") {
                     Some(m) => Op::SetInteger(vec![(index_of(m.vr), 4)]),
@@ -1078,6 +1165,7 @@ pub fn run(cases: u32, len: std::ops::Range<usize>) -> Counts {
             start: 0.0,
             stop: None,
             extreme: false,
+            ends_moved: false,
             slots: [None; 3],
             pool: pool(kind),
             counts: &counts,

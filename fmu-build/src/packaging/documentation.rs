@@ -18,6 +18,7 @@ pub fn type_name(ty: Type) -> String {
     match ty {
         Type::Real => "Real".into(),
         Type::Integer => "Integer".into(),
+        Type::Boolean => "Boolean".into(),
         Type::Enumeration(name) => format!("Enumeration ({name})"),
     }
 }
@@ -57,6 +58,7 @@ pub fn value_text(v: &Variable, x: f64) -> String {
     match v.ty {
         Type::Real => number(x),
         Type::Integer => format!("{}", x as i64),
+        Type::Boolean => (x != 0.0).to_string(),
         Type::Enumeration(name) => {
             let item = variables::ENUMERATIONS
                 .iter()

@@ -90,7 +90,7 @@ pub fn simulate(kind: ModelKind, exp: &Experiment) -> Result<Run> {
         let t = EXPERIMENT_START + k as f64 * EXPERIMENT_STEP;
         let next = EXPERIMENT_START + (k + 1) as f64 * EXPERIMENT_STEP;
         let t_end = core.check_step(t, next - t).map_err(fail)?;
-        core.advance(t_end, false).map_err(fail)?;
+        core.advance(t_end, false, false).map_err(fail)?;
         record(&mut core, next, &mut run)?;
     }
     Ok(run)

@@ -97,6 +97,7 @@ pub fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }
 }
@@ -331,7 +332,10 @@ pub(crate) fn header_attrs(
 
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
     let mut attrs = header_attrs(kind, "2.0", ("guid", description::guid(kind)), date);
-    attrs.push(("numberOfEventIndicators", "0".into()));
+    attrs.push((
+        "numberOfEventIndicators",
+        variables::event_indicator_count(kind).to_string(),
+    ));
     doc.start("fmiModelDescription", &attrs)?;
     write_model_exchange(doc, kind)?;
     write_co_simulation(doc, kind)?;
@@ -558,6 +562,10 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
                     attrs.push(("derivative", state.to_string()));
                 }
                 "Real"
+            }
+            Type::Boolean => {
+                attrs.extend(v.start().map(|x| ("start", flag(x != 0.0))));
+                "Boolean"
             }
             Type::Integer | Type::Enumeration(_) => {
                 if let Type::Enumeration(name) = v.ty {

@@ -90,6 +90,26 @@ pub fn initial_unknowns(kind: ModelKind) -> Vec<u32> {
     set
 }
 
+/// The value references of the event indicators of `kind`, in the order of
+/// fmi3GetEventIndicators.
+pub fn event_indicators(kind: ModelKind) -> Vec<u32> {
+    variables3(kind)
+        .iter()
+        .filter(|v| matches!(v.first().slot, Slot::EventIndicator(_)))
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// The continuous states of `kind` that the event iteration may re-initialize: the speeds of
+/// the axes with friction (an axis coming to rest is set to speed 0).
+pub fn reinit_states(kind: ModelKind) -> Vec<u32> {
+    variables3(kind)
+        .iter()
+        .filter(|v| matches!(v.first().slot, Slot::SliderV | Slot::FrameOmega))
+        .map(|v| v.vr)
+        .collect()
+}
+
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
     let identity = ("instantiationToken", d3::token(kind));
     doc.start(
@@ -201,6 +221,7 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         ];
         let number = |x: f64| match f.ty {
             Type::Real => real(x),
+            Type::Boolean => flag(x != 0.0),
             _ => integer(x),
         };
         if let Type::Enumeration(name) = f.ty {
@@ -217,9 +238,14 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         if let Some((_, state)) = derivatives.iter().find(|(d, _)| d.vr == v.vr) {
             attrs.push(("derivative", state.to_string()));
         }
+        // The speeds an axis coming to rest is set to 0 at (by the event iteration).
+        if reinit_states(kind).contains(&v.vr) {
+            attrs.push(("reinit", flag(true)));
+        }
         let element = match f.ty {
             Type::Real => "Float64",
             Type::Integer => "Int32",
+            Type::Boolean => "Boolean",
             Type::Enumeration(_) => "Enumeration",
         };
         if v.array {
@@ -263,6 +289,9 @@ fn write_structure(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
     }
     for vr in initial_unknowns(kind) {
         doc.empty("InitialUnknown", &vec![("valueReference", vr.to_string())])?;
+    }
+    for vr in event_indicators(kind) {
+        doc.empty("EventIndicator", &vec![("valueReference", vr.to_string())])?;
     }
     doc.end("ModelStructure")
 }

@@ -61,6 +61,9 @@ pub enum SolverError {
     StepTooSmall { t: f64, h: f64 },
     /// More internal steps were needed than one call may take.
     StepBudget { t: f64, steps: u64 },
+    /// State events accumulated (a Zeno sequence): `events` mode changes within the bound's
+    /// window up to `t` [s].
+    Zeno { t: f64, events: u64 },
 }
 
 impl fmt::Display for SolverError {
@@ -75,6 +78,11 @@ impl fmt::Display for SolverError {
             SolverError::StepBudget { t, steps } => write!(
                 f,
                 "step budget of {steps} internal steps exhausted at t = {t} s"
+            ),
+            SolverError::Zeno { t, events } => write!(
+                f,
+                "{events} friction or stop switches within 1 us up to t = {t} s: the events \
+                 accumulate (a Zeno sequence), the run ends here"
             ),
         }
     }
@@ -653,6 +661,28 @@ macro_rules! shared_methods {
                 }
             }
 
+            /// Moves the integrator back to `t` [s] inside its last step, whose dense output
+            /// must be prepared: the state there is the step's continuous extension (its own
+            /// state if `t` is the step's end). Where a crossing was located, so that the next
+            /// step starts there; the step-size memory stays, the next step evaluates f afresh
+            /// (the right-hand side changes there).
+            pub fn truncate(&mut self, t: f64) {
+                if t != self.track.t {
+                    let mut x = self.track.x;
+                    self.interpolate(t, &mut x);
+                    self.track.t = t;
+                    self.track.x = x;
+                }
+                self.track.first_stage = false;
+                self.track.dense_ready = false;
+                self.hold_inactive();
+            }
+
+            /// The start of the last accepted step [s].
+            pub fn step_start(&self) -> f64 {
+                self.track.t_old
+            }
+
             /// Whether [`Self::interpolate`] can give the state at `t` [s]: inside the last step,
             /// with its dense output prepared.
             pub fn covers(&self, t: f64) -> bool {
@@ -725,3 +755,89 @@ macro_rules! shared_methods {
     };
 }
 pub(crate) use shared_methods;
+
+/// The time in [`a`, `b`] where `g` crosses from positive to zero or below, to within `tol`
+/// [s], by the Illinois variant of regula falsi (a bracketing method: superlinear, and never
+/// leaves the bracket); `ga` = g(a) > 0 and `gb` = g(b) <= 0. Returns the right end of the
+/// final bracket, where g <= 0: the crossing has happened there.
+pub fn locate_crossing(
+    mut g: impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut ga: f64,
+    mut b: f64,
+    mut gb: f64,
+    tol: f64,
+) -> f64 {
+    debug_assert!(ga > 0.0 && gb <= 0.0 && a < b);
+    // Which end was kept last: the Illinois method halves the kept end's value when the same
+    // end is kept twice, which stops regula falsi from creeping on one side.
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if b - a <= tol {
+            break;
+        }
+        let mut t = b - gb * (b - a) / (gb - ga);
+        // Never at an end (rounding), and bisection if the secant leaves the bracket.
+        if !(t > a && t < b) {
+            t = 0.5 * (a + b);
+        }
+        if t <= a || t >= b {
+            break;
+        }
+        let gt = g(t);
+        if gt > 0.0 {
+            (a, ga) = (t, gt);
+            if side == -1 {
+                gb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, gb) = (t, gt);
+            if side == 1 {
+                ga *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    b
+}
+
+#[cfg(test)]
+mod crossing_tests {
+    use super::locate_crossing;
+
+    #[test]
+    fn finds_the_crossing_to_the_tolerance() {
+        let root = 0.3_f64.sqrt();
+        let mut evals = 0;
+        let t = locate_crossing(
+            |t| {
+                evals += 1;
+                0.3 - t * t
+            },
+            0.0,
+            0.3,
+            1.0,
+            -0.7,
+            1e-12,
+        );
+        assert!(t >= root && t - root < 1e-12, "{t} vs {root}");
+        assert!(evals < 20, "{evals} evaluations");
+        // A kink (the stop's contact function is continuous, not smooth).
+        let t = locate_crossing(
+            |t| {
+                if t < 0.7 {
+                    1.0 - t / 0.7
+                } else {
+                    -(t - 0.7) * 50.0
+                }
+            },
+            0.0,
+            1.0,
+            1.0,
+            -15.0,
+            1e-12,
+        );
+        assert!((t - 0.7).abs() < 1e-12, "{t}");
+    }
+}
