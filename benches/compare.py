@@ -43,7 +43,7 @@ STOP = 1.0
 TOL = 1e-6
 # The figures whose steadiness decides when the runs stop: every ratio the table and the
 # targets read (times alone move with the machine's clock and load).
-STEADY = ("ratio", "outside", "threads", "ripple", "robot")
+STEADY = ("ratio", "outside", "threads", "ripple", "robot", "switches")
 F = 50.0
 OUTPUTS = ["motor.speed", "arm.w_tip"]
 
@@ -69,6 +69,8 @@ def native_round(binary, fmu_dir, path):
         "machine": r["machine_scaling"],
         "ripple": r["ripple"],
         "robot": r["robot"],
+        "switches": r["switches"],
+        "switch_events": r["switch_events"],
     }
 
 
@@ -90,6 +92,8 @@ def figure_name(k):
         return f"ripple sources ({k[1]}): time / without"
     if k[0] == "robot":
         return f"RPRobot ({k[1]} start): time / RPSystem"
+    if k[0] == "switches":
+        return f"{k[1]}: time / smooth start"
     return " ".join(str(x) for x in k)
 
 
@@ -206,6 +210,11 @@ def main():
                 fig[("robot", "translation")] = robot / system
                 fig[("robot", "both axes")] = both / system
                 fig[("robot time", "system")] = system
+                smooth, friction, stops = nr["switches"]
+                fig[("switches", "friction")] = friction / smooth
+                fig[("switches", "friction + stop")] = stops / smooth
+                fig[("switches time", "smooth")] = smooth
+                switch_events = nr["switch_events"]
                 for key, run in py_rows:
                     t, res = timed(run)
                     results.setdefault(key, res)
@@ -356,6 +365,18 @@ def main():
             f"{'7':<4}{what:<40}{1e-4:>7.0e}{1e3 * med[k] * per_s:>12.2f}{med[k]:>9.2f}"
             f"{f'[{lo:.2f}-{hi:.2f}]':>14}  x RPSystem's direct start ({1e3 * per_s:.2f} ms "
             f"per simulated second, in process)"
+        )
+    per_s = med[("switches time", "smooth")] / STOP
+    for k_ev, (name, what) in enumerate((
+        ("friction", "friction F_c 15 N, F_s 25 N"),
+        ("friction + stop", "friction + an end stop at 20 mm"),
+    ), start=1):
+        k = ("switches", name)
+        lo, hi = spread[k]
+        print(
+            f"{'8':<4}{what:<40}{1e-4:>7.0e}{1e3 * med[k] * per_s:>12.2f}{med[k]:>9.2f}"
+            f"{f'[{lo:.2f}-{hi:.2f}]':>14}  x the smooth direct start ({1e3 * per_s:.2f} ms per "
+            f"simulated second, in process); {switch_events[k_ev]} state events"
         )
     indep = [100 * (1 - rhs_evals[h] * nat["rhs_time_independent"] / row1[h]) for h in steps]
     print(

@@ -801,10 +801,34 @@ fn robot_cost(n: usize) -> [Duration; 3] {
     })
 }
 
+/// What friction and end stops cost per simulated second (issue 28): the 1e-4 workload in
+/// process on RPSystem, (a) the smooth direct start as row 1 runs it, (b) with physics.md's
+/// friction of the guide and nut (F_c 15 N, F_s 25 N, v_s 5 mm/s: it breaks away, then slides),
+/// (c) with the friction and an end stop at 20 mm that the slider runs into and stays pressed
+/// against. Returns the three times [s] (each the best of `n`) and the state events of each.
+fn switch_cost(n: usize) -> ([Duration; 3], [u64; 3]) {
+    let mut friction = params();
+    friction.slider.friction.coulomb = 15.0;
+    friction.slider.friction.stiction = 25.0;
+    let mut stop = friction.clone();
+    stop.slider.stops.on = true;
+    stop.slider.stops.x_max = 0.02;
+    let (mut times, mut events) = ([Duration::ZERO; 3], [0; 3]);
+    for (k, p) in [params(), friction, stop].iter().enumerate() {
+        times[k] = repeat(n, || {
+            let (t, sim) = run_sim_with(p.clone(), TOL, 1e-4, None);
+            events[k] = sim.state_events();
+            t
+        });
+    }
+    (times, events)
+}
+
 /// `--round PATH`: one quick pass of the timings behind the table's ratios, written to PATH as
 /// JSON: row 1 and row 1" at each step, one chained right-hand-side evaluation, row 1 alone
 /// against two at once, the machine's own two-thread control, the ripple sources' cost
-/// ([`ripple_cost`]) and the whole robot's ([`robot_cost`]). compare.py runs it next to
+/// ([`ripple_cost`]), the whole robot's ([`robot_cost`]) and friction's and stops'
+/// ([`switch_cost`]). compare.py runs it next to
 /// each of its own passes, so that every ratio it reports pairs measurements made at the same
 /// time, and reports the median and spread over the passes.
 fn quick_round(fmu_dir: &Path, path: &Path) {
@@ -840,9 +864,11 @@ fn quick_round(fmu_dir: &Path, path: &Path) {
     let machine = machine_scaling(1);
     let ripple = ripple_cost(1).map(secs);
     let robot = robot_cost(1).map(secs);
+    let (switches, switch_events) = switch_cost(1);
+    let switches = switches.map(secs);
     let _ = write!(
         json,
-        "], \"rhs_time\": {:?}, \"alone\": {:?}, \"pair\": {:?}, \"machine_scaling\": {machine:?}, \"ripple\": {ripple:?}, \"robot\": {robot:?}}}",
+        "], \"rhs_time\": {:?}, \"alone\": {:?}, \"pair\": {:?}, \"machine_scaling\": {machine:?}, \"ripple\": {ripple:?}, \"robot\": {robot:?}, \"switches\": {switches:?}, \"switch_events\": {switch_events:?}}}",
         secs(rhs),
         secs(alone),
         secs(pair)

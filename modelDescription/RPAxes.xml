@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{212a17f7-2464-b012-c660-c5fb79015cdb}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{193b72af-ee59-32be-a718-0b8e67a19cb7}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="RPAxes" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPAxes" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -69,6 +69,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -824,6 +827,86 @@
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="-0.15"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="200"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="rot.frame.T_s" valueReference="610" description="Static friction of the frame bearing: at rest the frame stays held while the rest of the machine turns it with at most T_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="rot.frame.T_c" valueReference="611" description="Coulomb friction of the frame bearing, at most rot.frame.T_s; turning at omega it is T_c + (T_s - T_c) exp(-(omega / omega_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="rot.frame.omega_s" valueReference="612" description="Stribeck rate of the frame bearing: the friction falls from T_s toward T_c over about omega_s" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="rot.frame.T_fr" valueReference="623" description="Friction torque of the frame bearing (beside rot.frame.R_phi): the sliding law&apos;s, or while rot.frame.stuck the torque that holds it" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="rot.frame.stuck" valueReference="624" description="Whether friction holds the frame (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="rot.frame.z_friction" valueReference="633" description="Event indicator of the frame bearing&apos;s friction, as slider.z_friction; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -859,6 +942,11 @@
       <Unknown index="164" dependencies="140 150" dependenciesKind="fixed dependent"/>
       <Unknown index="165" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="166" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="46 71 72 76 143 144 145 146 147 148 149 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="182" dependencies="71 72" dependenciesKind="dependent dependent"/>
+      <Unknown index="183" dependencies="" dependenciesKind=""/>
+      <Unknown index="184" dependencies="46 71 72 76 143 144 145 146 147 148 150 151 155 156" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="185" dependencies="" dependenciesKind=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -948,6 +1036,11 @@
       <Unknown index="167"/>
       <Unknown index="168"/>
       <Unknown index="169"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{30e39d7c-9814-3fe2-94f4-6b6eae3505b5}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{2b4833b6-1a52-51ee-91ad-83ef17f08ab4}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -63,6 +63,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -494,6 +497,62 @@
     <ScalarVariable name="der(servo.z_w)" valueReference="308" description="Time derivative of servo.z_w" causality="local" variability="continuous">
       <Real unit="A/s" derivative="79"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="-0.15"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="200"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -509,9 +568,12 @@
       <Unknown index="70" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
       <Unknown index="72" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="46 72 76" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="73" dependencies="46 71 72 76" dependenciesKind="fixed dependent dependent dependent"/>
       <Unknown index="74" dependencies="47" dependenciesKind="fixed"/>
       <Unknown index="75" dependencies="47 71" dependenciesKind="fixed dependent"/>
+      <Unknown index="97" dependencies="46 71 72 76" dependenciesKind="fixed dependent dependent dependent"/>
+      <Unknown index="98" dependencies="71 72" dependenciesKind="dependent dependent"/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="80" dependencies="43 44 45 47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -519,7 +581,7 @@
       <Unknown index="82" dependencies="61 72" dependenciesKind="dependent dependent"/>
       <Unknown index="83" dependencies="50 61 63 64 71 76" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="84" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="46 72 76" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="85" dependencies="46 71 72 76" dependenciesKind="fixed dependent dependent dependent"/>
       <Unknown index="86" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="87" dependencies="47 48 49 61 63 64 71 76 77 78 79" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="88" dependencies="47 48 61 71 76" dependenciesKind="dependent dependent dependent dependent dependent"/>
@@ -560,6 +622,9 @@
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

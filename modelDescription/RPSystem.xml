@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{0f16af2d-3df3-c7e0-ae8f-58c6b3f71b59}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{c2111087-6a26-33d2-de61-e448fc82d4fe}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -72,6 +72,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -701,6 +704,62 @@
     <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="114"/>
     </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="-0.15"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="200"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -716,7 +775,7 @@
       <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
       <Unknown index="87" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="89" dependencies="62" dependenciesKind="fixed"/>
       <Unknown index="90" dependencies="62 86" dependenciesKind="fixed dependent"/>
       <Unknown index="91" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -727,6 +786,9 @@
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="97" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="144" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="145" dependencies="86 87" dependenciesKind="dependent dependent"/>
+      <Unknown index="146" dependencies="" dependenciesKind=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -734,7 +796,7 @@
       <Unknown index="117" dependencies="76 87" dependenciesKind="dependent dependent"/>
       <Unknown index="118" dependencies="65 76 78 79 86 99" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="119" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="62 63 76 86 99" dependenciesKind="dependent dependent dependent dependent dependent"/>
@@ -744,12 +806,12 @@
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
       <Unknown index="129" dependencies="114" dependenciesKind="dependent"/>
-      <Unknown index="130" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="27"/>
@@ -827,6 +889,9 @@
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

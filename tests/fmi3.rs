@@ -641,6 +641,24 @@ fn workload_cycle(i: usize) {
         _ => Fmu3::me(kind, i.is_multiple_of(2)),
     };
     let c = fmu.c;
+    // Friction and stops on in some cycles of Event Mode with early return: the steps stop at
+    // a breakaway and a contact and go through Event Mode (the mode and the located crossings
+    // under memcheck too).
+    let switched = i % 3 == 1 && i % 4 == 1 && kind != ModelKind::FlexibleArm;
+    if switched {
+        for (name, v) in [
+            ("slider.F_s", 0.5),
+            ("slider.F_c", 0.3),
+            ("slider.x_max", 2e-5),
+        ] {
+            assert_eq!(fmu.set(name, v), fmi3OK);
+        }
+        let stops = fmu.vr("slider.stops");
+        assert_eq!(
+            unsafe { fmi3SetBoolean(c, &stops, 1, &fmi3True, 1) },
+            fmi3OK
+        );
+    }
     fmu.init();
     unsafe {
         if i % 3 == 2 {
@@ -660,6 +678,28 @@ fn workload_cycle(i: usize) {
             }
             assert_eq!(fmu.step(0.0, 1e-4).0, fmi3OK);
             assert_eq!(fmu.step(1e-4, 1e-4).0, fmi3OK);
+            let mut t = 2e-4;
+            let mut events = 0;
+            while switched && t < 2.2e-3 - 1e-12 {
+                let (st, [handling, _, early], last) = fmu.step(t, 2.2e-3 - t);
+                assert_eq!(st, fmi3OK);
+                if handling {
+                    assert!(early || last >= 2.2e-3 - 1e-12);
+                    events += 1;
+                    assert_eq!(fmi3EnterEventMode(c), fmi3OK);
+                    let (mut again, mut b, mut d, mut e, mut f, mut te) =
+                        (fmi3True, 0u8, 0u8, 0u8, 0u8, 0.0);
+                    while again == fmi3True {
+                        let st = fmi3UpdateDiscreteStates(
+                            c, &mut again, &mut b, &mut d, &mut e, &mut f, &mut te,
+                        );
+                        assert_eq!(st, fmi3OK);
+                    }
+                    assert_eq!(fmi3EnterStepMode(c), fmi3OK);
+                }
+                t = last;
+            }
+            assert!(!switched || events >= 2, "{kind:?}: {events} events");
         }
         let mut s = get_state(&fmu);
         assert_eq!(fmi3GetFMUState(c, &mut s), fmi3OK);

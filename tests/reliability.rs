@@ -456,6 +456,20 @@ fn workload_cycle(i: usize) {
         if poison {
             assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
         }
+        // Friction and stops on: the steps cross a breakaway and a contact (the mode, the
+        // located crossings and the event iteration under memcheck too).
+        let switched = i % 5 == 3 && has_motor(kind) && !poison;
+        if switched {
+            for (name, v) in [
+                ("slider.F_s", 0.5),
+                ("slider.F_c", 0.3),
+                ("slider.x_max", 2e-5),
+            ] {
+                assert_eq!(fmu.set(name, v), fmi2OK);
+            }
+            let stops = fmu.vr("slider.stops");
+            assert_eq!(fmi2SetBoolean(c, &stops, 1, &fmi2True), fmi2OK);
+        }
         enter_init(&fmu);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         if me {
@@ -468,9 +482,22 @@ fn workload_cycle(i: usize) {
             assert_eq!(fmi2GetDerivatives(c, x.as_mut_ptr(), n), fmi2OK);
             let (mut e, mut t) = (0, 0);
             assert_eq!(fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t), fmi2OK);
+            if switched {
+                let nz = variables::event_indicator_count(kind);
+                let mut z = vec![0.0; nz];
+                assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), nz), fmi2OK);
+                assert_eq!(fmi2EnterEventMode(c), fmi2OK);
+                let mut info = fmi2EventInfo::default();
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), fmi2OK);
+                assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2OK);
+            }
         } else {
             assert_eq!(fmi2DoStep(c, 0.0, 1e-4, 1), fmi2OK);
             assert_eq!(fmi2DoStep(c, 1e-4, 1e-4, 1), fmi2OK);
+            if switched {
+                assert_eq!(fmi2DoStep(c, 2e-4, 2e-3, 1), fmi2OK);
+                assert!(fmu.get("slider.F_stop") < 0.0, "pressed into the stop");
+            }
         }
         // FMU states: get, overwrite in place, serialize, deserialize (new and in place), set.
         let mut s = get_state(&fmu);

@@ -107,10 +107,35 @@ fn experiments_reproduce_the_study_numbers_and_write_every_figure() {
         "servo_moves_tip",
         "servo_shaper_robustness",
         "servo_shaper_tuning",
+        "friction_start",
+        "friction_reversal",
+        "friction_slow_move",
+        "stop_start",
     ] {
         let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
         assert!(svg.contains("<polyline"), "{fig}");
     }
+    // Friction and stops: physics.md's two numbers through the FMU (breakaway in the 30 Hz
+    // start; the first contact with a 20 mm stop and the arm's peak).
+    let cell = |case: &str| {
+        let line = summary
+            .lines()
+            .find(|l| l.contains(case))
+            .unwrap_or_else(|| panic!("no row {case} in\n{summary}"));
+        line.split('|').map(str::trim).nth(4).unwrap().to_string()
+    };
+    assert_eq!(
+        cell("| 30 Hz direct start, friction | breakaway |"),
+        "1.608 ms"
+    );
+    assert_eq!(
+        cell("| 30 Hz direct start into a stop at 20 mm | first contact |"),
+        "0.27401 s"
+    );
+    assert!(
+        summary.contains("| | peak tip | 0.801 mm | 2.611 mm |"),
+        "{summary}"
+    );
 }
 
 #[test]

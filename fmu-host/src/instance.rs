@@ -586,6 +586,22 @@ impl Instance {
         self.get_values(getter, vrs, n)
     }
 
+    /// fmi2GetBoolean or fmi3GetBoolean of `vrs`, serialized `n` values, as 0 and 1.
+    fn booleans(&mut self, vrs: &[u32], n: usize) -> Result<Vec<f64>> {
+        Ok(match &self.shared.api {
+            Api::Fmi2(a) => self
+                .get_values(Getter::Fmi2("fmi2GetBoolean", a.get_boolean), vrs, n)?
+                .into_iter()
+                .map(|b| f64::from(u8::from(b != 0)))
+                .collect(),
+            Api::Fmi3(a) => self
+                .get_values(Getter::Fmi3("fmi3GetBoolean", a.get_boolean), vrs, n)?
+                .into_iter()
+                .map(|b| f64::from(u8::from(b != 0)))
+                .collect(),
+        })
+    }
+
     /// fmi3GetInt64 of `vrs`, serialized `n` values (FMI 3.0 only: its enumerations).
     fn int64s(&mut self, vrs: &[u32], n: usize) -> Result<Vec<i64>> {
         let f = self
@@ -614,7 +630,8 @@ impl Instance {
     }
 
     /// Reads `n` serialized values of `vrs` of `ty` as f64: one call of the type's getter
-    /// (Integer and, in FMI 2.0, Enumeration by GetInteger; FMI 3.0's Enumeration by GetInt64).
+    /// (Integer and, in FMI 2.0, Enumeration by GetInteger; FMI 3.0's Enumeration by GetInt64;
+    /// Boolean as 0 and 1).
     pub(super) fn read_as_f64(&mut self, ty: VarType, vrs: &[u32], n: usize) -> Result<Vec<f64>> {
         Ok(match (ty, self.standard()) {
             (VarType::Real, _) => self.reals(vrs, n)?,
@@ -624,6 +641,7 @@ impl Instance {
             (VarType::Integer | VarType::Enumeration, _) => {
                 self.integers(vrs, n)?.into_iter().map(f64::from).collect()
             }
+            (VarType::Boolean, _) => self.booleans(vrs, n)?,
             (other, _) => bail!("cannot read {other:?} values as numbers"),
         })
     }

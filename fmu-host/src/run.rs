@@ -178,8 +178,9 @@ pub fn experiment(
 }
 
 /// How to read a set of variables in one call per type: GetReal (GetFloat64), GetInteger
-/// (GetInt32, and FMI 2.0's enumerations) and FMI 3.0's GetInt64 (its enumerations), an FMI
-/// 3.0 array once however many of its elements are asked for.
+/// (GetInt32, and FMI 2.0's enumerations), FMI 3.0's GetInt64 (its enumerations) and
+/// GetBoolean (recorded as 0 and 1), an FMI 3.0 array once however many of its elements are
+/// asked for.
 pub struct Recorder {
     /// Column names.
     pub names: Vec<String>,
@@ -196,7 +197,7 @@ struct Group {
 }
 
 impl Recorder {
-    /// Reads `names` of `md`; each must be a Real, Integer or Enumeration variable.
+    /// Reads `names` of `md`; each must be a Real, Integer, Enumeration or Boolean variable.
     pub fn new(md: &ModelDescription, names: &[String]) -> Result<Recorder> {
         // FMI 2.0 reads enumerations with fmi2GetInteger, FMI 3.0 with fmi3GetInt64.
         let enumeration = match md.standard {
@@ -207,6 +208,7 @@ impl Recorder {
             (VarType::Real, Vec::new()),
             (VarType::Integer, Vec::new()),
             (VarType::Enumeration, Vec::new()),
+            (VarType::Boolean, Vec::new()),
         ];
         for (i, n) in names.iter().enumerate() {
             let v = md.require(n)?;
@@ -214,6 +216,7 @@ impl Recorder {
                 VarType::Real => VarType::Real,
                 VarType::Integer => VarType::Integer,
                 VarType::Enumeration => enumeration,
+                VarType::Boolean => VarType::Boolean,
                 other => bail!("cannot record {n}: a {other:?} variable"),
             };
             if let Some((_, m)) = members.iter_mut().find(|(t, _)| *t == ty) {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{f2e7762d-0e93-d551-ee41-f4e3bbf1caa0}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{5809e6e2-71e0-3fc4-adb4-c26503a1a8d3}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -70,7 +70,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
     <Category name="logStatusError" description="Calls that return fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logEvents" description="Events: time events, and the switches of friction and end stops"/>
     <Category name="logCalls" description="Every FMI call"/>
     <Category name="logSolver" description="Integrator statistics after each step"/>
   </LogCategories>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPAxes" instantiationToken="{7c858aff-8e71-ed11-50c0-8d8c170299a0}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPAxes" instantiationToken="{d606e2c4-74a8-31de-fb5c-3b89444afa2c}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPAxes" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPAxes" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -70,6 +70,9 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
@@ -132,7 +135,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
     <Category name="logStatusError" description="Calls that return fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logEvents" description="Events: time events, and the switches of friction and end stops"/>
     <Category name="logCalls" description="Every FMI call"/>
     <Category name="logSolver" description="Integrator statistics after each step"/>
   </LogCategories>
@@ -209,7 +212,7 @@
     <Float64 name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous" unit="V"/>
     <Float64 name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous" unit="V"/>
     <Float64 name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
-    <Float64 name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s" reinit="true"/>
     <Float64 name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous" unit="m/s2"/>
     <Float64 name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
@@ -288,7 +291,7 @@
     <Float64 name="payload.I_ya" valueReference="484" description="State-dependent inertia coupling a_y and alpha (connect FlexibleArm&apos;s arm.I_ya)" causality="input" variability="continuous" unit="kg.m" start="0"/>
     <Float64 name="payload.I_aa" valueReference="485" description="State-dependent rotary inertia of the arm (connect FlexibleArm&apos;s arm.I_aa)" causality="input" variability="continuous" unit="kg.m2" start="0"/>
     <Float64 name="rot.phi" valueReference="500" description="Frame angle" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
-    <Float64 name="rot.omega" valueReference="501" description="Frame rotation rate (connect to FlexibleArm&apos;s base.omega)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
+    <Float64 name="rot.omega" valueReference="501" description="Frame rotation rate (connect to FlexibleArm&apos;s base.omega)" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm" reinit="true"/>
     <Float64 name="rot.alpha" valueReference="502" description="Frame angular acceleration (connect to FlexibleArm&apos;s base.alpha; depends directly on the arm&apos;s reaction inputs)" causality="output" variability="continuous" unit="rad/s2"/>
     <Float64 name="rot.motor.speed" valueReference="503" description="Motor 1&apos;s rotor speed n_g rot.omega" causality="output" variability="continuous" unit="rad/s" displayUnit="rpm"/>
     <Float64 name="rot.motor.theta" valueReference="504" description="Motor 1&apos;s rotor angle n_g rot.phi" causality="output" variability="continuous" unit="rad" displayUnit="deg"/>
@@ -307,6 +310,26 @@
     <Float64 name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="A"/>
+    <Float64 name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed" unit="N" min="0" max="100000" start="0"/>
+    <Float64 name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed" unit="N" min="0" start="0"/>
+    <Float64 name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed" unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    <Float64 name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="-0.15"/>
+    <Float64 name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="0.15"/>
+    <Float64 name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed" unit="N/m" min="0" max="10000000000" start="1000000"/>
+    <Float64 name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="1000000" start="200"/>
+    <Boolean name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="rot.frame.T_s" valueReference="610" description="Static friction of the frame bearing: at rest the frame stays held while the rest of the machine turns it with at most T_s (0: no friction)" causality="parameter" variability="fixed" unit="N.m" min="0" max="100000" start="0"/>
+    <Float64 name="rot.frame.T_c" valueReference="611" description="Coulomb friction of the frame bearing, at most rot.frame.T_s; turning at omega it is T_c + (T_s - T_c) exp(-(omega / omega_s)^2) against the motion" causality="parameter" variability="fixed" unit="N.m" min="0" start="0"/>
+    <Float64 name="rot.frame.omega_s" valueReference="612" description="Stribeck rate of the frame bearing: the friction falls from T_s toward T_c over about omega_s" causality="parameter" variability="fixed" unit="rad/s" min="0" start="0.01"/>
+    <Float64 name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous" unit="N"/>
+    <Boolean name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete"/>
+    <Float64 name="rot.frame.T_fr" valueReference="623" description="Friction torque of the frame bearing (beside rot.frame.R_phi): the sliding law&apos;s, or while rot.frame.stuck the torque that holds it" causality="output" variability="continuous" unit="N.m"/>
+    <Boolean name="rot.frame.stuck" valueReference="624" description="Whether friction holds the frame (it changes at events only)" causality="output" variability="discrete"/>
+    <Float64 name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="rot.frame.z_friction" valueReference="633" description="Event indicator of the frame bearing&apos;s friction, as slider.z_friction; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -341,6 +364,11 @@
     <Output valueReference="514" dependencies="473 500" dependenciesKind="fixed dependent"/>
     <Output valueReference="515" dependencies="103 210 211 240 479 480 481 482 483 484 485 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
     <Output valueReference="516" dependencies="103 210 211 240 479 480 481 482 483 484 485 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
+    <Output valueReference="620" dependencies="103 210 211 240 479 480 481 482 483 484 485 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
+    <Output valueReference="621" dependencies="210 211" dependenciesKind="dependent dependent"/>
+    <Output valueReference="622" dependencies="" dependenciesKind=""/>
+    <Output valueReference="623" dependencies="103 210 211 240 479 480 481 482 483 484 500 501 505 506" dependenciesKind="fixed dependent dependent dependent fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent"/>
+    <Output valueReference="624" dependencies="" dependenciesKind=""/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
@@ -426,5 +454,14 @@
     <InitialUnknown valueReference="530"/>
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
+    <InitialUnknown valueReference="620"/>
+    <InitialUnknown valueReference="621"/>
+    <InitialUnknown valueReference="622"/>
+    <InitialUnknown valueReference="623"/>
+    <InitialUnknown valueReference="624"/>
+    <EventIndicator valueReference="630"/>
+    <EventIndicator valueReference="631"/>
+    <EventIndicator valueReference="632"/>
+    <EventIndicator valueReference="633"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{e25c896c-d635-92c9-3313-6f3ff7716438}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{ea5031db-4e67-46d8-4390-b0211716bea9}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -73,6 +73,9 @@
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
@@ -143,7 +146,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
     <Category name="logStatusError" description="Calls that return fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logEvents" description="Events: time events, and the switches of friction and end stops"/>
     <Category name="logCalls" description="Every FMI call"/>
     <Category name="logSolver" description="Integrator statistics after each step"/>
   </LogCategories>
@@ -232,7 +235,7 @@
     <Float64 name="motor.u_d" valueReference="208" description="Direct-axis phase voltage" causality="output" variability="continuous" unit="V"/>
     <Float64 name="motor.u_q" valueReference="209" description="Quadrature-axis phase voltage" causality="output" variability="continuous" unit="V"/>
     <Float64 name="slider.x" valueReference="210" description="Slider position" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
-    <Float64 name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s"/>
+    <Float64 name="slider.v" valueReference="211" description="Slider speed" causality="output" variability="continuous" unit="m/s" displayUnit="mm/s" reinit="true"/>
     <Float64 name="slider.a" valueReference="212" description="Slider acceleration (depends directly on the slider force input)" causality="output" variability="continuous" unit="m/s2"/>
     <Float64 name="servo.x_cmd" valueReference="213" description="Servo position command after shaping (mode servo, position control; else 0)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
     <Float64 name="servo.error" valueReference="214" description="Servo following error servo.x_cmd - slider.x (mode servo, position control; else 0)" causality="output" variability="continuous" unit="m" displayUnit="mm"/>
@@ -266,6 +269,20 @@
     <Float64 name="der(arm.qd)" valueReference="315" description="Time derivatives of arm.qd" causality="local" variability="continuous" unit="sqrt(kg).m/s2" derivative="260">
       <Dimension start="6"/>
     </Float64>
+    <Float64 name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed" unit="N" min="0" max="100000" start="0"/>
+    <Float64 name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed" unit="N" min="0" start="0"/>
+    <Float64 name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed" unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    <Float64 name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="-0.15"/>
+    <Float64 name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="0.15"/>
+    <Float64 name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed" unit="N/m" min="0" max="10000000000" start="1000000"/>
+    <Float64 name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed" unit="N.s/m" min="0" max="1000000" start="200"/>
+    <Boolean name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed" start="false"/>
+    <Float64 name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous" unit="N"/>
+    <Float64 name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous" unit="N"/>
+    <Boolean name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete"/>
+    <Float64 name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -280,23 +297,26 @@
     <Output valueReference="209" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <Output valueReference="210" dependencies="210" dependenciesKind="dependent"/>
     <Output valueReference="211" dependencies="211" dependenciesKind="dependent"/>
-    <Output valueReference="212" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
+    <Output valueReference="212" dependencies="104 210 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <Output valueReference="213" dependencies="106" dependenciesKind="fixed"/>
     <Output valueReference="214" dependencies="106 210" dependenciesKind="fixed dependent"/>
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="230" dependencies="250 260" dependenciesKind="dependent dependent"/>
+    <Output valueReference="620" dependencies="104 210 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
+    <Output valueReference="621" dependencies="210 211" dependenciesKind="dependent dependent"/>
+    <Output valueReference="622" dependencies="" dependenciesKind=""/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="303" dependencies="119 200 202 203 210 240" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="304" dependencies="211" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="305" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="305" dependencies="104 210 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="306" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="307" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="308" dependencies="106 107 200 210 240" dependenciesKind="fixed fixed dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="309" dependencies="260" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="315" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="315" dependencies="104 210 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="62"/>
@@ -342,5 +362,11 @@
     <InitialUnknown valueReference="308"/>
     <InitialUnknown valueReference="309"/>
     <InitialUnknown valueReference="315"/>
+    <InitialUnknown valueReference="620"/>
+    <InitialUnknown valueReference="621"/>
+    <InitialUnknown valueReference="622"/>
+    <EventIndicator valueReference="630"/>
+    <EventIndicator valueReference="631"/>
+    <EventIndicator valueReference="632"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -902,3 +902,31 @@ fn extrapolate(
     }
     (out, nd)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::build;
+
+    #[test]
+    fn more_than_the_bound_of_switches_within_a_microsecond_is_a_zeno_sequence() {
+        let mut sim = build::simulation(Variant::System, Params::default(), 0.0, 1e-6).unwrap();
+        // Switches that accumulate toward t = 1e-3 s: gaps halving each time.
+        let mut t = 1e-3 - 1e-6;
+        let mut gap = 5e-7;
+        for _ in 0..ZENO_EVENTS {
+            sim.count_event(t).unwrap();
+            t += gap;
+            gap *= 0.5;
+        }
+        let e = sim.count_event(t).unwrap_err();
+        assert!(matches!(e, SolverError::Zeno { events: 101, .. }), "{e:?}");
+        assert!(e.to_string().contains("Zeno"));
+        // Switches spread out are no Zeno sequence: the window starts again.
+        let mut sim = build::simulation(Variant::System, Params::default(), 0.0, 1e-6).unwrap();
+        for k in 0..10 * ZENO_EVENTS {
+            sim.count_event(k as f64 * 2e-8).unwrap();
+        }
+        assert_eq!(sim.state_events(), 10 * ZENO_EVENTS);
+    }
+}

@@ -192,6 +192,7 @@ static SYSTEM: Entry = Entry {
         &TORQUE,
         &ROTOR,
         &SLIDER_SYSTEM,
+        &FRICTION,
         &MODES_SYSTEM,
         &TIP,
     ],
@@ -227,7 +228,7 @@ static DRIVE: Entry = Entry {
         Part::Slider,
         Part::ArmPort,
     ],
-    equations: &[&STATOR, &SUPPLY, &TORQUE, &ROTOR, &SLIDER_DRIVE],
+    equations: &[&STATOR, &SUPPLY, &TORQUE, &ROTOR, &SLIDER_DRIVE, &FRICTION],
     experiments: &DIRECT,
     outputs: &[
         ("motor.speed", "motor speed [r/min]", 9.549_296_585_513_72),
@@ -378,6 +379,7 @@ static ROBOT: Entry = Entry {
         &TORQUE,
         &ROTOR,
         &FRAME,
+        &FRICTION,
         &MODES_TURNING,
         &TIP_GROUND,
     ],
@@ -425,7 +427,7 @@ static AXES: Entry = Entry {
         Part::ArmPort,
         Part::Rotation,
     ],
-    equations: &[&STATOR, &SUPPLY, &TORQUE, &ROTOR, &FRAME],
+    equations: &[&STATOR, &SUPPLY, &TORQUE, &ROTOR, &FRAME, &FRICTION],
     experiments: &DIRECT,
     outputs: &[
         ("motor.speed", "motor speed [r/min]", 9.549_296_585_513_72),
@@ -495,6 +497,17 @@ static ROTOR: Equation = Equation {
 static SLIDER_SYSTEM: Equation = Equation {
     caption: "Slider with the arm on it (m_a the arm's mass, Γ_i its modal participation)",
     mathml: r#"<math display="block"><mrow><mo>(</mo><msub><mi>m</mi><mi>s</mi></msub><mo>+</mo><msub><mi>m</mi><mi>a</mi></msub><mo>)</mo><mover><mi>S</mi><mo>¨</mo></mover><mo>+</mo><munder><mo>∑</mo><mi>i</mi></munder><msub><mi>Γ</mi><mi>i</mi></msub><msub><mover><mi>q</mi><mo>¨</mo></mover><mi>i</mi></msub><mo>=</mo><mfrac><mrow><mn>2</mn><mi>π</mi></mrow><mi>l</mi></mfrac><msub><mi>K</mi><mi>b</mi></msub><mi>δ</mi><mo>−</mo><msub><mi>R</mi><mi>f</mi></msub><mover><mi>S</mi><mo>˙</mo></mover><mo>+</mo><msub><mi>F</mi><mi>ext</mi></msub></mrow></math>"#,
+};
+
+static FRICTION: Equation = Equation {
+    caption: "Friction of the guide and nut beside R_f (slider.F_c, slider.F_s, slider.v_s; \
+              default 0: none) and the end stops (slider.x_min, slider.x_max, slider.k_stop, \
+              slider.d_stop, on with slider.stops), both added to the slider's force; d is \
+              the penetration S − x_max (mirrored at x_min). At rest the slider is held \
+              (S̈ = 0) while the rest of the machine pushes it with |F_a| ≤ F_s; the frame \
+              bearing of RPRobot and RPAxes has the same law in torque (rot.frame.T_c, T_s, \
+              omega_s). Each switch is a state event",
+    mathml: r#"<math display="block"><mrow><msub><mi>F</mi><mi>fr</mi></msub><mo>=</mo><mo>−</mo><mi>sgn</mi><mo>(</mo><mover><mi>S</mi><mo>˙</mo></mover><mo>)</mo><mo>[</mo><msub><mi>F</mi><mi>c</mi></msub><mo>+</mo><mo>(</mo><msub><mi>F</mi><mi>s</mi></msub><mo>−</mo><msub><mi>F</mi><mi>c</mi></msub><mo>)</mo><msup><mi>e</mi><mrow><mo>−</mo><msup><mrow><mo>(</mo><mover><mi>S</mi><mo>˙</mo></mover><mo>/</mo><msub><mi>v</mi><mi>s</mi></msub><mo>)</mo></mrow><mn>2</mn></msup></mrow></msup><mo>]</mo><mo>,</mo><mspace width="1em"></mspace><msub><mi>F</mi><mi>stop</mi></msub><mo>=</mo><mo>−</mo><mi>max</mi><mo>(</mo><mn>0</mn><mo>,</mo><msub><mi>k</mi><mi>stop</mi></msub><mi>d</mi><mo>+</mo><msub><mi>d</mi><mi>stop</mi></msub><mover><mi>d</mi><mo>˙</mo></mover><mo>)</mo></mrow></math>"#,
 };
 
 static SLIDER_DRIVE: Equation = Equation {

@@ -65,6 +65,9 @@ pub struct Report {
     pub ripple: crate::study::ripple::RippleReport,
     /// The whole robot: both axes' starts, the split, the polar move, the modes.
     pub robot: crate::study::robot::RobotReport,
+    /// Friction and end stops: the start with friction, a reversal, a slow move, the start
+    /// into a stop.
+    pub friction: crate::study::friction_study::FrictionReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -100,7 +103,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + 1
         + crate::study::servo_study::WIDTHS.len()
         + 1
-        + crate::study::robot::TICKS;
+        + crate::study::robot::TICKS
+        + 4;
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -368,6 +372,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     tick("torque ripple: Campbell diagram, run-up, forced response");
     let robot = crate::study::robot::run(fmus, out, &mut tick)?;
     files.extend(robot.files.iter().cloned());
+    let friction = crate::study::friction_study::run_study(fmus, out, &mut tick)?;
+    files.extend(friction.files.iter().cloned());
     let report = Report {
         rows,
         ramp: ramp_peaks,
@@ -375,6 +381,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         servo,
         ripple,
         robot,
+        friction,
         files,
     };
     let md = summary_markdown(&report);
@@ -445,5 +452,7 @@ pub fn summary_markdown(r: &Report) -> String {
     s.push_str(&crate::study::ripple::markdown(&r.ripple));
     let _ = writeln!(s);
     s.push_str(&crate::study::robot::markdown(&r.robot));
+    let _ = writeln!(s);
+    s.push_str(&crate::study::friction_study::markdown(&r.friction));
     s
 }

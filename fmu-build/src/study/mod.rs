@@ -1,8 +1,9 @@
 //! The study's experiments run through the packaged FMUs: the start-up transients, the
-//! servo moves and their shapers, the whole robot's axes, with their figures and summary
-//! table; and parameter sweeps of any FMU on every core.
+//! servo moves and their shapers, the whole robot's axes, friction and end stops, with their
+//! figures and summary table; and parameter sweeps of any FMU on every core.
 
 pub mod experiments;
+pub mod friction_study;
 pub mod output;
 pub mod ripple;
 pub mod robot;
