@@ -655,7 +655,8 @@ impl Variable {
     }
 
     /// Inputs an output depends on directly (as slots); empty for outputs that depend on the
-    /// state only. The slider acceleration is F / m_eff; the servo's position command is the
+    /// state only. The slider acceleration is F / m_eff, and a held slider's friction is the
+    /// force F the rest puts on it; the servo's position command is the
     /// input servo.x_ref with the external profile; the rotor-frame voltages are the Park
     /// transform of the external voltages, or the servo's output, which every command reaches.
     pub fn output_dependencies(&self) -> &'static [Slot] {
@@ -672,7 +673,15 @@ impl Variable {
             Slot::ArmInertiaIn(4),
         ];
         match self.slot {
-            Slot::SliderA | Slot::FrameAlpha | Slot::SliderAx | Slot::SliderAy => BASE,
+            // A held axis's friction is the force the rest puts on it, the inputs' among them.
+            Slot::SliderA
+            | Slot::FrameAlpha
+            | Slot::SliderAx
+            | Slot::SliderAy
+            | Slot::FrictionForce => BASE,
+            // The frame's held torque is its row's residual at the slider's acceleration,
+            // which the frame's own rotary inertia does not enter.
+            Slot::FrameFrictionTorque => &BASE[..7],
             Slot::ServoCommand | Slot::ServoError => &[Slot::XRef],
             Slot::VoltageD | Slot::VoltageQ => &[
                 Slot::VoltageA,

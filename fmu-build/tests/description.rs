@@ -92,9 +92,14 @@ fn parse(xml: &str) -> (String, Node) {
 
 fn number(n: &Node, k: &str) -> Option<f64> {
     n.attr(k).map(|s| {
-        let x: f64 = s
-            .parse()
-            .unwrap_or_else(|_| panic!("{}.{k}=\"{s}\" is not a number", n.name));
+        // A Boolean's start: false and true, read as 0 and 1 (the table's values).
+        let x: f64 = match (n.name.as_str(), s) {
+            ("Boolean", "false") => 0.0,
+            ("Boolean", "true") => 1.0,
+            _ => s
+                .parse()
+                .unwrap_or_else(|_| panic!("{}.{k}=\"{s}\" is not a number", n.name)),
+        };
         assert!(x.is_finite(), "{}.{k} is not finite", n.name);
         x
     })
@@ -156,7 +161,9 @@ fn descriptions_are_well_formed_fmi2() {
         assert_eq!(root.attr("modelName"), Some(id));
         assert_eq!(root.attr("guid"), Some(description::guid(kind).as_str()));
         assert_eq!(root.attr("variableNamingConvention"), Some("structured"));
-        assert_eq!(root.attr("numberOfEventIndicators"), Some("0"));
+        // The friction's and stops' indicators (3 on the slider, 1 more on the frame).
+        let nz = rp_fmu::variables::event_indicator_count(kind).to_string();
+        assert_eq!(root.attr("numberOfEventIndicators"), Some(nz.as_str()));
         assert_eq!(root.attr("generationDateAndTime"), Some(FIXED_DATE));
         for k in ["description", "author", "version", "generationTool"] {
             assert!(root.attr(k).is_some_and(|v| !v.is_empty()), "{id}: no {k}");
@@ -343,7 +350,7 @@ fn descriptions_are_well_formed_fmi2() {
                         assert!(ty.attr("displayUnit").is_none(), "{id}: {name}");
                     }
                 }
-                "Integer" => {}
+                "Integer" | "Boolean" => {}
                 "Enumeration" => {
                     let t = ty.attr("declaredType").expect("declaredType");
                     assert!(types.contains(t), "{id}: {name} uses undefined type {t}");

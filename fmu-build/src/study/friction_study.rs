@@ -98,15 +98,17 @@ pub struct StopRow {
     pub releases: usize,
     /// Rebound: the most negative slider speed after the first contact [m/s].
     pub rebound: f64,
-    /// The least penetration and the least stop force after the first contact [m, N]: what
-    /// is left of the contact at the top of a bounce.
+    /// The least penetration after the first contact [m]: what is left of the contact at the
+    /// top of a bounce.
     pub penetration_min: f64,
+    /// The least stop force after the first contact [N].
     pub force_min: f64,
     /// Peak |tip| with the stop and without [m].
     pub tip_peak: (f64, f64),
-    /// The tip's amplitude after the impact at the arm's first mode and at the supply
-    /// frequency (the stalled motor's pulsating force) [m].
+    /// The tip's amplitude after the impact at the arm's first mode [m].
     pub tip_at_mode: f64,
+    /// The tip's amplitude after the impact at the supply frequency (the stalled motor's
+    /// pulsating force) [m].
     pub tip_at_supply: f64,
 }
 
@@ -124,9 +126,10 @@ pub struct FrictionReport {
     pub servo_damping: f64,
     /// The Stribeck curve's steepest negative slope 2 (F_s - F_c) / (v_s sqrt(2 e)) [N s/m].
     pub stribeck_slope: f64,
-    /// The slider's own damping, slider.R_f [N s/m], and the natural frequency of the slider
-    /// on the screw's stiffness, sqrt(K_b (2 pi / l)^2 / m) / 2 pi [Hz].
+    /// The slider's own damping, slider.R_f [N s/m].
     pub slider_damping: f64,
+    /// The natural frequency of the slider on the screw's stiffness,
+    /// sqrt(K_b (2 pi / l)^2 / m) / 2 pi [Hz].
     pub screw_mode: f64,
     /// Every file written.
     pub files: Vec<PathBuf>,
