@@ -643,13 +643,14 @@ fn workload_cycle(i: usize) {
     let c = fmu.c;
     // Friction and stops on in some cycles of Event Mode with early return: the steps stop at
     // a breakaway and a contact and go through Event Mode (the mode and the located crossings
-    // under memcheck too).
+    // under memcheck too). The stop is 1 um ahead: the 30 Hz start moves the slider 2.4 um in
+    // the 2.2 ms the steps cover.
     let switched = i % 3 == 1 && i % 4 == 1 && kind != ModelKind::FlexibleArm;
     if switched {
         for (name, v) in [
             ("slider.F_s", 0.5),
             ("slider.F_c", 0.3),
-            ("slider.x_max", 2e-5),
+            ("slider.x_max", 1e-6),
         ] {
             assert_eq!(fmu.set(name, v), fmi3OK);
         }

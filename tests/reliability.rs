@@ -457,13 +457,14 @@ fn workload_cycle(i: usize) {
             assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
         }
         // Friction and stops on: the steps cross a breakaway and a contact (the mode, the
-        // located crossings and the event iteration under memcheck too).
+        // located crossings and the event iteration under memcheck too). The stop is 1 um
+        // ahead: the 30 Hz start moves the slider 2.4 um in the 2.2 ms the steps cover.
         let switched = i % 5 == 3 && has_motor(kind) && !poison;
         if switched {
             for (name, v) in [
                 ("slider.F_s", 0.5),
                 ("slider.F_c", 0.3),
-                ("slider.x_max", 2e-5),
+                ("slider.x_max", 1e-6),
             ] {
                 assert_eq!(fmu.set(name, v), fmi2OK);
             }

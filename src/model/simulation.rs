@@ -906,11 +906,21 @@ fn extrapolate(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::build;
+
+    /// A simulation of the default RPSystem, built here rather than by `build` (which imports
+    /// this module); the shaper's mode does not matter, no shaper runs.
+    fn simulation() -> Simulation {
+        let mode = ShaperMode {
+            f_n: 18.6,
+            zeta: 0.01,
+        };
+        let model = Model::new(Variant::System, Params::default(), mode);
+        Simulation::new(model.unwrap(), 0.0, 1e-6)
+    }
 
     #[test]
     fn more_than_the_bound_of_switches_within_a_microsecond_is_a_zeno_sequence() {
-        let mut sim = build::simulation(Variant::System, Params::default(), 0.0, 1e-6).unwrap();
+        let mut sim = simulation();
         // Switches that accumulate toward t = 1e-3 s: gaps halving each time.
         let mut t = 1e-3 - 1e-6;
         let mut gap = 5e-7;
@@ -923,7 +933,7 @@ mod tests {
         assert!(matches!(e, SolverError::Zeno { events: 101, .. }), "{e:?}");
         assert!(e.to_string().contains("Zeno"));
         // Switches spread out are no Zeno sequence: the window starts again.
-        let mut sim = build::simulation(Variant::System, Params::default(), 0.0, 1e-6).unwrap();
+        let mut sim = simulation();
         for k in 0..10 * ZENO_EVENTS {
             sim.count_event(k as f64 * 2e-8).unwrap();
         }
