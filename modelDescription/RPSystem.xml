@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{1d7bf887-568f-b1e9-c632-a3fb143c1838}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{1b731e8d-655a-b920-c03e-11e68f4c0bb4}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -217,8 +217,8 @@
       <Integer min="1" max="6" start="3"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed">
-      <Integer min="1" max="2" start="2"/>
+    <ScalarVariable name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed">
@@ -712,6 +712,22 @@
     <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
+      <Real unit="s" min="0" start="0.00005"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
+      <Real unit="V"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -741,6 +757,9 @@
       <Unknown index="143" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="144" dependencies="85 86" dependenciesKind="dependent dependent"/>
       <Unknown index="145" dependencies="" dependenciesKind=""/>
+      <Unknown index="150" dependencies="57 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="58 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -844,6 +863,9 @@
       <Unknown index="143"/>
       <Unknown index="144"/>
       <Unknown index="145"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{2da5b74b-e466-bc58-95cc-1e6f388986c3}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPDrive" instantiationToken="{f6397e8f-e0e7-a5e0-9ee5-9563ab0949ea}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPDrive" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -122,6 +122,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -154,7 +155,7 @@
     <Float64 name="slider.m" valueReference="30" description="Nut and slider mass (estimate)" causality="parameter" variability="fixed" unit="kg" min="0" start="1.5"/>
     <Float64 name="slider.R_f" valueReference="31" description="Slider viscous friction (estimate)" causality="parameter" variability="fixed" unit="N.s/m" min="0" start="20"/>
     <Float64 name="slider.m_payload" valueReference="32" description="Rigid mass carried besides the slider; set it to FlexibleArm&apos;s arm.m_residual when the two are coupled" causality="parameter" variability="fixed" unit="kg" min="0" start="0"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="inverter.U_dc" valueReference="70" description="Inverter DC-bus voltage (200 V class drive); the phase-voltage amplitude reaches U_dc / sqrt(3) (mode servo)" causality="parameter" variability="fixed" unit="V" min="0" start="300"/>
     <Float64 name="servo.i_max" valueReference="71" description="Current limit, peak phase current (estimate: 3 x rated)" causality="parameter" variability="fixed" unit="A" min="0" start="10"/>
     <Float64 name="servo.f_current" valueReference="72" description="Current-loop bandwidth: K_p = L_s w, K_i = R w (estimate)" causality="parameter" variability="fixed" unit="Hz" min="0" start="1000"/>
@@ -237,6 +238,10 @@
     <Float64 name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
     <Float64 name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
     <Float64 name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous" unit="1"/>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
+    <Float64 name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -257,6 +262,9 @@
     <Output valueReference="620" dependencies="103 210 211 240" dependenciesKind="fixed dependent dependent dependent"/>
     <Output valueReference="621" dependencies="210 211" dependenciesKind="dependent dependent"/>
     <Output valueReference="622" dependencies="" dependenciesKind=""/>
+    <Output valueReference="651" dependencies="100 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="652" dependencies="101 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="653" dependencies="102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
@@ -304,6 +312,9 @@
     <InitialUnknown valueReference="620"/>
     <InitialUnknown valueReference="621"/>
     <InitialUnknown valueReference="622"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
     <EventIndicator valueReference="630"/>
     <EventIndicator valueReference="631"/>
     <EventIndicator valueReference="632"/>

@@ -9,6 +9,7 @@ use super::params::Params;
 use super::scalar::Dual;
 use super::solver::dop853::Dop853;
 use super::solver::dopri5::Dopri5;
+use super::solver::rk4::Rk4;
 use super::solver::{first_non_finite, locate_crossing, Method, SolverError, Stats, Tolerance};
 use super::system::{Inputs, Kinematic, Model, Outputs, State, Variant, NOMINALS, NX};
 
@@ -66,13 +67,15 @@ fn input<T: Copy>(inputs: &Inputs<T>, i: usize) -> T {
     *input_mut(&mut copy, i)
 }
 
-/// The integrator a simulation runs: plain data, one of the two methods.
+/// The integrator a simulation runs: plain data, one of the three methods.
 // An instance holds one; boxing would put an indirection on every step for a few kB saved.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 enum Integrator {
     Dopri5(Dopri5<NX>),
     Dop853(Dop853<NX>),
+    /// The fixed-step method (`solver.method = fixed`).
+    Fixed(Rk4<NX>),
 }
 
 /// `$body` with `$s` bound to the integrator inside `$integrator`, whichever method it is.
@@ -81,13 +84,27 @@ macro_rules! with {
         match $integrator {
             Integrator::Dopri5($s) => $body,
             Integrator::Dop853($s) => $body,
+            Integrator::Fixed($s) => $body,
+        }
+    };
+}
+
+/// `$body` with `$s` bound to an adaptive integrator (DOPRI5 or DOP853), `$fixed` with `$r`
+/// bound to the fixed-step one.
+macro_rules! adaptive_or_fixed {
+    ($integrator:expr, $s:ident => $body:expr, $r:ident => $fixed:expr) => {
+        match $integrator {
+            Integrator::Dopri5($s) => $body,
+            Integrator::Dop853($s) => $body,
+            Integrator::Fixed($r) => $fixed,
         }
     };
 }
 
 impl Integrator {
-    fn new(method: Method, active: std::ops::Range<usize>) -> Integrator {
-        match method {
+    /// The integrator `params.method` names (with `params.h_fixed` for the fixed method).
+    fn new(params: &Params, active: std::ops::Range<usize>) -> Integrator {
+        match params.method {
             Method::Dopri5 => {
                 let mut s = Dopri5::new();
                 s.set_active(active);
@@ -97,6 +114,11 @@ impl Integrator {
                 let mut s = Dop853::new();
                 s.set_active(active);
                 Integrator::Dop853(s)
+            }
+            Method::Fixed => {
+                let mut s = Rk4::new(params.h_fixed);
+                s.set_active(active);
+                Integrator::Fixed(s)
             }
         }
     }
@@ -113,6 +135,10 @@ impl Integrator {
     /// located on its dense output to the step's tolerance and is cut back there. A crossing
     /// beyond `t_end` cuts the step back to `t_end` instead: the integrator never stands past
     /// an event it has not handled. `steps` counts the tries against the step budget.
+    ///
+    /// The fixed-step method always lands on `t_end`, in the substeps [`Rk4::advance`]
+    /// prescribes (landing on the time events inside), and does not locate: a crossing within
+    /// the call is the state event at `t_end`, so that a call's cost stays its length's.
     #[allow(clippy::too_many_arguments)]
     fn cover<F, Z>(
         &mut self,
@@ -128,7 +154,7 @@ impl Integrator {
         F: FnMut(f64, &State, &mut State),
         Z: FnMut(f64, &State) -> f64,
     {
-        with!(self, s => {
+        adaptive_or_fixed!(self, s => {
             let mut z_start = match crossing.as_mut() {
                 Some(z) => z(s.time(), s.state()),
                 None => 0.0,
@@ -172,6 +198,18 @@ impl Integrator {
                 s.dense_output(f);
             }
             Ok(Covered::End)
+        }, r => {
+            let z_start = crossing.as_mut().map(|z| z(r.time(), r.state()));
+            r.advance(f, t_end, |t| model.next_time_event(t))?;
+            let crossed = match (z_start, crossing) {
+                (Some(z0), Some(z)) => z0 > 0.0 && z(r.time(), r.state()) <= 0.0,
+                _ => false,
+            };
+            Ok(if crossed {
+                Covered::StateEvent(r.time())
+            } else {
+                Covered::End
+            })
         })
     }
 
@@ -185,7 +223,7 @@ impl Integrator {
     /// others are held at the values `x` had at the last restart, so they are in `x` already,
     /// and the 1e-5 s loop saves the copy and reordering of the whole vector each call.
     fn write_state_at(&self, t: f64, x: &mut State, public: &[usize; NX]) {
-        with!(self, s => {
+        adaptive_or_fixed!(self, s => {
             if s.time() == t {
                 let state = s.state();
                 for i in s.active() {
@@ -193,6 +231,13 @@ impl Integrator {
                 }
             } else {
                 s.interpolate_each(t, |i, v| x[public[i]] = v);
+            }
+        }, r => {
+            // The fixed-step method stands where it was asked to go (or at its last good
+            // substep, which is where the simulation then stands).
+            let state = r.state();
+            for i in r.active() {
+                x[public[i]] = state[i];
             }
         })
     }
@@ -262,7 +307,7 @@ impl Simulation {
     /// integrator `params.method` ([`super::build::simulation`] builds the model too).
     pub fn new(model: Model, t0: f64, rtol: f64) -> Self {
         let x = model.initial_state();
-        let integrator = Integrator::new(model.params().method, model.packed_active());
+        let integrator = Integrator::new(model.params(), model.packed_active());
         let tol = Tolerance::from_nominals(rtol, &model.pack(&NOMINALS));
         let mode = model.implied_mode(t0, &x, &Inputs::default());
         Simulation {
@@ -377,10 +422,16 @@ impl Simulation {
     /// With input derivatives the inputs follow their Taylor polynomial from `t`, so every
     /// call restarts and lands.
     ///
+    /// With the fixed-step method (`solver.method = fixed`) every call lands on `t_end` in
+    /// the equal substeps [`Rk4::advance`] prescribes, whatever changed: no step spans a
+    /// communication point, so what a call costs depends on its length alone (and on the
+    /// time events inside it).
+    ///
     /// Events: at a time event or a located state event the discrete state is updated and
     /// the integrator restarts there ([`Simulation::event_at`]); no step spans either. A
     /// crossing already due at `t` (an input or a state set across a switch) is handled
-    /// before the first step.
+    /// before the first step. The fixed-step method does not locate: a crossing within the
+    /// call is handled at `t_end` ([`Integrator::cover`]).
     ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.
@@ -811,7 +862,7 @@ impl Simulation {
             }
             // The integrator must stand at t or ahead of it with the dense output covering t.
             let ahead = sim.integrator.time();
-            let covered = with!(&sim.integrator, s => s.covers(t));
+            let covered = adaptive_or_fixed!(&sim.integrator, s => s.covers(t), r => r.time() == t);
             if !(ahead == t || (ahead > t && covered)) {
                 return Err("the saved integrator does not continue from the saved time".into());
             }

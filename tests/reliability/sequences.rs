@@ -574,7 +574,8 @@ impl Run<'_> {
                                 Slot::ServoControl | Slot::ServoProfile | Slot::ServoShaper => {
                                     (1..=3).contains(v)
                                 }
-                                Slot::SolverMethod | Slot::ServoShaperTuning => (1..=2).contains(v),
+                                Slot::SolverMethod => (1..=3).contains(v),
+                                Slot::ServoShaperTuning => (1..=2).contains(v),
                                 _ => false,
                             }
                     });
