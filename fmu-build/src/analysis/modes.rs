@@ -121,8 +121,9 @@ pub fn linearize_at(kind: ModelKind, params: &Params, inputs_at: &Inputs) -> Res
         .filter(|v| v.causality == Causality::Input)
         .filter_map(|v| input_index(v.slot).map(|i| (v, i)))
         .collect();
+    // The Real outputs: a Boolean (a friction's stuck flag) changes at events only.
     let outputs: Vec<_> = variables::variables(kind)
-        .filter(|v| v.causality == Causality::Output)
+        .filter(|v| v.causality == Causality::Output && v.ty == variables::Type::Real)
         .collect();
     let slots: Vec<Slot> = outputs.iter().map(|v| v.slot).collect();
     let select = |o: &rp_fmu::model::Outputs<rp_fmu::model::scalar::Dual>| {
