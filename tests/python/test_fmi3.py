@@ -34,7 +34,7 @@ def columns(result, names):
     """Every output as a flat dict: FMI 3.0 arrays split into name[k] (1-based)."""
     out = {}
     for name in names:
-        col = result[name]
+        col = result[name].astype(float)  # Booleans (slider.stuck) as 0 and 1
         if col.ndim == 2:
             for k in range(col.shape[1]):
                 out[f"{name}[{k + 1}]"] = col[:, k]
