@@ -85,7 +85,8 @@ def _sweep(a: argparse.Namespace) -> int:
     else:
         names, points = samples(grid, vary, a.samples, a.seed)
     fixed = [(n, v) for n, v in fixed if n not in names]
-    outputs = a.output or [v.name for v in md.modelVariables if v.causality == "output"]
+    # By default every output a sweep can record: the Booleans (slider.stuck) change at events only.
+    outputs = a.output or [v.name for v in md.modelVariables if v.causality == "output" and v.type != "Boolean"]
     check_names(md, names + [n for n, _ in fixed], outputs)
     d = md.defaultExperiment
     stop = a.stop if a.stop is not None else (float(d.stopTime) if d and d.stopTime else 1.0)
