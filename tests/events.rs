@@ -13,6 +13,7 @@ use fmi_sys::fmi2::*;
 use rp_fmu::fmi2::exports::*;
 use rp_fmu::model::events::indicator;
 use rp_fmu::model::friction::{Contact, Mode, Slip};
+use rp_fmu::model::solver::Method;
 use rp_fmu::model::system::{ix, NX};
 use rp_fmu::model::{build, Inputs, Params, Simulation, SupplyMode, Variant};
 use rp_fmu::variables::ModelKind;
@@ -104,6 +105,41 @@ fn the_start_into_a_20_mm_stop_touches_at_0_27401_s_and_rings_the_arm_to_2_61_mm
     let (none, peak_free, _) = run(Params::default());
     assert!(none.is_none());
     assert!((peak_free - 0.80e-3).abs() < 0.01e-3, "{}", peak_free * 1e3);
+}
+
+/// The fixed-step method (real time) steps over no switch either: it locates the breakaway
+/// and the first contact inside its substeps, at the adaptive method's times.
+#[test]
+fn the_fixed_step_locates_the_breakaway_and_the_contact_inside_its_substeps() {
+    let fixed = |mut p: Params| {
+        p.method = Method::Fixed;
+        p.h_fixed = 5e-5;
+        p
+    };
+    // One call of 10 ms (200 substeps), then communication steps of 1 ms (20 substeps each):
+    // the events fall inside substeps.
+    let mut sim = simulation(Variant::System, fixed(with_friction(Params::default())));
+    let te = sim.advance(0.01, true).unwrap().unwrap_or(f64::NAN);
+    assert!((te - 1.608e-3).abs() < 0.5e-6, "breakaway at {te} s");
+    let mut sim = simulation(Variant::System, fixed(with_stop(Params::default(), 0.02)));
+    let first = events_until(&mut sim, 0.3, 1e-3);
+    let (te, mode) = first.first().copied().expect("the slider touches the stop");
+    assert!((te - 0.27401).abs() < 5e-6, "first contact at {te} s");
+    assert_eq!(mode.contact, Contact::Max);
+    // With friction too: the same switches as the adaptive method's, at its times.
+    let both = |p: Params| {
+        let mut sim = simulation(Variant::System, with_stop(with_friction(p), 0.02));
+        events_until(&mut sim, 0.3, 1e-3)
+    };
+    let (adaptive, fixed) = (both(Params::default()), both(fixed(Params::default())));
+    assert_eq!(adaptive.len(), fixed.len());
+    let mut worst: f64 = 0.0;
+    for ((ta, ma), (tf, mf)) in adaptive.iter().zip(&fixed) {
+        assert_eq!(ma, mf);
+        worst = worst.max((ta - tf).abs());
+    }
+    println!("{} switches, times within {worst:.1e} s", fixed.len());
+    assert!(worst < 1e-6, "{worst} s apart");
 }
 
 /// An independent check of the stuck mode: a slider held by friction under a force below F_s

@@ -136,9 +136,9 @@ impl Integrator {
     /// beyond `t_end` cuts the step back to `t_end` instead: the integrator never stands past
     /// an event it has not handled. `steps` counts the tries against the step budget.
     ///
-    /// The fixed-step method always lands on `t_end`, in the substeps [`Rk4::advance`]
-    /// prescribes (landing on the time events inside), and does not locate: a crossing within
-    /// the call is the state event at `t_end`, so that a call's cost stays its length's.
+    /// The fixed-step method lands on `t_end` in the substeps [`Rk4::advance`] prescribes
+    /// (landing on the time events inside), or stops at a state event located inside one of
+    /// them ([`Rk4::advance_watching`]).
     #[allow(clippy::too_many_arguments)]
     fn cover<F, Z>(
         &mut self,
@@ -199,17 +199,8 @@ impl Integrator {
             }
             Ok(Covered::End)
         }, r => {
-            let z_start = crossing.as_mut().map(|z| z(r.time(), r.state()));
-            r.advance(f, t_end, |t| model.next_time_event(t))?;
-            let crossed = match (z_start, crossing) {
-                (Some(z0), Some(z)) => z0 > 0.0 && z(r.time(), r.state()) <= 0.0,
-                _ => false,
-            };
-            Ok(if crossed {
-                Covered::StateEvent(r.time())
-            } else {
-                Covered::End
-            })
+            let located = r.advance_watching(f, t_end, |t| model.next_time_event(t), crossing, tol.rtol)?;
+            Ok(located.map_or(Covered::End, Covered::StateEvent))
         })
     }
 
@@ -430,8 +421,8 @@ impl Simulation {
     /// Events: at a time event or a located state event the discrete state is updated and
     /// the integrator restarts there ([`Simulation::event_at`]); no step spans either. A
     /// crossing already due at `t` (an input or a state set across a switch) is handled
-    /// before the first step. The fixed-step method does not locate: a crossing within the
-    /// call is handled at `t_end` ([`Integrator::cover`]).
+    /// before the first step. The fixed-step method locates state events too, inside its
+    /// substeps ([`Integrator::cover`]).
     ///
     /// The integrator works on the states in use only, in the packed order (see
     /// [`super::system`]); `x` keeps the public order.

@@ -9,12 +9,14 @@
 //! exactly on the span's end; a span that is a whole number of substeps (up to a relative 1e-9,
 //! the rounding of communication points) takes exactly that many. A substep that contains one
 //! of the model's time events is split there, so the event is landed on, never stepped across
-//! (one more substep in that communication step).
+//! (one more substep in that communication step). A state event inside a substep is located
+//! on the substep's cubic Hermite interpolant and the integrator stops there
+//! ([`Rk4::advance_watching`]).
 
 // Index loops over several arrays at once read like the method's formulas.
 #![allow(clippy::needless_range_loop)]
 
-use super::{first_non_finite, SolverError, Stats};
+use super::{first_non_finite, locate_crossing, SolverError, Stats};
 use crate::model::codec::{Dec, Enc};
 
 /// Spans longer than a whole number of substeps by less than this fraction of a substep take
@@ -141,6 +143,32 @@ impl<const N: usize> Rk4<N> {
         F: FnMut(f64, &[f64; N], &mut [f64; N]),
         E: Fn(f64) -> Option<f64>,
     {
+        let none: Option<&mut fn(f64, &[f64; N]) -> f64> = None;
+        self.advance_watching(f, t_end, next_event, none, 0.0)
+            .map(|_| ())
+    }
+
+    /// [`Rk4::advance`], watching `crossing` (the least event indicator of the mode, positive
+    /// while it holds): a substep that ends with it at or below zero, having started above,
+    /// has the crossing located on its cubic Hermite interpolant (from the states and
+    /// derivatives at both ends: two right-hand sides more, an error of the method's own
+    /// order) to `rtol` of the substep, and the integrator stands there. Returns the time of
+    /// that state event, or `None` when it reached `t_end`. So the fixed method steps over no
+    /// switch either, and a communication step with a state event costs what its length
+    /// costs, plus two right-hand sides and the substeps from the event on.
+    pub fn advance_watching<F, E, Z>(
+        &mut self,
+        f: &mut F,
+        t_end: f64,
+        next_event: E,
+        mut crossing: Option<&mut Z>,
+        rtol: f64,
+    ) -> Result<Option<f64>, SolverError>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]),
+        E: Fn(f64) -> Option<f64>,
+        Z: FnMut(f64, &[f64; N]) -> f64,
+    {
         if let Some(index) = first_non_finite(&self.x) {
             return Err(SolverError::NonFinite { t: self.t, index });
         }
@@ -153,6 +181,7 @@ impl<const N: usize> Rk4<N> {
                 steps: self.max_steps,
             });
         }
+        let mut z_prev = crossing.as_mut().map(|z| z(self.t, &self.x));
         // Events closer than this to a substep's end are taken as on it.
         let near = WHOLE * span / n as f64;
         for j in 1..=n {
@@ -164,13 +193,79 @@ impl<const N: usize> Rk4<N> {
             let mut after = self.t;
             while let Some(e) = next_event(after).filter(|e| *e < end - near) {
                 if e > self.t + near {
-                    self.step(f, e)?;
+                    if let Some(te) = self.watched_step(f, e, &mut crossing, &mut z_prev, rtol)? {
+                        return Ok(Some(te));
+                    }
                 }
                 after = e;
             }
-            self.step(f, end)?;
+            if let Some(te) = self.watched_step(f, end, &mut crossing, &mut z_prev, rtol)? {
+                return Ok(Some(te));
+            }
         }
-        Ok(())
+        Ok(None)
+    }
+
+    /// One substep to `t_new`; with `crossing`, the state event inside it, located (see
+    /// [`Rk4::advance_watching`]). `z_prev` is the indicator where the substep starts.
+    fn watched_step<F, Z>(
+        &mut self,
+        f: &mut F,
+        t_new: f64,
+        crossing: &mut Option<&mut Z>,
+        z_prev: &mut Option<f64>,
+        rtol: f64,
+    ) -> Result<Option<f64>, SolverError>
+    where
+        F: FnMut(f64, &[f64; N], &mut [f64; N]),
+        Z: FnMut(f64, &[f64; N]) -> f64,
+    {
+        let (Some(z), Some(z0)) = (crossing.as_mut(), *z_prev) else {
+            self.step(f, t_new)?;
+            return Ok(None);
+        };
+        let (t0, x0) = (self.t, self.x);
+        self.step(f, t_new)?;
+        let (t1, x1) = (self.t, self.x);
+        let z1 = z(t1, &x1);
+        *z_prev = Some(z1);
+        if !(z0 > 0.0 && z1 <= 0.0) {
+            return Ok(None);
+        }
+        let (mut f0, mut f1) = ([0.0; N], [0.0; N]);
+        f(t0, &x0, &mut f0);
+        f(t1, &x1, &mut f1);
+        self.stats.rhs_evals += 2;
+        let (lo, hi, h) = (self.lo, self.hi, t1 - t0);
+        // The cubic through both ends with both slopes; the held components stay as they are.
+        let hermite = |t: f64, x: &mut [f64; N]| {
+            let s = (t - t0) / h;
+            let (s2, s3) = (s * s, s * s * s);
+            let (a0, b0) = (2.0 * s3 - 3.0 * s2 + 1.0, s3 - 2.0 * s2 + s);
+            let (a1, b1) = (3.0 * s2 - 2.0 * s3, s3 - s2);
+            for i in lo..hi {
+                x[i] = a0 * x0[i] + a1 * x1[i] + h * (b0 * f0[i] + b1 * f1[i]);
+            }
+        };
+        let mut x = x0;
+        let tol_t = (rtol * h).max(4.0 * f64::EPSILON * t1.abs());
+        let te = locate_crossing(
+            |t| {
+                hermite(t, &mut x);
+                z(t, &x)
+            },
+            t0,
+            z0,
+            t1,
+            z1,
+            tol_t,
+        );
+        if te < t1 {
+            hermite(te, &mut x);
+            self.x = x;
+            self.t = te;
+        }
+        Ok(Some(te))
     }
 
     /// One step from [`Rk4::time`] to `t_new`: k1 = f(t, x), k2 = f(t + h/2, x + h/2 k1),
