@@ -32,6 +32,7 @@ pub fn element(ty: Type) -> &'static str {
     match ty {
         Type::Real => "Real",
         Type::Integer | Type::Enumeration(_) => "Integer",
+        Type::Boolean => "Boolean",
     }
 }
 

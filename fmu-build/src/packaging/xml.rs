@@ -100,6 +100,7 @@ pub fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }
 }
@@ -334,7 +335,10 @@ pub(crate) fn header_attrs(
 
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
     let mut attrs = header_attrs(kind, "2.0", ("guid", description::guid(kind)), date);
-    attrs.push(("numberOfEventIndicators", "0".into()));
+    attrs.push((
+        "numberOfEventIndicators",
+        variables::event_indicator_count(kind).to_string(),
+    ));
     doc.start("fmiModelDescription", &attrs)?;
     write_model_exchange(doc, kind)?;
     write_co_simulation(doc, kind)?;
@@ -544,6 +548,9 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
                 if let Some((_, state)) = states.iter().find(|(d, _)| *d == i + 1) {
                     attrs.push(("derivative", state.to_string()));
                 }
+            }
+            Type::Boolean => {
+                attrs.extend(v.start().map(|x| ("start", flag(x != 0.0))));
             }
             Type::Integer | Type::Enumeration(_) => {
                 attrs.extend(v.min.map(|x| ("min", integer(x))));
