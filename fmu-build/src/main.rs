@@ -347,10 +347,14 @@ fn parse_assignment(s: &str) -> Result<(String, f64), String> {
     if name.is_empty() {
         return Err(format!("no variable name in \"{s}\""));
     }
-    let value: f64 = value
-        .trim()
-        .parse()
-        .map_err(|_| format!("\"{}\" is not a number", value.trim()))?;
+    // A Boolean parameter (slider.stops) takes true/false as well as 1/0.
+    let value: f64 = match value.trim() {
+        "true" => 1.0,
+        "false" => 0.0,
+        v => v
+            .parse()
+            .map_err(|_| format!("\"{v}\" is not a number, true or false"))?,
+    };
     if !value.is_finite() {
         return Err(format!("{name}: the value must be finite"));
     }

@@ -98,9 +98,9 @@ impl Default for SspOptions {
 pub struct Parameter {
     /// Variable name in the component's FMU.
     pub name: String,
-    /// `Real` or `Integer`.
+    /// `Real`, `Integer` or `Boolean`.
     pub ty: VarType,
-    /// The value (whole for Integer).
+    /// The value (whole for Integer, 1 or 0 for Boolean).
     pub value: f64,
 }
 
@@ -133,7 +133,8 @@ pub struct SystemSpec {
 }
 
 /// A parameter of `md` with `value`, checked: it must be a parameter (not a calculated one) of
-/// type Real or Integer (the project's modes are Integer in FMI 2.0). Enumerations, which a
+/// type Real, Integer (the project's modes are Integer in FMI 2.0) or Boolean (1 for true, 0
+/// for false: `slider.stops`). Enumerations, which a
 /// foreign FMU may declare, are refused: libcosim and ecos drop FMI 2.0 Enumeration variables
 /// from the FMU's interface, so a binding to one would be lost.
 fn parameter(md: &ModelDescription, name: &str, value: f64) -> Result<Parameter> {
@@ -150,6 +151,10 @@ fn parameter(md: &ModelDescription, name: &str, value: f64) -> Result<Parameter>
         VarType::Integer => ensure!(
             value.fract() == 0.0 && value.abs() <= f64::from(i32::MAX),
             "{name} is an Integer: {value} is not a whole number"
+        ),
+        VarType::Boolean => ensure!(
+            value == 0.0 || value == 1.0,
+            "{name} is a Boolean: {value} is neither 1 (true) nor 0 (false)"
         ),
         VarType::Enumeration => bail!(
             "{name} is an Enumeration: libcosim and ecos ignore Enumeration variables, so \
@@ -489,6 +494,7 @@ fn write_ssd(doc: &mut Doc, spec: &SystemSpec) -> std::io::Result<()> {
                 doc.start("ssv:Parameter", &[("name", p.name.clone())])?;
                 let value = match p.ty {
                     VarType::Integer => format!("{}", p.value as i64),
+                    VarType::Boolean => (p.value != 0.0).to_string(),
                     _ => real(p.value),
                 };
                 doc.empty(&type_element(p.ty, "ssv"), &[("value", value)])?;

@@ -442,6 +442,9 @@ def task_libcosim(models: dict | None = None, ssp: str | None = None, reals: dic
         if ty == CosimVariableType.INTEGER.value:
             s, ref = var(ident, ty)
             out["readback:" + ident] = float(observer.last_integer_values(s, [ref])[0])
+        elif ty == CosimVariableType.BOOLEAN.value:
+            s, ref = var(ident, ty)
+            out["readback:" + ident] = float(observer.last_boolean_values(s, [ref])[0])
         else:
             s, ref = var(ident)
             out["readback:" + ident] = observer.last_real_values(s, [ref])[0]
@@ -512,10 +515,14 @@ def task_ecos(models: dict | None = None, ssp: str | None = None, parameters: di
                     data[r][k] = sim.get_real(r)
             out.update({"time": times, "wall": time.perf_counter() - t0, **data})
             for ident in readback or []:
-                try:
-                    out["readback:" + ident] = sim.get_real(ident)
-                except Exception:
-                    out["readback:" + ident] = float(sim.get_integer(ident))
+                for get in (sim.get_real, sim.get_integer, sim.get_bool):
+                    try:
+                        out["readback:" + ident] = float(get(ident))
+                        break
+                    except Exception:
+                        continue
+                else:
+                    raise RuntimeError(f"ecos: cannot read back {ident}")
             sim.terminate()
         return out
     finally:

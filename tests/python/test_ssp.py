@@ -126,3 +126,41 @@ def test_the_modes_are_bound_as_integers(fmu_dir, tmp_path):
     pset = drive.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
     [mode] = [p for p in pset.findall("ssv:Parameters/ssv:Parameter", NS) if p.get("name") == "supply.mode"]
     assert mode.find("ssv:Integer", NS).get("value") == "2"
+
+
+@pytest.fixture(scope="module")
+def stop_package(fmu_dir, tmp_path_factory):
+    """The 30 Hz start into an end stop at 20 mm, the Boolean `slider.stops` bound as
+    `ssv:Boolean` beside the Real `slider.x_max`."""
+    path = tmp_path_factory.mktemp("ssp_stop") / "RPDriveArm_stop.ssp"
+    fmu_build("ssp", "--fmus", fmu_dir, "--out", path, "--set-drive", "slider.stops=true",
+              "--set-drive", "slider.x_max=0.02")
+    return path
+
+
+@pytest.mark.parametrize("engine", ["libcosim", "ecos"])
+def test_a_boolean_binding_reaches_the_drive_and_its_stop_acts(stop_package, engine):
+    with zipfile.ZipFile(stop_package) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    drive = root.find("ssd:System/ssd:Elements/ssd:Component[@name='drive']", NS)
+    pset = drive.find("ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet", NS)
+    [stops] = [p for p in pset.findall("ssv:Parameters/ssv:Parameter", NS) if p.get("name") == "slider.stops"]
+    assert stops.find("ssv:Boolean", NS).get("value") == "true"
+    record = ["drive::slider.F_stop", "drive::slider.x"]
+    readback = ["drive::slider.stops", "drive::slider.x_max"]
+    if engine == "libcosim":
+        r = shared("libcosim", ssp=str(stop_package), step_from_ssp=True, record=record,
+                   readback=readback).result()
+    else:
+        r = shared("ecos", ssp=str(stop_package), parameter_set="initialValues", record=record,
+                   readback=readback).result()
+    assert (r["readback:drive::slider.stops"], r["readback:drive::slider.x_max"]) == (1.0, 0.02)
+    # The slider reaches the stop (RPSystem's first contact is at 0.27401 s) and is pushed back.
+    touching = r["drive::slider.F_stop"] != 0.0
+    first = float(r["time"][touching.argmax()])
+    print(f"{engine}: first step with a stop force at {first:.4f} s; slider at most "
+          f"{r['drive::slider.x'].max() * 1e3:.3f} mm")
+    assert touching.any() and 0.2740 <= first <= 0.2745
+    # The stop holds it (k_stop 1e6 N/m against the motor's push: about 1.3 mm in); free, the
+    # slider would run on at 75 mm/s to about 72 mm by 1 s.
+    assert r["drive::slider.x"].max() < 0.025
