@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{69a45597-8adb-d96d-3fe5-6144903377a5}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPAxes" guid="{7d87f4ff-c9ed-512a-34b0-2995a74c1e43}" description="RP robot drive: both motors, the turning frame, the screw and the slider; the arm&apos;s reaction is an input, its rigid share a payload" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="RPAxes" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPAxes" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -69,6 +69,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -783,70 +786,150 @@
       <Real unit="A"/>
     </ScalarVariable>
     <!-- index 169 -->
+    <ScalarVariable name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 170 -->
+    <ScalarVariable name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 171 -->
+    <ScalarVariable name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 172 -->
+    <ScalarVariable name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="-0.15"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 174 -->
+    <ScalarVariable name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 175 -->
+    <ScalarVariable name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="200"/>
+    </ScalarVariable>
+    <!-- index 176 -->
+    <ScalarVariable name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 177 -->
+    <ScalarVariable name="rot.frame.T_s" valueReference="610" description="Static friction of the frame bearing: at rest the frame stays held while the rest of the machine turns it with at most T_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 178 -->
+    <ScalarVariable name="rot.frame.T_c" valueReference="611" description="Coulomb friction of the frame bearing, at most rot.frame.T_s; turning at omega it is T_c + (T_s - T_c) exp(-(omega / omega_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 179 -->
+    <ScalarVariable name="rot.frame.omega_s" valueReference="612" description="Stribeck rate of the frame bearing: the friction falls from T_s toward T_c over about omega_s" causality="parameter" variability="fixed">
+      <Real unit="rad/s" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 180 -->
+    <ScalarVariable name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 181 -->
+    <ScalarVariable name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 182 -->
+    <ScalarVariable name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="rot.frame.T_fr" valueReference="623" description="Friction torque of the frame bearing (beside rot.frame.R_phi): the sliding law&apos;s, or while rot.frame.stuck the torque that holds it" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="rot.frame.stuck" valueReference="624" description="Whether friction holds the frame (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 188 -->
+    <ScalarVariable name="rot.frame.z_friction" valueReference="633" description="Event indicator of the frame bearing&apos;s friction, as slider.z_friction; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 189 -->
     <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.00005"/>
     </ScalarVariable>
-    <!-- index 170 -->
+    <!-- index 190 -->
     <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 171 -->
+    <!-- index 191 -->
     <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 172 -->
+    <!-- index 192 -->
     <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 173 -->
+    <!-- index 193 -->
     <ScalarVariable name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 174 -->
+    <!-- index 194 -->
     <ScalarVariable name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 175 -->
+    <!-- index 195 -->
     <ScalarVariable name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 176 -->
+    <!-- index 196 -->
     <ScalarVariable name="servo.f_sample" valueReference="657" description="Sample rate of the digital drive: the current, speed and position loops run at the instants k / f_sample (time events in model exchange), the inverter holds each voltage command for a period (zero-order hold); 0: the continuous servo" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 177 -->
+    <!-- index 197 -->
     <ScalarVariable name="servo.delay" valueReference="658" description="Computation delay of the sampled drive in samples: the voltage computed at sample k is applied from sample k + delay on (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
-    <!-- index 178 -->
+    <!-- index 198 -->
     <ScalarVariable name="servo.speed_divider" valueReference="659" description="The sampled drive&apos;s speed loop runs every n-th sample, its q-current reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 179 -->
+    <!-- index 199 -->
     <ScalarVariable name="servo.position_divider" valueReference="660" description="The sampled drive&apos;s position loop runs every n-th sample, its speed reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 180 -->
+    <!-- index 200 -->
     <ScalarVariable name="encoder.bits" valueReference="661" description="Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop&apos;s period; 0: ideal angle and speed (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
-    <!-- index 181 -->
+    <!-- index 201 -->
     <ScalarVariable name="rot.servo.f_sample" valueReference="662" description="Sample rate of motor 1&apos;s digital drive (see servo.f_sample); 0: the continuous servo" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 182 -->
+    <!-- index 202 -->
     <ScalarVariable name="rot.servo.delay" valueReference="663" description="Computation delay of motor 1&apos;s sampled drive in samples (see servo.delay)" causality="parameter" variability="fixed">
       <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
-    <!-- index 183 -->
+    <!-- index 203 -->
     <ScalarVariable name="rot.servo.speed_divider" valueReference="664" description="Motor 1&apos;s sampled speed loop runs every n-th sample (see servo.speed_divider)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 184 -->
+    <!-- index 204 -->
     <ScalarVariable name="rot.servo.position_divider" valueReference="665" description="Motor 1&apos;s sampled position loop runs every n-th sample (see servo.position_divider)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 185 -->
+    <!-- index 205 -->
     <ScalarVariable name="rot.encoder.bits" valueReference="666" description="Motor 1&apos;s encoder resolution in bits per revolution of motor 1 (see encoder.bits); 0: ideal" causality="parameter" variability="fixed">
       <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
@@ -885,12 +968,17 @@
       <Unknown index="163" dependencies="139 149" dependenciesKind="fixed dependent"/>
       <Unknown index="164" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="165" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="42 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="171" dependencies="43 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="172" dependencies="44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="136 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="137 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="175" dependencies="138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="180" dependencies="45 70 71 75 142 143 144 145 146 147 148 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="181" dependencies="70 71" dependenciesKind="dependent dependent"/>
+      <Unknown index="182" dependencies="" dependenciesKind=""/>
+      <Unknown index="183" dependencies="45 70 71 75 142 143 144 145 146 147 149 150 154 155" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="184" dependencies="" dependenciesKind=""/>
+      <Unknown index="190" dependencies="42 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="191" dependencies="43 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="192" dependencies="44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="193" dependencies="136 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="194" dependencies="137 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="195" dependencies="138 139 140 141 149 150 154 155 166 167 168" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="79" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -980,12 +1068,17 @@
       <Unknown index="166"/>
       <Unknown index="167"/>
       <Unknown index="168"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
-      <Unknown index="174"/>
-      <Unknown index="175"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{8dd611ed-b2a1-5fe9-b68e-45f1465ae47e}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPDrive" guid="{95b80ff7-34ca-8c98-6008-575685c63f75}" description="RP manipulator drive: PMSM in phase variables, ball screw and slider; the arm&apos;s force is an input" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="RPDrive" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPDrive" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -63,6 +63,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -453,38 +456,94 @@
       <Real unit="A/s" derivative="78"/>
     </ScalarVariable>
     <!-- index 88 -->
+    <ScalarVariable name="slider.F_s" valueReference="600" description="Static (breakaway) friction of the guide and the nut: at rest the slider stays held while the rest of the machine pushes with at most F_s (0: no friction)" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" max="100000" start="0"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="slider.F_c" valueReference="601" description="Coulomb (sliding) friction of the guide and the nut, at most slider.F_s; sliding at v the friction is F_c + (F_s - F_c) exp(-(v / v_s)^2) against the motion" causality="parameter" variability="fixed">
+      <Real unit="N" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="slider.v_s" valueReference="602" description="Stribeck velocity: the friction falls from F_s toward F_c over about v_s" causality="parameter" variability="fixed">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="0.005"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="slider.x_min" valueReference="603" description="Lower end of the travel: the stop there pushes the slider forward while slider.x &lt; x_min (with slider.stops on)" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="-0.15"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="slider.x_max" valueReference="604" description="Upper end of the travel: the stop there pushes back while slider.x &gt; x_max (with slider.stops on), never pulls" causality="parameter" variability="fixed">
+      <Real unit="m" displayUnit="mm" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="slider.k_stop" valueReference="605" description="Contact stiffness of the end stops" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="slider.d_stop" valueReference="606" description="Contact damping of the end stops: a stop pushes with max(0, k_stop d + d_stop d&apos;), d the penetration" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0" max="1000000" start="200"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="slider.stops" valueReference="607" description="End stops at slider.x_min and slider.x_max (false: unlimited travel, the smooth model)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="slider.F_fr" valueReference="620" description="Friction force on the slider (guide and nut, beside slider.R_f): the sliding law&apos;s, or while slider.stuck the force that holds it" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="slider.F_stop" valueReference="621" description="Force of the end stops on the slider (negative at x_max, positive at x_min, 0 out of contact)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="slider.stuck" valueReference="622" description="Whether friction holds the slider (it changes at events only)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="slider.z_friction" valueReference="630" description="Event indicator of the slider&apos;s friction: sliding, its speed over slider.v_s (+1e-12); stuck, 1 - |F_a| / F_s; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="slider.z_stop_max" valueReference="631" description="Event indicator of the stop at slider.x_max: the contact force over the force of 1 mm, negative while free (+1e-12); positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="slider.z_stop_min" valueReference="632" description="Event indicator of the stop at slider.x_min, as slider.z_stop_max; positive while the mode holds, 1 while the switch is off" causality="local" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 102 -->
     <ScalarVariable name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed">
       <Real unit="s" min="0" start="0.00005"/>
     </ScalarVariable>
-    <!-- index 89 -->
+    <!-- index 103 -->
     <ScalarVariable name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 90 -->
+    <!-- index 104 -->
     <ScalarVariable name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 91 -->
+    <!-- index 105 -->
     <ScalarVariable name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous">
       <Real unit="V"/>
     </ScalarVariable>
-    <!-- index 92 -->
+    <!-- index 106 -->
     <ScalarVariable name="servo.f_sample" valueReference="657" description="Sample rate of the digital drive: the current, speed and position loops run at the instants k / f_sample (time events in model exchange), the inverter holds each voltage command for a period (zero-order hold); 0: the continuous servo" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <!-- index 93 -->
+    <!-- index 107 -->
     <ScalarVariable name="servo.delay" valueReference="658" description="Computation delay of the sampled drive in samples: the voltage computed at sample k is applied from sample k + delay on (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="0" max="4" start="1"/>
     </ScalarVariable>
-    <!-- index 94 -->
+    <!-- index 108 -->
     <ScalarVariable name="servo.speed_divider" valueReference="659" description="The sampled drive&apos;s speed loop runs every n-th sample, its q-current reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 95 -->
+    <!-- index 109 -->
     <ScalarVariable name="servo.position_divider" valueReference="660" description="The sampled drive&apos;s position loop runs every n-th sample, its speed reference held between (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="1" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 96 -->
+    <!-- index 110 -->
     <ScalarVariable name="encoder.bits" valueReference="661" description="Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop&apos;s period; 0: ideal angle and speed (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
@@ -503,12 +562,15 @@
       <Unknown index="69" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="70" dependencies="70" dependenciesKind="dependent"/>
       <Unknown index="71" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="45 71 75" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="72" dependencies="45 70 71 75" dependenciesKind="fixed dependent dependent dependent"/>
       <Unknown index="73" dependencies="46" dependenciesKind="fixed"/>
       <Unknown index="74" dependencies="46 70" dependenciesKind="fixed dependent"/>
-      <Unknown index="89" dependencies="42 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="90" dependencies="43 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="91" dependencies="44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="96" dependencies="45 70 71 75" dependenciesKind="fixed dependent dependent dependent"/>
+      <Unknown index="97" dependencies="70 71" dependenciesKind="dependent dependent"/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="42 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="104" dependencies="43 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="105" dependencies="44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="79" dependencies="42 43 44 46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -516,7 +578,7 @@
       <Unknown index="81" dependencies="60 71" dependenciesKind="dependent dependent"/>
       <Unknown index="82" dependencies="49 60 62 63 70 75" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="83" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="84" dependencies="45 71 75" dependenciesKind="fixed dependent dependent"/>
+      <Unknown index="84" dependencies="45 70 71 75" dependenciesKind="fixed dependent dependent dependent"/>
       <Unknown index="85" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="86" dependencies="46 47 48 60 62 63 70 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="87" dependencies="46 47 60 70 75" dependenciesKind="dependent dependent dependent dependent dependent"/>
@@ -557,9 +619,12 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -89,16 +89,15 @@ fn state_seeds_are_current() {
 }
 
 /// Writes the `fmu_state` seeds (RP_FUZZ_WRITE_SEEDS=1): a state of every interface and
-/// model after initialization and three steps.
+/// model after initialization and three steps, and of RPSystem and RPRobot with friction and
+/// stops on after six (see `state::seeds`).
 #[test]
 #[ignore = "writes fuzz/corpus/fmu_state: run with RP_FUZZ_WRITE_SEEDS=1"]
 fn write_state_seeds() {
     if std::env::var("RP_FUZZ_WRITE_SEEDS").as_deref() != Ok("1") {
         return;
     }
-    for seed in state::seeds() {
-        let (i, kind) = (state::interface(seed[0] & 3), state::model_of(seed[0]));
-        let name = format!("seed-{i:?}-{}", kind.identifier());
+    for (name, seed) in state::seeds() {
         std::fs::write(fuzz_dir().join("corpus/fmu_state").join(name), seed).unwrap();
     }
 }
@@ -111,9 +110,10 @@ fn write_state_seeds() {
 /// The reproducers of findings 1 and 2 are written for FMU-state format 8: the FMU's own
 /// FMI 3.0 RPDrive seed with the one defect each finding names (an input derivative set while
 /// the integrator continues; a stop time of 1 s without its flag), the fuzzers' format-5 inputs
-/// no longer decoding that far (format 8 is format 7 with the sampled drive's settings after
-/// each servo's parameters and its discrete states before the continuous ones; the defects
-/// carried over byte for byte to the new seed).
+/// no longer decoding that far (format 7 is format 6 with `solver.h_fixed` after the method in
+/// both parameter copies; format 8 adds the friction and stops' parameters and mode; format 9
+/// the sampled drive's settings after each servo's parameters and its discrete states before
+/// the continuous ones, the defects carried over byte for byte to the new seed).
 fn deserialize_reproducer(name: &str) -> (i32, Vec<abi::Message>) {
     let bytes = std::fs::read(fuzz_dir().join("corpus/fmu_state").join(name)).unwrap();
     let (i, kind) = (state::interface(bytes[0] & 3), state::model_of(bytes[0]));

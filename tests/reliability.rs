@@ -415,17 +415,24 @@ fn random_call_sequences() {
         100..300,
     );
     println!(
-        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps); \
-         calls per state {:?}; {:.2} s",
+        "random sequences: {} sequences, {} calls ({} fmi2OK, {} not; {} successful steps, \
+         {} state events); calls per state {:?}; {:.2} s",
         counts.sequences,
         counts.calls,
         counts.ok,
         counts.not_ok,
         counts.steps,
+        counts.state_events,
         counts.by_state,
         start.elapsed().as_secs_f64()
     );
     assert!(counts.calls >= 100_000, "only {} calls", counts.calls);
+    // The friction and stops switch on the way (their mode is saved, restored, serialized).
+    assert!(
+        counts.state_events > 100,
+        "{} state events",
+        counts.state_events
+    );
 }
 
 // -- 3. Memory: the workload that tests/valgrind.sh runs under memcheck -------------------------
@@ -449,6 +456,21 @@ fn workload_cycle(i: usize) {
         if poison {
             assert_eq!(fmu.set_int("supply.mode", 4), fmi2OK);
         }
+        // Friction and stops on: the steps cross a breakaway and a contact (the mode, the
+        // located crossings and the event iteration under memcheck too). The stop is 1 um
+        // ahead: the 30 Hz start moves the slider 2.4 um in the 2.2 ms the steps cover.
+        let switched = i % 5 == 3 && has_motor(kind) && !poison;
+        if switched {
+            for (name, v) in [
+                ("slider.F_s", 0.5),
+                ("slider.F_c", 0.3),
+                ("slider.x_max", 1e-6),
+            ] {
+                assert_eq!(fmu.set(name, v), fmi2OK);
+            }
+            let stops = fmu.vr("slider.stops");
+            assert_eq!(fmi2SetBoolean(c, &stops, 1, &fmi2True), fmi2OK);
+        }
         enter_init(&fmu);
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
         if me {
@@ -461,9 +483,22 @@ fn workload_cycle(i: usize) {
             assert_eq!(fmi2GetDerivatives(c, x.as_mut_ptr(), n), fmi2OK);
             let (mut e, mut t) = (0, 0);
             assert_eq!(fmi2CompletedIntegratorStep(c, 1, &mut e, &mut t), fmi2OK);
+            if switched {
+                let nz = variables::event_indicator_count(kind);
+                let mut z = vec![0.0; nz];
+                assert_eq!(fmi2GetEventIndicators(c, z.as_mut_ptr(), nz), fmi2OK);
+                assert_eq!(fmi2EnterEventMode(c), fmi2OK);
+                let mut info = fmi2EventInfo::default();
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), fmi2OK);
+                assert_eq!(fmi2EnterContinuousTimeMode(c), fmi2OK);
+            }
         } else {
             assert_eq!(fmi2DoStep(c, 0.0, 1e-4, 1), fmi2OK);
             assert_eq!(fmi2DoStep(c, 1e-4, 1e-4, 1), fmi2OK);
+            if switched {
+                assert_eq!(fmi2DoStep(c, 2e-4, 2e-3, 1), fmi2OK);
+                assert!(fmu.get("slider.F_stop") < 0.0, "pressed into the stop");
+            }
         }
         // FMU states: get, overwrite in place, serialize, deserialize (new and in place), set.
         let mut s = get_state(&fmu);

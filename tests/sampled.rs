@@ -168,3 +168,34 @@ fn motor_1_samples_through_the_same_drive() {
     assert!(steps > 50, "{steps}");
     assert!(sim.outputs().rot.speed.abs() > 0.0);
 }
+
+#[test]
+fn the_fixed_method_runs_every_sample_too() {
+    // solver.method = fixed splits its substeps at the samples: the held voltage steps at
+    // each, and the run follows the adaptive one.
+    let f = 8000.0;
+    let mut p = sampled(f);
+    p.method = rp_fmu::model::solver::Method::Fixed;
+    let fixed = run(Variant::System, &p, 3e-5, 0.03);
+    let adaptive = run(Variant::System, &sampled(f), 3e-5, 0.03);
+    let mut steps = 0;
+    for w in fixed.windows(2) {
+        let ((t0, u0, _), (t1, u1, _)) = (w[0], w[1]);
+        if (t0 * f - 1e-9).ceil() == (t1 * f - 1e-9).ceil() {
+            assert_eq!(u0, u1, "voltage changed between samples at t = {t1}");
+        } else if u0 != u1 {
+            steps += 1;
+        }
+    }
+    assert!(steps > 150, "{steps}");
+    let peak = adaptive.iter().map(|r| r.2.abs()).fold(0.0, f64::max);
+    let dev = fixed
+        .iter()
+        .zip(&adaptive)
+        .map(|(a, b)| (a.2 - b.2).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        dev < 1e-3 * peak,
+        "fixed against adaptive: {dev} (peak {peak})"
+    );
+}

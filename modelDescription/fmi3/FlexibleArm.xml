@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{5cae9075-3568-5f6c-90cc-9839e3a7e525}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{f37dae85-6eee-79af-08b4-9e25a50ab4aa}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -71,7 +71,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
     <Category name="logStatusError" description="Calls that return fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logEvents" description="Events: time events, and the switches of friction and end stops"/>
     <Category name="logCalls" description="Every FMI call"/>
     <Category name="logSolver" description="Integrator statistics after each step"/>
   </LogCategories>
