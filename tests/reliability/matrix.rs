@@ -466,7 +466,8 @@ pub fn cases() -> Vec<Case> {
             let mut out = vec![-1; vrs.len()];
             let s = fmi2GetInteger(c.fmu.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr());
             if s == fmi2OK {
-                assert!(out.iter().all(|v| *v >= 1), "{out:?}");
+                // Enumerations start at 1; the Integers at 0 (servo.delay, encoder.bits).
+                assert!(out.iter().all(|v| *v >= 0), "{out:?}");
             }
             s
         }

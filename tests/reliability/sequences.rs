@@ -575,6 +575,11 @@ impl Run<'_> {
                                     (1..=3).contains(v)
                                 }
                                 Slot::SolverMethod => (1..=3).contains(v),
+                                Slot::ServoDelay => (0..=4).contains(v),
+                                Slot::EncoderBits => (0..=32).contains(v),
+                                Slot::ServoSpeedDivider | Slot::ServoPositionDivider => {
+                                    (1..=1000).contains(v)
+                                }
                                 Slot::ServoShaperTuning => (1..=2).contains(v),
                                 _ => false,
                             }
