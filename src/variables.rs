@@ -578,6 +578,16 @@ pub enum Slot {
     /// The tip's position in the ground frame.
     TipX,
     TipY,
+    /// The point mass at the arm's tip (payload).
+    ArmTipMass,
+    /// The force at the arm's tip along the bending direction.
+    TipForce,
+    /// The q current added to the servo's speed-loop output (motor 1's under [`Slot::Rot`]).
+    IqFf,
+    /// The surface strain at the arm's clamp.
+    Strain,
+    /// The tip's acceleration along the bending direction.
+    TipAccel,
 }
 
 /// One public variable.
@@ -633,6 +643,7 @@ impl Variable {
             Slot::ArmInertiaIn(2),
             Slot::ArmInertiaIn(3),
             Slot::ArmInertiaIn(4),
+            Slot::TipForce,
         ];
         match self.slot {
             Slot::SliderA | Slot::FrameAlpha | Slot::SliderAx | Slot::SliderAy => BASE,
@@ -644,6 +655,7 @@ impl Variable {
                 Slot::XRef,
                 Slot::SpeedRef,
                 Slot::IqRef,
+                Slot::IqFf,
             ],
             Slot::Rot(Slot::ServoCommand | Slot::ServoError) => &[Slot::Rot(&Slot::XRef)],
             Slot::Rot(Slot::VoltageD | Slot::VoltageQ) => &[
@@ -653,9 +665,23 @@ impl Variable {
                 Slot::Rot(&Slot::XRef),
                 Slot::Rot(&Slot::SpeedRef),
                 Slot::Rot(&Slot::IqRef),
+                Slot::Rot(&Slot::IqFf),
             ],
-            // The lone arm's reaction: the frame rate enters with the arm's state.
-            Slot::BaseForce | Slot::AxialForce | Slot::BaseMoment => &[Slot::BaseOmega],
+            // The lone arm's reaction: the frame rate enters with the arm's state; a tip force
+            // reaches the root through the arm.
+            Slot::BaseForce | Slot::AxialForce | Slot::BaseMoment => {
+                &[Slot::BaseOmega, Slot::TipForce]
+            }
+            // The accelerometer: the base's acceleration (an input of the lone arm, else
+            // through the slider's equation) and the tip force's share of q''.
+            Slot::TipAccel => &[
+                Slot::Force,
+                Slot::BaseAccel,
+                Slot::BaseAccelY,
+                Slot::BaseOmega,
+                Slot::BaseAlpha,
+                Slot::TipForce,
+            ],
             _ => &[],
         }
     }
@@ -675,8 +701,11 @@ impl Variable {
             (Slot::Rot(Slot::VoltageD | Slot::VoltageQ), _) => false,
             (Slot::ServoCommand | Slot::ServoError, Slot::XRef) => true,
             (Slot::Rot(Slot::ServoCommand | Slot::ServoError), Slot::Rot(Slot::XRef)) => true,
-            (_, Slot::XRef | Slot::SpeedRef | Slot::IqRef) => false,
-            (_, Slot::Rot(Slot::XRef | Slot::SpeedRef | Slot::IqRef)) => false,
+            (_, Slot::XRef | Slot::SpeedRef | Slot::IqRef | Slot::IqFf) => false,
+            (_, Slot::Rot(Slot::XRef | Slot::SpeedRef | Slot::IqRef | Slot::IqFf)) => false,
+            // The tip force's moment arm along the arm and the axial force's H q depend on q.
+            (Slot::AxialForce | Slot::BaseMoment, Slot::TipForce) => false,
+            (_, Slot::TipForce) if rotating => false,
             (_, Slot::Force | Slot::ArmForceYIn | Slot::ArmMomentIn | Slot::ArmInertiaIn(_))
                 if rotating =>
             {
@@ -1105,6 +1134,20 @@ const SPECS: &[Spec] = &[
     output(523, "arm.I_aa", "kg.m2", None, TURNING, Slot::ArmInertia(4), "State-dependent rotary inertia q.(I - G) q (connect to RPAxes's payload.I_aa)"),
     output(524, "tip.x", "m", Some("mm"), ROBOT, Slot::TipX, "End effector (arm tip) position in the ground frame, x"),
     output(525, "tip.y", "m", Some("mm"), ROBOT, Slot::TipY, "End effector (arm tip) position in the ground frame, y"),
+    // Vibration control (issue 30): the payload, the sensors a real arm carries, a tip force
+    // and the servo's added q current (physics.md, "Payload, sensors and a tip force").
+    param(700, "arm.m_tip", "kg", (Some(0.0), Some(15.0)), BEAM, Slot::ArmTipMass,
+        "Point mass at the arm's tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm"),
+    input(701, "arm.F_tip", "N", BEAM, Slot::TipForce,
+        "Force at the arm's tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm"),
+    input(702, "servo.i_q_ff", "A", SYSTEM | ROBOT, Slot::IqFf,
+        "q current added to the servo's speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller's command (mode servo)"),
+    input(703, "rot.servo.i_q_ff", "A", ROBOT, Slot::Rot(&Slot::IqFf),
+        "q current added to motor 1's speed-loop output (rot.supply.mode servo)"),
+    output(710, "arm.strain_root", "1", None, BEAM, Slot::Strain,
+        "Surface strain at the clamp, (h / 2) sum phi_i''(0) q_i (a strain gauge at the root)"),
+    output(711, "arm.a_tip", "m/s2", None, BEAM, Slot::TipAccel,
+        "Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i'' on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base's acceleration)"),
 ];
 
 fn build_table() -> Vec<Variable> {
@@ -1340,6 +1383,9 @@ pub fn input_index(slot: Slot) -> Option<usize> {
         Slot::ArmForceYIn => Some(18),
         Slot::ArmMomentIn => Some(19),
         Slot::ArmInertiaIn(k) if k < 5 => Some(20 + k),
+        Slot::TipForce => Some(25),
+        Slot::IqFf => Some(26),
+        Slot::Rot(Slot::IqFf) => Some(27),
         _ => None,
     }
 }
@@ -1426,6 +1472,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmZeta => p.arm.zeta,
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
+        Slot::ArmTipMass => p.arm.m_tip,
         Slot::SolverMethod => p.method as i32 as f64,
         _ => return None,
     })
@@ -1490,6 +1537,8 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
         Slot::ArmInertia(k) => *out.inertia.get(k)?,
         Slot::TipX => out.tip_x,
         Slot::TipY => out.tip_y,
+        Slot::Strain => out.strain,
+        Slot::TipAccel => out.a_tip,
         Slot::Speed => out.speed,
         Slot::Theta => out.theta,
         Slot::CurrentA => out.i[0],
@@ -1554,6 +1603,7 @@ fn kinematic(slot: Slot) -> Option<Kinematic> {
         Slot::BaseForce => Kinematic::BaseForce,
         Slot::ServoCommand => Kinematic::ServoCommand,
         Slot::ServoError => Kinematic::ServoError,
+        Slot::Strain => Kinematic::Strain,
         _ => return None,
     })
 }
@@ -1670,6 +1720,7 @@ pub fn set_parameter(
                 p.arm.n_modes = n as usize
             }
             Slot::BaseV0 => p.arm.v0 = v,
+            Slot::ArmTipMass => p.arm.m_tip = v,
             Slot::SolverMethod => {
                 p.method =
                     Method::from_i32(integral(v, "solver.method")? as i32).ok_or_else(|| {
@@ -1949,6 +2000,9 @@ fn probe_dependencies_with(kind: ModelKind, mut p: Params) -> Dependencies {
         arm_f_y: 0.4,
         arm_m: 0.15,
         arm_inertia: [0.013, -0.011, 0.017, 0.019, 0.023],
+        f_tip: 0.6,
+        i_q_ff: 0.3,
+        rot_i_q_ff: 0.2,
     };
     let unknowns: Vec<&Variable> = variables(kind)
         .filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
@@ -2004,6 +2058,7 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::ArmZeta => "estimate for epoxy-glass (0.005 to 0.02)",
         Slot::ArmNModes => "choice (1 to 6)",
         Slot::BaseV0 => "choice: 0, the arm at rest",
+        Slot::ArmTipMass => "choice: 0, the empty arm (physics.md checks 20, 50 and 100 g)",
         Slot::InverterUdc => "200 V class drive",
         Slot::ServoIMax => "estimate: about 3 x the rated 2.7 A rms",
         Slot::ServoFCurrent => "estimate (1 to 3 kHz)",

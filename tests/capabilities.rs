@@ -315,8 +315,10 @@ fn check_column(label: &str, exact: &[f64], plus: &[f64], minus: &[f64], eps: f6
     for (k, e) in exact.iter().enumerate() {
         let fd = (plus[k] - minus[k]) / (2.0 * eps);
         let scale = e.abs().max(fd.abs()).max(1e-9);
-        // The central difference's own rounding error: a few ulps of the function over 2 eps.
-        let rounding = 8.0 * f64::EPSILON * plus[k].abs().max(minus[k].abs()) / (2.0 * eps);
+        // The central difference's own rounding error: some ulps of the function over 2 eps
+        // (arm.a_tip adds modal accelerations of 3e7 m/s^2 into 5e6 at this generic point,
+        // whose modal coordinates are absurd for the arm: 64 ulps, not 8).
+        let rounding = 64.0 * f64::EPSILON * plus[k].abs().max(minus[k].abs()) / (2.0 * eps);
         assert!(
             (e - fd).abs() <= 1e-6 * scale + rounding + 1e-12,
             "{label}, row {k}: exact {e}, central difference {fd}"

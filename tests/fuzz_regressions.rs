@@ -103,15 +103,72 @@ fn write_state_seeds() {
     }
 }
 
+/// Rebuilds the three findings' reproducers from the current seeds (RP_FUZZ_WRITE_SEEDS=1, after
+/// [`write_state_seeds`]) when the FMU-state format changes: each is the FMU's own state with
+/// the one defect its finding names, patched at the offsets the format gives (a seed is the
+/// selector byte, the layer's state byte, then Core::encode: the parameters, the simulation,
+/// and a 28-byte tail of flags and the experiment).
+#[test]
+#[ignore = "writes the findings' reproducers: run with RP_FUZZ_WRITE_SEEDS=1"]
+fn write_finding_reproducers() {
+    if std::env::var("RP_FUZZ_WRITE_SEEDS").as_deref() != Ok("1") {
+        return;
+    }
+    use rp_fmu::model::codec::Enc;
+    use rp_fmu::model::system::NX;
+    let mut e = Enc::default();
+    rp_fmu::model::Params::default().encode(&mut e);
+    let params = e.0.len();
+    // Selector, layer state, the core's parameters, then the simulation's parameters, shaper
+    // modes (4 f64) and supply phase offsets (2 f64): the state vector.
+    let x_at = 2 + 2 * params + 6 * 8;
+    let inputs_at = x_at + NX * 8 + 8;
+    let seed = |name: &str| std::fs::read(fuzz_dir().join("corpus/fmu_state").join(name)).unwrap();
+    let put_f64 =
+        |b: &mut Vec<u8>, at: usize, v: f64| b[at..at + 8].copy_from_slice(&v.to_le_bytes());
+    // Finding 1: the FMI 3.0 RPDrive seed (its integrator continues after three steps) with the
+    // first derivative of input 0 (its value, then its derivatives) set.
+    let mut b = seed("seed-Fmi3CoSimulation-RPDrive");
+    let tail = b.len() - 28;
+    assert_eq!(b[tail - 2], 1, "the seed's integrator continues");
+    put_f64(&mut b, inputs_at + 8, 1.0);
+    std::fs::write(
+        fuzz_dir().join("corpus/fmu_state/finding-1-continuation-with-input-derivatives"),
+        &b,
+    )
+    .unwrap();
+    // Finding 2: the same seed with no stop-time flag and a stop time of 1 s.
+    let mut b = seed("seed-Fmi3CoSimulation-RPDrive");
+    let tail = b.len() - 28;
+    b[tail + 9] = 0;
+    put_f64(&mut b, tail + 10, 1.0);
+    std::fs::write(
+        fuzz_dir().join("corpus/fmu_state/finding-2-stop-time-without-its-flag"),
+        &b,
+    )
+    .unwrap();
+    // Finding 3: the FMI 2.0 RPSystem seed with the rotor speed x[3] = 1e9 rad/s and the
+    // integrator told to restart from x.
+    let mut b = seed("seed-Fmi2CoSimulation-RPSystem");
+    let tail = b.len() - 28;
+    put_f64(&mut b, x_at + 3 * 8, 1e9);
+    b[tail - 2] = 0;
+    std::fs::write(
+        fuzz_dir().join("regressions/fmu_state/finding-3-budget-bound-step"),
+        &b,
+    )
+    .unwrap();
+}
+
 // -- Findings ---------------------------------------------------------------------------------
 
 /// Reads a reproducer of `fmu_state` and deserializes it as the target does; returns the
 /// status and the messages.
 ///
-/// The reproducers of findings 1 and 2 are written for FMU-state format 6: the FMU's own
-/// FMI 3.0 RPDrive seed with the one defect each finding names (an input derivative set while
-/// the integrator continues; a stop time of 1 s without its flag), the fuzzers' format-5 inputs
-/// no longer decoding that far.
+/// The reproducers of findings 1 and 2 are written for the current FMU-state format by
+/// [`write_finding_reproducers`]: the FMU's own FMI 3.0 RPDrive seed with the one defect each
+/// finding names (an input derivative set while the integrator continues; a stop time of 1 s
+/// without its flag), the fuzzers' format-5 inputs no longer decoding that far.
 fn deserialize_reproducer(name: &str) -> (i32, Vec<abi::Message>) {
     let bytes = std::fs::read(fuzz_dir().join("corpus/fmu_state").join(name)).unwrap();
     let (i, kind) = (state::interface(bytes[0] & 3), state::model_of(bytes[0]));
@@ -188,9 +245,10 @@ fn finding_2_a_stop_time_without_its_flag_is_refused() {
 /// discard that names the budget, the last successful time, and an instance that resets.
 /// Kept out of the libFuzzer corpus (fuzz/regressions/, not fuzz/corpus/), so that the fuzz
 /// stage does not spend a minute on it; the C-ABI targets run with a 300 s timeout.
-/// The reproducer is in FMU-state format 6: the FMU's own RPSystem state after three steps
-/// (the fmu_state seed) with the rotor speed x[3] set to 1e9 rad/s and the integrator told to
-/// restart from x (the format-5 fuzzer input does not decode in format 6).
+/// The reproducer is in the current FMU-state format ([`write_finding_reproducers`]): the FMU's
+/// own RPSystem state after three steps (the fmu_state seed) with the rotor speed x[3] set to
+/// 1e9 rad/s and the integrator told to restart from x (the format-5 fuzzer input does not
+/// decode in later formats).
 #[test]
 fn finding_3_a_forged_state_is_bounded_by_the_step_budget() {
     use rp_fmu::fmi2::exports::*;

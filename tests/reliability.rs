@@ -704,9 +704,13 @@ fn blow_ups_are_discards_with_the_last_successful_time_never_nan() {
     let h = 1e-3;
     for (kind, name, value, non_finite) in sets {
         let what = format!("{kind:?} {name} = {value:e}");
-        // A base velocity of 1e300 gives modal velocities near 1e300.
+        // A base velocity of 1e300 gives modal velocities near 1e300. A density of 1e-300
+        // makes w_3^2 overflow in the modal equation itself (that is the blow-up), and the
+        // tip's acceleration is phi(L).q'' of it.
         let overflow: &[&str] = if name == "base.v0" {
             &SECOND_ORDER
+        } else if name == "arm.rho" {
+            &["arm.a_tip"]
         } else {
             &[]
         };

@@ -183,6 +183,7 @@ fn integrator_rates(model: &Model, z: [f64; 3], i_q: f64, omega: f64) -> ([f64; 
         omega_ff: 0.0,
         omega: 0.0,
         i_q: 0.0,
+        i_q_ff: 0.0,
     };
     let a = servo::control(g, &m, &r);
     (a.dz, a)

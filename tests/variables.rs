@@ -171,6 +171,8 @@ fn kinematic_outputs_are_the_full_outputs_less_the_rotor_frame() {
             let mut expected = full;
             (expected.a, expected.torque) = (0.0, 0.0);
             (expected.i_d, expected.i_q, expected.u_d, expected.u_q) = (0.0, 0.0, 0.0, 0.0);
+            // The tip's acceleration needs the slider's (or the arm's equation with it).
+            expected.a_tip = 0.0;
             assert_eq!(kin, expected, "{kind:?} {mode:?}");
             // Served through the table, in any order of reads within one batch.
             let mut ev = variables::Evaluated::default();

@@ -10,7 +10,7 @@ use crate::model::codec::{Dec, Enc};
 
 const MAGIC: &[u8; 8] = b"RPFMUSTA";
 /// Bumped whenever the payload's layout changes.
-pub const FORMAT_VERSION: u32 = 6;
+pub const FORMAT_VERSION: u32 = 7;
 
 /// Which standard and interface type a state belongs to (its byte in the header).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

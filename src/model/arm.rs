@@ -11,6 +11,16 @@
 //! They are computed once per parameter set by Gauss-Legendre quadrature on sub-intervals,
 //! accurate to rounding (the integrands are smooth; [`Modal::new`] uses 8 x 20 nodes, and
 //! doubling them changes no entry by more than a few ulps, tests/physics.rs).
+//!
+//! A payload M_t at the tip (`arm.m_tip`, physics.md "Payload, sensors and a tip force") changes
+//! the shear condition at the free end to EI phi'''(L) = -w^2 M_t phi(L): the roots of
+//! 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) = 0 with mu = M_t / (rho A L), the same
+//! shape function (phi''(L) = 0 fixes sigma as before), and every integral over the arm taken
+//! against the measure rho A dy + M_t delta(y - L): the mass normalisation
+//! int rho A phi_i phi_j + M_t phi_i(L) phi_j(L) = delta_ij, Gamma_i and Lambda_i with the tip's
+//! M_t phi_i(L) and M_t L phi_i(L), and the foreshortening integrals with the tip's share of the
+//! mass beyond each point: G_ij += M_t L P_ij, H_ij += M_t P_ij (the tip mass moves with the
+//! tip's axial shortening). Without a tip mass every number is computed as before, bit for bit.
 
 use super::params::{Arm, MAX_MODES};
 use std::cell::RefCell;
@@ -27,11 +37,14 @@ pub struct Modal {
     pub ei: f64,
     /// Mass per length rho A [kg/m].
     pub rho_a: f64,
-    /// Arm mass rho A L [kg].
+    /// Arm mass rho A L [kg] (the beam alone; [`Modal::total_mass`] adds the tip mass).
     pub mass: f64,
+    /// Point mass at the tip, the payload M_t [kg].
+    pub m_tip: f64,
     /// Modal damping ratio [-].
     pub zeta: f64,
-    /// Roots beta_i L of cos x cosh x = -1 [-]; 0 beyond `n`.
+    /// Roots beta_i L of the frequency equation (cos x cosh x = -1 without a tip mass) [-]; 0
+    /// beyond `n`.
     pub beta_l: [f64; MAX_MODES],
     /// Natural angular frequencies w_i [rad/s]; 0 beyond `n`.
     pub omega: [f64; MAX_MODES],
@@ -39,6 +52,9 @@ pub struct Modal {
     pub gamma: [f64; MAX_MODES],
     /// Tip value of the mass-normalised shape phi_i(L) [1/sqrt(kg)]; 0 beyond `n`.
     pub phi_tip: [f64; MAX_MODES],
+    /// Curvature of the mass-normalised shape at the clamp phi_i''(0) [1/(sqrt(kg) m^2)]; 0
+    /// beyond `n`. The surface strain at the root is (h / 2) sum_i phi_i''(0) q_i.
+    pub curvature_root: [f64; MAX_MODES],
     /// First moment about the root Lambda_i = integral rho A y phi_i dy [sqrt(kg) m]; 0 beyond `n`.
     pub lambda: [f64; MAX_MODES],
     /// Centrifugal stiffening G_ij = integral rho A (L^2 - y^2)/2 phi_i' phi_j' dy [-].
@@ -51,6 +67,9 @@ pub struct Modal {
     sigma: [f64; MAX_MODES],
     /// 1 - sigma_i, computed without cancellation [-].
     one_minus_sigma: [f64; MAX_MODES],
+    /// The normalisation: the unnormalised shape divided by this is phi_i [sqrt(kg)];
+    /// sqrt(rho A L) without a tip mass.
+    norm: [f64; MAX_MODES],
 }
 
 /// Sub-intervals and Gauss-Legendre order of the quadrature of Lambda, G, H and P.
@@ -71,8 +90,10 @@ thread_local! {
     /// same beam, and the quadrature was most of that cost (85 % of the C-ABI workload that
     /// tests/valgrind.sh runs, by perf). The key holds every input of the quadrature bit for bit
     /// (the mode count, L, rho A and the mass; the roots and sigma follow from the mode number),
-    /// so a hit returns exactly what the quadrature would.
-    static LAST_QUADRATURE: RefCell<Option<([u64; 4], Quadrature)>> = const { RefCell::new(None) };
+    /// so a hit returns exactly what the quadrature would. The key holds the tip mass and the
+    /// roots too (with a tip mass the shapes depend on both).
+    static LAST_QUADRATURE: RefCell<Option<([u64; 5 + MAX_MODES], Quadrature)>> =
+        const { RefCell::new(None) };
 }
 
 /// Gauss-Legendre nodes on [-1, 1] and their weights, `order` (>= 1) of each: Newton's method
@@ -127,34 +148,67 @@ pub fn clamped_free_root(i: usize) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// The i-th root (i = 1, 2, ...) of the clamped-free beam's frequency equation with a tip mass
+/// ratio `mu` = M_t / (rho A L) >= 0: 1 + cos x cosh x + mu x (cos x sinh x - sin x cosh x) = 0,
+/// divided by cosh x. Without a tip mass it is [`clamped_free_root`] exactly.
+///
+/// The divided function is positive at x = 0 and has the sign (-1)^k at x = k pi (k >= 1), so a
+/// root lies in ((i-1) pi, i pi) for every mu; bisection finds it to the last bit.
+pub fn tip_mass_root(i: usize, mu: f64) -> f64 {
+    if mu == 0.0 {
+        return clamped_free_root(i);
+    }
+    let g = |x: f64| 1.0 / x.cosh() + x.cos() + mu * x * (x.cos() * x.tanh() - x.sin());
+    let (mut lo, mut hi) = ((i as f64 - 1.0) * PI, i as f64 * PI);
+    let g_lo = g(lo);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if (g(mid) > 0.0) == (g_lo > 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
 impl Modal {
-    /// Modal analysis of the beam `arm` with `arm.n_modes` modes (clamped to 1..=MAX_MODES).
+    /// Modal analysis of the beam `arm` with `arm.n_modes` modes (clamped to 1..=MAX_MODES) and
+    /// the tip mass `arm.m_tip`.
     pub fn new(arm: &Arm) -> Modal {
         let n = arm.n_modes.clamp(1, MAX_MODES);
         let area = arm.width * arm.thickness;
         let ei = arm.e * arm.width * arm.thickness.powi(3) / 12.0;
         let rho_a = arm.rho * area;
         let mass = rho_a * arm.length;
+        let m_tip = arm.m_tip;
+        let mu = m_tip / mass;
         let mut m = Modal {
             n,
             length: arm.length,
             ei,
             rho_a,
             mass,
+            m_tip,
             zeta: arm.zeta,
             beta_l: [0.0; MAX_MODES],
             omega: [0.0; MAX_MODES],
             gamma: [0.0; MAX_MODES],
             phi_tip: [0.0; MAX_MODES],
+            curvature_root: [0.0; MAX_MODES],
             lambda: [0.0; MAX_MODES],
             g: [[0.0; MAX_MODES]; MAX_MODES],
             h: [[0.0; MAX_MODES]; MAX_MODES],
             p: [[0.0; MAX_MODES]; MAX_MODES],
             sigma: [0.0; MAX_MODES],
             one_minus_sigma: [0.0; MAX_MODES],
+            norm: [mass.sqrt(); MAX_MODES],
         };
         for i in 0..n {
-            let bl = clamped_free_root(i + 1);
+            let bl = tip_mass_root(i + 1, mu);
             let beta = bl / arm.length;
             // sigma = (cosh + cos)/(sinh + sin); its value is within 1e-7 of 1 from the third mode on.
             let sigma = (bl.cosh() + bl.cos()) / (bl.sinh() + bl.sin());
@@ -163,10 +217,17 @@ impl Modal {
             // sinh - cosh = -e^-x, so 1 - sigma has no cancellation in this form.
             m.one_minus_sigma[i] = (bl.sin() - bl.cos() - (-bl).exp()) / (bl.sinh() + bl.sin());
             m.omega[i] = beta * beta * (ei / rho_a).sqrt();
-            // integral_0^L (cosh - cos - sigma (sinh - sin)) dx = 2 sigma / beta (uses cos cosh = -1);
-            // the unnormalised shape has integral of its square equal to L, so phi = shape / sqrt(m_a).
-            m.gamma[i] = rho_a * 2.0 * sigma / beta / mass.sqrt();
+            if m_tip == 0.0 {
+                // integral_0^L (cosh - cos - sigma (sinh - sin)) dx = 2 sigma / beta (uses
+                // cos cosh = -1); the unnormalised shape has integral of its square equal to L,
+                // so phi = shape / sqrt(m_a).
+                m.gamma[i] = rho_a * 2.0 * sigma / beta / mass.sqrt();
+            } else {
+                m.normalise_with_tip(i);
+            }
             m.phi_tip[i] = m.shape(i, arm.length);
+            // The unnormalised shape's curvature at the clamp is beta^2 (1 + 1 - sigma 0).
+            m.curvature_root[i] = 2.0 * beta * beta / m.norm[i];
         }
         m.integrate_once();
         if !arm.stiffening {
@@ -180,12 +241,17 @@ impl Modal {
     /// [`Modal::integrate`] with the default rule, or its result for the same beam from the
     /// thread's last call.
     fn integrate_once(&mut self) {
-        let key = [
+        let mut key = [0; 5 + MAX_MODES];
+        key[..5].copy_from_slice(&[
             self.n as u64,
             self.length.to_bits(),
             self.rho_a.to_bits(),
             self.mass.to_bits(),
-        ];
+            self.m_tip.to_bits(),
+        ]);
+        for (k, b) in key[5..].iter_mut().zip(&self.beta_l) {
+            *k = b.to_bits();
+        }
         let hit = LAST_QUADRATURE.with(|last| match &*last.borrow() {
             Some((k, q)) if *k == key => Some(*q),
             _ => None,
@@ -232,6 +298,17 @@ impl Modal {
                 }
             }
         }
+        if self.m_tip != 0.0 {
+            // The tip mass: at y = L in Lambda, and beyond every point of the arm in G and H.
+            let mt = self.m_tip;
+            for i in 0..n {
+                self.lambda[i] += mt * len * self.phi_tip[i];
+                for j in 0..=i {
+                    self.g[i][j] += mt * len * self.p[i][j];
+                    self.h[i][j] += mt * self.p[i][j];
+                }
+            }
+        }
         // Symmetric to the bit: the strict upper triangle mirrors the lower.
         for i in 0..n {
             for j in i + 1..n {
@@ -242,14 +319,40 @@ impl Modal {
         }
     }
 
-    /// Mass-normalised shape of mode `i` (0-based) at `x` from the clamp [1/sqrt(kg)].
-    pub fn shape(&self, i: usize, x: f64) -> f64 {
+    /// The normalisation and participation of mode `i` with the tip mass: the square root of
+    /// rho A times the integral of the unnormalised shape's square plus M_t times its square at
+    /// the tip, and Gamma_i = (rho A int shape + M_t shape(L)) / norm, by the quadrature rule of
+    /// [`Modal::integrate`] (smooth integrands: accurate to rounding).
+    fn normalise_with_tip(&mut self, i: usize) {
+        let (nodes, weights) = gauss_legendre(QUAD_ORDER);
+        let half = 0.5 * self.length / QUAD_PIECES as f64;
+        let (mut s2, mut s1) = (0.0, 0.0);
+        for k in 0..QUAD_PIECES {
+            let mid = (2 * k + 1) as f64 * half;
+            for (z, w) in nodes.iter().zip(&weights) {
+                let u = self.unnormalised_shape(i, mid + half * z);
+                s2 += w * half * u * u;
+                s1 += w * half * u;
+            }
+        }
+        let tip = self.unnormalised_shape(i, self.length);
+        let norm = (self.rho_a * s2 + self.m_tip * tip * tip).sqrt();
+        self.norm[i] = norm;
+        self.gamma[i] = (self.rho_a * s1 + self.m_tip * tip) / norm;
+    }
+
+    /// The shape cosh - cos - sigma (sinh - sin) of mode `i` (0-based) at `x`, unnormalised.
+    fn unnormalised_shape(&self, i: usize, x: f64) -> f64 {
         let y = self.beta_l[i] * x / self.length;
         let s = self.sigma[i];
         // cosh y - s sinh y = ((1 - s) e^y + (1 + s) e^-y) / 2 avoids cancelling two large terms.
-        let one_minus_s = self.one_minus_sigma[i];
-        let hyper = 0.5 * (one_minus_s * y.exp() + (1.0 + s) * (-y).exp());
-        (hyper - y.cos() + s * y.sin()) / self.mass.sqrt()
+        let hyper = 0.5 * (self.one_minus_sigma[i] * y.exp() + (1.0 + s) * (-y).exp());
+        hyper - y.cos() + s * y.sin()
+    }
+
+    /// Mass-normalised shape of mode `i` (0-based) at `x` from the clamp [1/sqrt(kg)].
+    pub fn shape(&self, i: usize, x: f64) -> f64 {
+        self.unnormalised_shape(i, x) / self.norm[i]
     }
 
     /// Slope phi_i'(x) of the mass-normalised shape of mode `i` (0-based) [1/(sqrt(kg) m)].
@@ -259,7 +362,7 @@ impl Modal {
         let s = self.sigma[i];
         // sinh y - s cosh y = ((1 - s) e^y - (1 + s) e^-y) / 2, without cancellation.
         let hyper = 0.5 * (self.one_minus_sigma[i] * y.exp() - (1.0 + s) * (-y).exp());
-        beta * (hyper + y.sin() + s * y.cos()) / self.mass.sqrt()
+        beta * (hyper + y.sin() + s * y.cos()) / self.norm[i]
     }
 
     /// Natural frequency of mode `i` (0-based) [Hz].
@@ -272,24 +375,47 @@ impl Modal {
         self.gamma[..self.n].iter().map(|g| g * g).sum()
     }
 
-    /// Arm mass the retained modes leave out, m_a - sum Gamma_i^2 [kg]: it moves rigidly with
+    /// The arm with its tip mass, m_a + M_t [kg].
+    pub fn total_mass(&self) -> f64 {
+        self.mass + self.m_tip
+    }
+
+    /// First moment about the root of the arm with its tip mass, m_a L / 2 + M_t L [kg m].
+    pub fn first_moment(&self) -> f64 {
+        0.5 * self.mass * self.length + self.m_tip * self.length
+    }
+
+    /// Second moment about the root of the arm with its tip mass, m_a L^2 / 3 + M_t L^2
+    /// [kg m^2].
+    pub fn second_moment(&self) -> f64 {
+        self.mass * self.length * self.length / 3.0 + self.m_tip * self.length * self.length
+    }
+
+    /// Mass the retained modes leave out, m_a + M_t - sum Gamma_i^2 [kg]: it moves rigidly with
     /// the base.
     pub fn residual_mass(&self) -> f64 {
-        self.mass - self.modal_mass()
+        self.total_mass() - self.modal_mass()
     }
 
     /// First moment about the root that the retained modes leave out,
-    /// m_a L / 2 - Gamma.Lambda [kg m]: it turns rigidly with the base.
+    /// m_a L / 2 + M_t L - Gamma.Lambda [kg m]: it turns rigidly with the base.
     pub fn residual_first_moment(&self) -> f64 {
         let gl: f64 = (0..self.n).map(|i| self.gamma[i] * self.lambda[i]).sum();
-        0.5 * self.mass * self.length - gl
+        self.first_moment() - gl
     }
 
     /// Second moment about the root that the retained modes leave out,
-    /// m_a L^2 / 3 - Lambda.Lambda [kg m^2].
+    /// m_a L^2 / 3 + M_t L^2 - Lambda.Lambda [kg m^2].
     pub fn residual_second_moment(&self) -> f64 {
         let ll: f64 = (0..self.n).map(|i| self.lambda[i] * self.lambda[i]).sum();
-        self.mass * self.length * self.length / 3.0 - ll
+        self.second_moment() - ll
+    }
+
+    /// sum_i Gamma_i phi_i(L) [-]: the share of a tip force the retained modes take; the rest,
+    /// 1 - sum Gamma_i phi_i(L), reaches the base as through a rigid arm (it tends to 0 as modes
+    /// are added: the modes expand the rigid displacement, 1 = sum Gamma_i phi_i).
+    pub fn tip_participation(&self) -> f64 {
+        (0..self.n).map(|i| self.gamma[i] * self.phi_tip[i]).sum()
     }
 
     /// Quasi-static tip deflection per unit base acceleration, -sum Gamma_i phi_i(L) / w_i^2

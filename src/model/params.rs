@@ -24,6 +24,9 @@ pub const MAX_COGGING_ORDER: u32 = 1000;
 pub const MAX_DEAD_TIME_SHARE: f64 = 0.1;
 /// The largest gain error of the phase-b current sensor [-].
 pub const MAX_GAIN_ERROR: f64 = 0.5;
+/// The largest tip mass `arm.m_tip` [kg]: ten times the slider's 1.5 kg, far beyond what a
+/// 4 mm epoxy arm carries.
+pub const MAX_TIP_MASS: f64 = 15.0;
 
 /// How the stator is supplied.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -152,6 +155,9 @@ pub struct Arm {
     /// give centrifugal stiffening). Always on in the FMUs; off only to show, in a test, the
     /// model physics.md warns of, which goes unstable at high spin.
     pub stiffening: bool,
+    /// Point mass at the tip, the payload the robot carries [kg]; 0 is the empty arm (a
+    /// choice: the study's arm carries nothing).
+    pub m_tip: f64,
 }
 
 /// Which loop the servo closes outermost (an amplifier's control mode).
@@ -420,6 +426,7 @@ impl Default for Params {
                 n_modes: 3,
                 v0: 0.0,
                 stiffening: true,
+                m_tip: 0.0,
             },
             servo,
             rot,
@@ -492,6 +499,7 @@ impl Params {
         r.servo.encode(e);
         e.f64s(&[r.gear_ratio, r.frame_j, r.r_phi]);
         e.f64s(&[p.payload.m, p.payload.s, p.payload.j]);
+        e.f64(a.m_tip);
     }
 
     /// Reads what [`Params::encode`] wrote and validates it.
@@ -518,6 +526,7 @@ impl Params {
         let rot_servo = Servo::decode(d)?;
         let [gear_ratio, frame_j, r_phi] = d.f64s()?;
         let [payload_m, payload_s, payload_j] = d.f64s()?;
+        let m_tip = d.f64()?;
         let p = Params {
             supply,
             motor,
@@ -542,6 +551,7 @@ impl Params {
                 n_modes,
                 v0,
                 stiffening,
+                m_tip,
             },
             servo,
             rot: Rotation {
@@ -590,6 +600,11 @@ impl Params {
         check(a.v0.is_finite(), "base.v0", || {
             format!("must be finite, got {}", a.v0)
         })?;
+        check(
+            a.m_tip.is_finite() && (0.0..=MAX_TIP_MASS).contains(&a.m_tip),
+            "arm.m_tip",
+            || format!("must be in [0, {MAX_TIP_MASS}] kg, got {}", a.m_tip),
+        )?;
         self.servo.validate(&TRANSLATION)?;
         self.validate_derived()?;
         self.validate_rotation()

@@ -13,7 +13,10 @@ use super::params::{Motor, ServoControl, Supply, MAX_MODES};
 use super::scalar::Scalar;
 use super::servo::{self, Gains, Measured, Reference};
 use super::system::{ix, Inputs, Model, Outputs, Power, Ripple, State, Variant, NX};
-use super::turning::{accelerations, velocity_steps, ArmTerms, Base, Free, Wrench, PUBLIC};
+use super::turning::{
+    accelerations, tip_acceleration, tip_distance, velocity_steps, ArmTerms, Base, Free, Wrench,
+    PUBLIC,
+};
 use super::{pmsm, screw, supply};
 
 /// One motor's position command, servo and supply, as the robot's two axes use them.
@@ -63,14 +66,15 @@ impl Drive<'_> {
     }
 
     /// The motor's electrical equations with its supply or its servo (`refs`: position,
-    /// speed, q-current commands; `u_ext`: the external voltages).
+    /// speed, q-current commands and the q current added to the speed loop's output; `u_ext`:
+    /// the external voltages).
     #[inline(always)]
     fn electrical<T: Scalar>(
         &self,
         t: f64,
         s: &Shaft<T>,
         u_ext: &[T; 3],
-        refs: [T; 3],
+        refs: [T; 4],
     ) -> Electrical<T> {
         let m = self.motor;
         let pp = f64::from(m.p);
@@ -92,6 +96,7 @@ impl Drive<'_> {
                 omega_ff: v_cmd * self.ratio,
                 omega: refs[1],
                 i_q: refs[2],
+                i_q_ff: refs[3],
             };
             let act = servo::control(self.gains, &measured, &r);
             if self.ripple.has_dead_time() {
@@ -128,6 +133,8 @@ struct Evaluation<T> {
     wrench: Wrench<T>,
     motor2: Option<Electrical<T>>,
     motor1: Option<Electrical<T>>,
+    /// The modal accelerations q'' (Robot; else 0).
+    qdd: [T; MAX_MODES],
 }
 
 impl Model {
@@ -216,7 +223,12 @@ impl Model {
         let mut motor2 = None;
         if self.free.translation {
             let s = self.shaft2(x, at);
-            let refs = [inputs.x_ref, inputs.speed_ref, inputs.i_q_ref];
+            let refs = [
+                inputs.x_ref,
+                inputs.speed_ref,
+                inputs.i_q_ref,
+                inputs.i_q_ff,
+            ];
             let el = self
                 .translational_drive()
                 .electrical(t, &s, &inputs.u, refs);
@@ -258,7 +270,12 @@ impl Model {
         let mut motor1 = None;
         if self.free.rotation {
             let s = self.shaft1(x, at);
-            let refs = [inputs.rot_x_ref, inputs.rot_speed_ref, inputs.rot_i_q_ref];
+            let refs = [
+                inputs.rot_x_ref,
+                inputs.rot_speed_ref,
+                inputs.rot_i_q_ref,
+                inputs.rot_i_q_ff,
+            ];
             let el = self.rotation_drive().electrical(t, &s, &inputs.rot_u, refs);
             set(ix::ROT_I_A, el.di[0]);
             set(ix::ROT_I_B, el.di[1]);
@@ -286,7 +303,7 @@ impl Model {
                 q[i] = x[at[ix::Q + i]];
                 qd[i] = x[at[ix::QD + i]];
             }
-            ArmTerms::new(&data, &q, &qd, w)
+            ArmTerms::new(&data, &q, &qd, w, inputs.f_tip)
         });
         let wrench = match &terms {
             Some(a) => a.wrench,
@@ -310,8 +327,9 @@ impl Model {
         set(ix::FRAME_W, alpha);
         let a_x = rdd - w * w * r;
         let a_y = r * alpha + v * w * 2.0;
+        let mut qdd = [zero; MAX_MODES];
         if let Some(a) = &terms {
-            let qdd = a.modal_accelerations(&data, a_x, a_y, alpha);
+            qdd = a.modal_accelerations(&data, a_x, a_y, alpha);
             for i in 0..self.modal.n {
                 set(ix::Q + i, qd[i]);
                 set(ix::QD + i, qdd[i]);
@@ -325,6 +343,7 @@ impl Model {
             wrench,
             motor2,
             motor1,
+            qdd,
         }
     }
 
@@ -405,6 +424,10 @@ impl Model {
                 }
             }
             o.w_tip = w_tip;
+            o.strain = self.kinematic_output(super::system::Kinematic::Strain, t, x, inputs);
+            let (q, qd) = self.modal_state::<T, super::system::Public>(x);
+            let (w, data) = (x[ix::FRAME_W], self.arm_data());
+            o.a_tip = tip_acceleration(&data, &q, &qd, &e.qdd, e.a_x, w, e.alpha);
             o.f_base = e.wrench.f_x;
             o.f_axial = e.wrench.f_y;
             o.m_base = e.wrench.m;
@@ -419,7 +442,7 @@ impl Model {
         if !rotor_frame {
             // The kinematic set leaves out what the translational models compute in the rotor
             // frame, as theirs does (Model::kinematic_outputs).
-            (o.a, o.torque) = (T::default(), T::default());
+            (o.a, o.torque, o.a_tip) = (T::default(), T::default(), T::default());
             (o.i_d, o.i_q, o.u_d, o.u_q) = (T::default(), T::default(), T::default(), T::default());
         }
         o
@@ -461,10 +484,12 @@ impl Model {
                 q_hqd += q * m.h[i][j] * x[ix::QD + j];
             }
         }
-        let mass = m_s + m.mass;
-        let i_a = m.mass * m.length * m.length / 3.0;
+        // The arm with its tip mass: physics.md's m_a, m_a L / 2 and I_a over the measure
+        // rho A dy + M_t delta(y - L) (Gamma, Lambda, G, H carry the tip mass too).
+        let mass = m_s + m.total_mass();
+        let i_a = m.second_moment();
         let t = 0.5 * mass * (rd * rd + w * w * r * r) + 0.5 * i_a * w * w
-            - 0.5 * m.mass * m.length * w * rd
+            - m.first_moment() * w * rd
             + rd * gamma_qd
             - w * lambda_qd
             + w * w * r * gamma_q
@@ -493,6 +518,14 @@ impl Model {
             if self.variant == Variant::Robot {
                 input += inputs.force * rd;
             }
+        }
+        if self.variant == Variant::Robot && inputs.f_tip != 0.0 {
+            // The tip force's power from its virtual work: F_tip (r' + phi(L).q') - y_tip F_tip w.
+            let m = &self.modal;
+            let (q, qd) = self.modal_state::<f64, super::system::Public>(x);
+            let tip_v: f64 = (0..m.n).map(|i| m.phi_tip[i] * qd[i]).sum();
+            let y_tip = tip_distance(&self.arm_data(), &q);
+            input += inputs.f_tip * (rd + tip_v) - inputs.f_tip * y_tip * w;
         }
         if let Some(el) = &e.motor1 {
             let s = self.shaft1(x, &PUBLIC);
@@ -525,7 +558,7 @@ impl Model {
         let r = x[ix::X] + self.params.slider.r0;
         let (q, qd) = self.modal_state::<f64, super::system::Public>(x);
         let terms = (self.variant == Variant::Robot)
-            .then(|| ArmTerms::new(&self.arm_data(), &q, &qd, x[ix::FRAME_W]));
+            .then(|| ArmTerms::new(&self.arm_data(), &q, &qd, x[ix::FRAME_W], 0.0));
         let inertia = terms.as_ref().map_or([0.0; 5], |a| a.wrench.inertia);
         let (drd, dw) = velocity_steps(
             self.params.slider.m,

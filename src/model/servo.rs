@@ -110,13 +110,26 @@ pub struct Measured<T> {
 }
 
 /// References: rotor angle [rad] and speed feed-forward [rad/s] (position control), speed
-/// [rad/s] (speed control), q current [A] (current control).
+/// [rad/s] (speed control), q current [A] (current control), and a q current added to the
+/// speed loop's output (to the q-current command in current control) [A], an outer
+/// controller's share of the torque.
 #[derive(Clone, Copy, Debug)]
 pub struct Reference<T> {
     pub theta: T,
     pub omega_ff: T,
     pub omega: T,
     pub i_q: T,
+    pub i_q_ff: T,
+}
+
+/// `demand` plus the added q current `ff` [A]; none leaves the demand as it was, to the bit.
+#[inline(always)]
+fn with_feed<T: Scalar>(demand: T, ff: T) -> T {
+    if ff.is_zero() {
+        demand
+    } else {
+        demand + ff
+    }
 }
 
 /// The controller's output at one instant.
@@ -167,7 +180,10 @@ pub fn control<T: Scalar>(g: &Gains, m: &Measured<T>, r: &Reference<T>) -> Actio
     let (i_d, i_q) = park(&m.i, &m.sin_k, &m.cos_k);
     // Speed loop (with the position loop outside it) gives i_q*.
     let (i_q_ref, i_q_free, dz_w) = match g.control {
-        ServoControl::Current => (clamp(r.i_q, g.i_max), r.i_q, zero),
+        ServoControl::Current => {
+            let demand = with_feed(r.i_q, r.i_q_ff);
+            (clamp(demand, g.i_max), demand, zero)
+        }
         ServoControl::Speed | ServoControl::Position => {
             let omega_ref = if g.control == ServoControl::Position {
                 (r.theta - m.theta) * g.kp_x + r.omega_ff * g.k_ff
@@ -175,7 +191,9 @@ pub fn control<T: Scalar>(g: &Gains, m: &Measured<T>, r: &Reference<T>) -> Actio
                 r.omega
             };
             let e = omega_ref - m.omega;
-            let free = e * g.kp_w + m.z[2];
+            // The current limit holds the sum, and anti-windup acts on it: an added current
+            // that saturates the drive winds the speed integrator back like its own demand.
+            let free = with_feed(e * g.kp_w + m.z[2], r.i_q_ff);
             let limited = clamp(free, g.i_max);
             (limited, free, e * g.ki_w + (limited - free) * g.w_s)
         }

@@ -13,8 +13,9 @@ use super::system::{Inputs, Kinematic, Model, Outputs, State, Variant, NOMINALS,
 /// Number of scalar inputs: u_a, u_b, u_c, force, base acceleration, servo position, speed
 /// and q-current commands, load torque; motor 1's three voltages and three servo commands; the
 /// lone arm's base acceleration along its axis, frame rate and angular acceleration; RPAxes's
-/// arm reaction (force along the arm, moment, five inertia coefficients).
-pub const N_INPUTS: usize = 25;
+/// arm reaction (force along the arm, moment, five inertia coefficients); the tip force and the
+/// q currents added to motor 2's and motor 1's speed loops.
+pub const N_INPUTS: usize = 28;
 
 /// Highest input derivative order used to extrapolate inputs over a step.
 pub const MAX_INPUT_ORDER: usize = 3;
@@ -47,7 +48,10 @@ fn input_mut<T>(inputs: &mut Inputs<T>, i: usize) -> &mut T {
         17 => &mut inputs.base_alpha,
         18 => &mut inputs.arm_f_y,
         19 => &mut inputs.arm_m,
-        _ => &mut inputs.arm_inertia[(i - 20).min(4)],
+        20..=24 => &mut inputs.arm_inertia[i - 20],
+        25 => &mut inputs.f_tip,
+        26 => &mut inputs.i_q_ff,
+        _ => &mut inputs.rot_i_q_ff,
     }
 }
 

@@ -146,6 +146,13 @@ pub struct Inputs<T = f64> {
     pub arm_f_y: T,
     pub arm_m: T,
     pub arm_inertia: [T; 5],
+    /// Force at the arm's tip along the bending direction [N] (FlexibleArm, RPSystem, RPRobot:
+    /// a hammer test, a collision).
+    pub f_tip: T,
+    /// Servo q-current added to the speed loop's output [A] (an outer damping controller's
+    /// command), motor 2's and motor 1's.
+    pub i_q_ff: T,
+    pub rot_i_q_ff: T,
 }
 
 /// Everything that is observed from the outside at one instant.
@@ -201,6 +208,11 @@ pub struct Outputs<T = f64> {
     /// The tip's position in the ground frame [m] (Robot).
     pub tip_x: T,
     pub tip_y: T,
+    /// Surface strain at the clamp, (h / 2) sum_i phi_i''(0) q_i [-] (a strain gauge).
+    pub strain: T,
+    /// The tip's acceleration along the bending direction [m/s^2] (an accelerometer; see
+    /// [`super::turning::tip_acceleration`]).
+    pub a_tip: T,
 }
 
 /// A motor's outputs (motor 1's in [`Outputs::rot`]).
@@ -248,6 +260,8 @@ pub enum Kinematic {
     ServoCommand,
     /// The servo's following error [m].
     ServoError,
+    /// The surface strain at the clamp [-].
+    Strain,
 }
 
 /// Power flows at one instant [W].
@@ -441,7 +455,7 @@ impl Model {
             },
             _ => Share {
                 m_x: modal.residual_mass(),
-                m_y: modal.mass,
+                m_y: modal.total_mass(),
                 s: modal.residual_first_moment(),
                 j: modal.residual_second_moment(),
             },
@@ -453,7 +467,7 @@ impl Model {
             }
             Variant::System => (
                 params.slider.m + modal.residual_mass(),
-                params.slider.m + modal.mass,
+                params.slider.m + modal.total_mass(),
             ),
             Variant::Arm => (0.0, 0.0),
             // The whole arm as rigid for the servo's tuning rule, as in System (RPAxes carries
@@ -800,6 +814,7 @@ impl Model {
             omega_ff: v_cmd * self.ratio,
             omega: inputs.speed_ref,
             i_q: inputs.i_q_ref,
+            i_q_ff: inputs.i_q_ff,
         };
         servo::control(&self.gains, &m, &r)
     }
@@ -884,7 +899,7 @@ impl Model {
         if self.variant == Variant::Arm && Self::turning(inputs) {
             self.turning_arm_rhs::<T, L>(x, inputs, dx);
         } else if self.has_arm() {
-            self.arm_rhs::<T, L>(x, a, dx);
+            self.arm_rhs::<T, L>(x, a, inputs.f_tip, dx);
         }
     }
 
@@ -907,7 +922,7 @@ impl Model {
     ) {
         let (q, qd) = self.modal_state::<T, L>(x);
         let data = self.arm_data();
-        let terms = turning::ArmTerms::new(&data, &q, &qd, inputs.base_omega);
+        let terms = turning::ArmTerms::new(&data, &q, &qd, inputs.base_omega, inputs.f_tip);
         let qdd =
             terms.modal_accelerations(&data, inputs.base_a, inputs.base_a_y, inputs.base_alpha);
         for i in 0..self.modal.n {
@@ -942,7 +957,10 @@ impl Model {
             lambda: &m.lambda,
             g: &m.g,
             h: &m.h,
-            first_moment: 0.5 * m.mass * m.length,
+            first_moment: m.first_moment(),
+            phi_tip: &m.phi_tip,
+            p: &m.p,
+            length: m.length,
         }
     }
 
@@ -965,10 +983,25 @@ impl Model {
         force * self.inv_m_eff
     }
 
-    /// The modes' force on the base where there are modes (System), else None.
+    /// The arm's force on the base where there is an arm (System), else None: the modes'
+    /// force and a tip force's share ([`Model::tip_force_share`]).
     #[inline(always)]
-    fn arm_force<T: Scalar, L: Layout>(&self, x: &[T; NX]) -> Option<T> {
-        self.has_arm().then(|| self.modal_force::<T, L>(x))
+    fn arm_force<T: Scalar, L: Layout>(&self, x: &[T; NX], inputs: &Inputs<T>) -> Option<T> {
+        self.has_arm()
+            .then(|| self.tip_force_share(self.modal_force::<T, L>(x), inputs.f_tip))
+    }
+
+    /// `modal` plus what a force `f_tip` at the tip puts on the base of an arm that does not
+    /// turn, F_tip (1 - sum Gamma_i phi_i(L)): the force itself less what its modal forces
+    /// phi_i(L) F_tip take into the modes (elimination of q'' from the slider's equation
+    /// (m_s + m_a + M_t) S'' + Gamma.q'' = F + F_tip). No force leaves `modal` as it is.
+    #[inline(always)]
+    fn tip_force_share<T: Scalar>(&self, modal: T, f_tip: T) -> T {
+        if f_tip.is_zero() {
+            modal
+        } else {
+            modal + f_tip * (1.0 - self.modal.tip_participation())
+        }
     }
 
     /// Drive states' derivatives; returns the slider acceleration.
@@ -1021,21 +1054,37 @@ impl Model {
         dx[L::at(ix::OMEGA)] =
             screw::rotor_acceleration(self.j_total, t_m, p.motor.r_b, omega, p.screw.k, twist);
         dx[L::at(ix::TWIST)] = screw::twist_rate(omega, self.ratio, v);
-        let a = self.slider_acceleration::<T, L>(x, inputs, self.arm_force::<T, L>(x));
+        let a = self.slider_acceleration::<T, L>(x, inputs, self.arm_force::<T, L>(x, inputs));
         dx[L::at(ix::V)] = a;
         a
     }
 
-    /// Modal derivatives under base acceleration `a`: q'' = -2 zeta w q' - w^2 q - Gamma a.
+    /// Modal derivatives under base acceleration `a` and tip force `f_tip`:
+    /// q'' = -2 zeta w q' - w^2 q - Gamma a + phi(L) F_tip.
     #[inline(always)]
-    fn arm_rhs<T: Scalar, L: Layout>(&self, x: &[T; NX], a: T, dx: &mut [T; NX]) {
+    fn arm_rhs<T: Scalar, L: Layout>(&self, x: &[T; NX], a: T, f_tip: T, dx: &mut [T; NX]) {
         let m = &self.modal;
+        let tip = !f_tip.is_zero();
         for i in 0..m.n {
             let w = m.omega[i];
             let qd = x[L::qd(i)];
             dx[L::q(i)] = qd;
             dx[L::qd(i)] = qd * (-2.0 * m.zeta * w) - x[L::q(i)] * (w * w) - a * m.gamma[i];
+            if tip {
+                dx[L::qd(i)] += f_tip * m.phi_tip[i];
+            }
         }
+    }
+
+    /// The tip's acceleration [m/s^2] of an arm whose base does not turn, under the base
+    /// acceleration `a`: a + phi(L).q'' with q'' from the arm's equation ([`Model::arm_rhs`]).
+    fn tip_acceleration_translational<T: Scalar>(&self, x: &[T; NX], a: T, f_tip: T) -> T {
+        let mut dx = [T::cst(0.0); NX];
+        self.arm_rhs::<T, Public>(x, a, f_tip, &mut dx);
+        let (q, qd) = self.modal_state::<T, Public>(x);
+        let qdd: [T; MAX_MODES] = std::array::from_fn(|i| dx[ix::QD + i]);
+        let zero = T::cst(0.0);
+        turning::tip_acceleration(&self.arm_data(), &q, &qd, &qdd, a, zero, zero)
     }
 
     /// Outputs at (`t`, `x`) with `inputs`.
@@ -1088,15 +1137,53 @@ impl Model {
         }
         o.w_tip = value(Kinematic::TipDeflection);
         o.f_base = value(Kinematic::BaseForce);
+        o.strain = value(Kinematic::Strain);
         if self.variant == Variant::Arm {
             let (q, qd) = self.modal_state::<T, Public>(x);
-            let w = turning::ArmTerms::new(&self.arm_data(), &q, &qd, inputs.base_omega).wrench;
+            let data = self.arm_data();
+            let terms = turning::ArmTerms::new(&data, &q, &qd, inputs.base_omega, inputs.f_tip);
+            let w = terms.wrench;
             (o.f_axial, o.m_base, o.inertia) = (w.f_y, w.m, w.inertia);
+            if rotor_frame {
+                o.a_tip = if Self::turning(inputs) {
+                    let qdd = terms.modal_accelerations(
+                        &data,
+                        inputs.base_a,
+                        inputs.base_a_y,
+                        inputs.base_alpha,
+                    );
+                    turning::tip_acceleration(
+                        &data,
+                        &q,
+                        &qd,
+                        &qdd,
+                        inputs.base_a,
+                        inputs.base_omega,
+                        inputs.base_alpha,
+                    )
+                } else {
+                    self.tip_acceleration_translational(x, inputs.base_a, inputs.f_tip)
+                };
+            }
+        }
+        if self.variant == Variant::System && rotor_frame {
+            // The ideal start moves the base at a constant speed: no base acceleration.
+            let a = if self.ideal() {
+                T::cst(0.0)
+            } else {
+                let f = self.arm_force::<T, Public>(x, inputs);
+                self.slider_acceleration::<T, Public>(x, inputs, f)
+            };
+            o.a_tip = self.tip_acceleration_translational(x, a, inputs.f_tip);
         }
         if !self.has_drive() {
             o.a = inputs.base_a;
         } else if !self.ideal() && rotor_frame {
-            o.a = self.slider_acceleration::<T, Public>(x, inputs, self.arm_force::<T, Public>(x));
+            o.a = self.slider_acceleration::<T, Public>(
+                x,
+                inputs,
+                self.arm_force::<T, Public>(x, inputs),
+            );
             let pp = f64::from(self.params.motor.p);
             let (sin_k, cos_k) = pmsm::phase_sin_cos(o.theta * pp);
             let slope = self.flux_slope(sin_k, &cos_k);
@@ -1153,6 +1240,13 @@ impl Model {
                 w
             }
             Kinematic::BaseForce if arm => self.base_force(x, inputs),
+            Kinematic::Strain if arm => {
+                let mut c = T::cst(0.0);
+                for i in 0..m.n {
+                    c += x[ix::Q + i] * m.curvature_root[i];
+                }
+                c * (0.5 * self.params.arm.thickness)
+            }
             _ => T::cst(0.0),
         }
     }
@@ -1165,10 +1259,10 @@ impl Model {
         let w = match self.variant {
             Variant::Arm if !inputs.base_omega.is_zero() => inputs.base_omega,
             Variant::Robot => x[ix::FRAME_W],
-            _ => return self.modal_force::<T, Public>(x),
+            _ => return self.tip_force_share(self.modal_force::<T, Public>(x), inputs.f_tip),
         };
         let (q, qd) = self.modal_state::<T, Public>(x);
-        turning::ArmTerms::new(&self.arm_data(), &q, &qd, w)
+        turning::ArmTerms::new(&self.arm_data(), &q, &qd, w, inputs.f_tip)
             .wrench
             .f_x
     }
@@ -1218,6 +1312,12 @@ impl Model {
             let u = self.phase_voltages(t, x, inputs);
             // sum i_k = 0, so the neutral point's potential does no work.
             input += u[0] * i[0] + u[1] * i[1] + u[2] * i[2] + inputs.force * x[ix::V];
+            if self.has_arm() {
+                // The tip force works on the tip's speed S' + phi(L).q'.
+                let m = &self.modal;
+                let tip_v = (0..m.n).map(|i| m.phi_tip[i] * x[ix::QD + i]).sum::<f64>();
+                input += inputs.f_tip * (x[ix::V] + tip_v);
+            }
             input -= inputs.t_load * x[ix::OMEGA];
             loss += p.motor.r * (i[0] * i[0] + i[1] * i[1] + i[2] * i[2]);
             loss += p.motor.r_b * x[ix::OMEGA].powi(2) + p.slider.r_f * x[ix::V].powi(2);

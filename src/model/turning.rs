@@ -68,8 +68,13 @@ pub struct ArmData<'a> {
     pub lambda: &'a [f64; MAX_MODES],
     pub g: &'a [[f64; MAX_MODES]; MAX_MODES],
     pub h: &'a [[f64; MAX_MODES]; MAX_MODES],
-    /// m_a L / 2 [kg m].
+    /// m_a L / 2 + M_t L [kg m] (the arm with its tip mass).
     pub first_moment: f64,
+    /// phi_i(L) [1/sqrt(kg)], P_ij = int phi_i' phi_j' [1/(kg m)] and the length L [m]: where a
+    /// tip force acts (at (w_tip, L - q.P q / 2) from the root, in the frame).
+    pub phi_tip: &'a [f64; MAX_MODES],
+    pub p: &'a [[f64; MAX_MODES]; MAX_MODES],
+    pub length: f64,
 }
 
 /// What the arm's equation and reaction need at one instant.
@@ -84,9 +89,22 @@ pub struct ArmTerms<T> {
 }
 
 impl<T: Scalar> ArmTerms<T> {
-    /// The terms at modal coordinates `q`, velocities `qd` and frame rate `w` [rad/s].
+    /// The terms at modal coordinates `q`, velocities `qd`, frame rate `w` [rad/s] and the force
+    /// `f_tip` [N] at the tip along the bending direction x.
+    ///
+    /// The tip force's virtual work F_tip (dr + phi(L).dq) - F_tip y_tip dphi (y_tip =
+    /// L - q.P q / 2 the tip's distance along the arm) adds phi_i(L) F_tip to each modal
+    /// equation, which enters the reaction wherever g does, and F_tip along x and -y_tip F_tip
+    /// about the vertical to the root's reaction: the force acting on the frame through the
+    /// arm. A zero force (derivative included) leaves every term as it was, to the bit.
     #[inline(always)]
-    pub fn new(a: &ArmData, q: &[T; MAX_MODES], qd: &[T; MAX_MODES], w: T) -> ArmTerms<T> {
+    pub fn new(
+        a: &ArmData,
+        q: &[T; MAX_MODES],
+        qd: &[T; MAX_MODES],
+        w: T,
+        f_tip: T,
+    ) -> ArmTerms<T> {
         let zero = T::cst(0.0);
         let n = a.n;
         let mut hq = [zero; MAX_MODES];
@@ -104,9 +122,13 @@ impl<T: Scalar> ArmTerms<T> {
         let mut s = [zero; 15];
         let [gamma_g, lambda_g, hq_g, q_hqd, qd_hqd, q_gqd, q_qd, gamma_q, gamma_qd, q_hq, hq_hq, gamma_hq, lambda_hq, q_q, q_gq] =
             &mut s;
+        let tip = !f_tip.is_zero();
         for i in 0..n {
             let wi = a.omega[i];
             g[i] = qd[i] * (-2.0 * a.zeta * wi) - q[i] * wi * wi - w2 * (gq[i] - q[i]);
+            if tip {
+                g[i] += f_tip * a.phi_tip[i];
+            }
             *gamma_g += g[i] * a.gamma[i];
             *lambda_g += g[i] * a.lambda[i];
             *hq_g += hq[i] * g[i];
@@ -125,7 +147,7 @@ impl<T: Scalar> ArmTerms<T> {
         }
         let [gamma_g, lambda_g, hq_g, q_hqd, qd_hqd, q_gqd, q_qd, gamma_q, gamma_qd, q_hq, hq_hq, gamma_hq, lambda_hq, q_q, q_gq] =
             s;
-        let wrench = Wrench {
+        let mut wrench = Wrench {
             f_x: w2 * gamma_q - gamma_g - w * q_hqd * 2.0,
             f_y: w2 * a.first_moment + qd_hqd + hq_g - w * gamma_qd * 2.0 - w2 * q_hq * 0.5,
             m: lambda_g - w * (q_qd - q_gqd) * 2.0,
@@ -137,6 +159,10 @@ impl<T: Scalar> ArmTerms<T> {
                 q_q - q_gq,
             ],
         };
+        if tip {
+            wrench.f_x += f_tip;
+            wrench.m += -(f_tip * tip_distance(a, q));
+        }
         ArmTerms { hq, g, wrench }
     }
 
@@ -150,6 +176,50 @@ impl<T: Scalar> ArmTerms<T> {
         }
         qdd
     }
+}
+
+/// The tip's distance from the root along the arm, L - q.P q / 2 [m] (its axial shortening).
+#[inline(always)]
+pub fn tip_distance<T: Scalar>(a: &ArmData, q: &[T; MAX_MODES]) -> T {
+    let mut s = T::cst(0.0);
+    for i in 0..a.n {
+        for j in 0..a.n {
+            s += q[i] * q[j] * a.p[i][j];
+        }
+    }
+    T::cst(a.length) - s * 0.5
+}
+
+/// The tip's acceleration along the bending direction x of the frame [m/s^2], what an
+/// accelerometer there measures: the x component of its acceleration in the ground frame,
+/// a_x + phi(L).q'' - w^2 w_tip - alpha y_tip + 2 w q.P q' (the point at (r + w_tip, y_tip) in a
+/// frame turning at w; y_tip = L - q.P q / 2). On a base that does not turn, a_x + phi(L).q''.
+#[inline(always)]
+pub fn tip_acceleration<T: Scalar>(
+    a: &ArmData,
+    q: &[T; MAX_MODES],
+    qd: &[T; MAX_MODES],
+    qdd: &[T; MAX_MODES],
+    a_x: T,
+    w: T,
+    alpha: T,
+) -> T {
+    let mut acc = a_x;
+    for i in 0..a.n {
+        acc += qdd[i] * a.phi_tip[i];
+    }
+    if w.is_zero() && alpha.is_zero() {
+        return acc;
+    }
+    let mut w_tip = T::cst(0.0);
+    let mut q_pqd = T::cst(0.0);
+    for i in 0..a.n {
+        w_tip += q[i] * a.phi_tip[i];
+        for j in 0..a.n {
+            q_pqd += q[i] * qd[j] * a.p[i][j];
+        }
+    }
+    acc - w * w * w_tip - alpha * tip_distance(a, q) + w * q_pqd * 2.0
 }
 
 /// The drive's side of the slider and frame equations at one instant.
