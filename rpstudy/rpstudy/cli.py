@@ -1,10 +1,11 @@
 """``python -m rpstudy``: `sweep` (any study), `claim` (the README's start-angle study),
-`bench` (samples per second).
+`bench` (samples per second), `control design` (the vibration controller).
 
     python -m rpstudy sweep --fmu FMU [--grid NAME=V1,V2,...]... [--vary NAME=uniform:LO:HI]...
         [--samples N] [--seed S] [--output VAR]... [--stop T] [--step H]
         [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv|FILE.parquet [--resume]
     python -m rpstudy sweep --fmu FMU --design FILE.csv ...   (the samples of a table)
+    python -m rpstudy control design --fmu RPSystem.fmu [--kind lqg|ppf] --out FILE.json
 
 Exit status 0 when the table is written (failed samples are rows with their status), 2 on bad
 input (nothing written), 1 on anything else.
@@ -56,6 +57,16 @@ def parser() -> argparse.ArgumentParser:
     c.add_argument("--out", default="docs/figures/claim", metavar="DIR", help="folder of the tables, figures and summary.md")
     c.add_argument("--resume", action="store_true")
     _add_cluster(c, "local:2")
+
+    k = sub.add_parser("control", help="active vibration control: the controller's design (python-control)")
+    ksub = k.add_subparsers(dest="action", required=True)
+    kd = ksub.add_parser("design", help="design the controller on fmu-build linearize's model and write its file")
+    kd.add_argument("--fmu", required=True, help="RPSystem.fmu (fmu-build linearize reads its model)")
+    kd.add_argument("--fmu-build", default="target/release/fmu-build", help="the fmu-build binary (default target/release/fmu-build)")
+    kd.add_argument("--kind", choices=("lqg", "ppf"), default="lqg", help="LQG (default) or PPF on the strain")
+    kd.add_argument("--ts", type=float, default=1e-3, help="the controller's sample time [s] (default 1e-3)")
+    kd.add_argument("--no-robustness", action="store_true", help="skip the scans over payload and stiffness")
+    kd.add_argument("--out", required=True, metavar="FILE.json", help="the controller file to write")
 
     b = sub.add_parser("bench", help="samples per second: serial FMPy, fmu-build sweep, Dask with 1 and 2 workers")
     b.add_argument("--fmu", required=True, help="RPSystem.fmu")
@@ -124,6 +135,14 @@ def main(argv: list[str] | None = None) -> int:
     try:
         if a.command == "sweep":
             return _sweep(a)
+        if a.command == "control":
+            from rpstudy.control import DesignError, main as control
+
+            try:
+                return control(a)
+            except DesignError as e:
+                print(f"error: {e}", file=sys.stderr)
+                return 2
         if a.command == "claim":
             from rpstudy.claim import main as claim
 
