@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{5bc3b0a8-083f-c80d-6777-2e5957865cb0}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FlexibleArm" guid="{fca3b488-333b-4ba8-44c4-e2a65cc21366}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="FlexibleArm" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="FlexibleArm" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -330,6 +330,22 @@
     <ScalarVariable name="arm.I_aa" valueReference="523" description="State-dependent rotary inertia q.(I - G) q (connect to RPAxes&apos;s payload.I_aa)" causality="output" variability="continuous">
       <Real unit="kg.m2"/>
     </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" max="15" start="0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -340,14 +356,16 @@
       <Unknown index="24" dependencies="31" dependenciesKind="dependent"/>
       <Unknown index="25" dependencies="32" dependenciesKind="dependent"/>
       <Unknown index="26" dependencies="33" dependenciesKind="dependent"/>
-      <Unknown index="27" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="57" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="58" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="57" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="58" dependencies="28 29 30 31 32 33 34 35 36 37 38 39 55 65" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="59" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="60" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="61" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="62" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="63" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="66" dependencies="28 29 30 31 32 33" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="67" dependencies="19 28 29 30 31 32 33 34 35 36 37 38 39 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
     </Outputs>
     <Derivatives>
       <Unknown index="40" dependencies="34" dependenciesKind="dependent"/>
@@ -356,12 +374,12 @@
       <Unknown index="43" dependencies="37" dependenciesKind="dependent"/>
       <Unknown index="44" dependencies="38" dependenciesKind="dependent"/>
       <Unknown index="45" dependencies="39" dependenciesKind="dependent"/>
-      <Unknown index="46" dependencies="19 28 29 30 31 32 33 34 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
-      <Unknown index="47" dependencies="19 28 29 30 31 32 33 35 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
-      <Unknown index="48" dependencies="19 28 29 30 31 32 33 36 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
-      <Unknown index="49" dependencies="19 28 29 30 31 32 33 37 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
-      <Unknown index="50" dependencies="19 28 29 30 31 32 33 38 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
-      <Unknown index="51" dependencies="19 28 29 30 31 32 33 39 54 55 56" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="46" dependencies="19 28 29 30 31 32 33 34 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
+      <Unknown index="47" dependencies="19 28 29 30 31 32 33 35 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
+      <Unknown index="48" dependencies="19 28 29 30 31 32 33 36 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
+      <Unknown index="49" dependencies="19 28 29 30 31 32 33 37 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
+      <Unknown index="50" dependencies="19 28 29 30 31 32 33 38 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
+      <Unknown index="51" dependencies="19 28 29 30 31 32 33 39 54 55 56 65" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed fixed"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -413,6 +431,8 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{62822518-59da-7b82-407d-665654496dd9}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{742a0478-ecec-66a0-acc0-a2004f14c140}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPRobot" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPRobot" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1039,6 +1039,30 @@
     <ScalarVariable name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous">
       <Real unit="A"/>
     </ScalarVariable>
+    <!-- index 219 -->
+    <ScalarVariable name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" max="15" start="0"/>
+    </ScalarVariable>
+    <!-- index 220 -->
+    <ScalarVariable name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 221 -->
+    <ScalarVariable name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 222 -->
+    <ScalarVariable name="rot.servo.i_q_ff" valueReference="703" description="q current added to motor 1&apos;s speed-loop output (rot.supply.mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 223 -->
+    <ScalarVariable name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 224 -->
+    <ScalarVariable name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1050,11 +1074,11 @@
       <Unknown index="81" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="82" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="83" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
       <Unknown index="87" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="89" dependencies="62" dependenciesKind="fixed"/>
       <Unknown index="90" dependencies="62 86" dependenciesKind="fixed dependent"/>
       <Unknown index="91" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -1064,10 +1088,10 @@
       <Unknown index="95" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="97" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="190" dependencies="190" dependenciesKind="dependent"/>
       <Unknown index="191" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="192" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="192" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="193" dependencies="191" dependenciesKind="dependent"/>
       <Unknown index="194" dependencies="190" dependenciesKind="dependent"/>
       <Unknown index="195" dependencies="195" dependenciesKind="dependent"/>
@@ -1076,14 +1100,14 @@
       <Unknown index="198" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="199" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="200" dependencies="190 195 196" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="201" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="202" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="201" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="202" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="203" dependencies="187" dependenciesKind="fixed"/>
       <Unknown index="204" dependencies="187 190" dependenciesKind="fixed dependent"/>
-      <Unknown index="205" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="207" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="208" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="205" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="208" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 191 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="209" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="210" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="211" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -1091,16 +1115,18 @@
       <Unknown index="213" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="214" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="215" dependencies="86 103 104 105 106 107 108 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="223" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="224" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="117" dependencies="76 87" dependenciesKind="dependent dependent"/>
       <Unknown index="118" dependencies="65 76 78 79 86 99" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="119" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102 221" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="62 63 76 86 99" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="124" dependencies="109" dependenciesKind="dependent"/>
       <Unknown index="125" dependencies="110" dependenciesKind="dependent"/>
@@ -1108,18 +1134,18 @@
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
       <Unknown index="129" dependencies="114" dependenciesKind="dependent"/>
-      <Unknown index="130" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="184 185 186 187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="138" dependencies="191" dependenciesKind="dependent"/>
-      <Unknown index="139" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="141" dependencies="187 188 189 190 191 195 196 216 217 218" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="61 86 87 99 103 104 105 106 107 108 109 110 111 112 113 114 190 191 195 196 220" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="141" dependencies="187 188 189 190 191 195 196 216 217 218 222" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="142" dependencies="187 188 190 191" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
@@ -1243,6 +1269,8 @@
       <Unknown index="216"/>
       <Unknown index="217"/>
       <Unknown index="218"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

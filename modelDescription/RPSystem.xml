@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{0f16af2d-3df3-c7e0-ae8f-58c6b3f71b59}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{5a6e79c0-37bd-5b21-91ac-bc7962601837}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -701,6 +701,26 @@
     <ScalarVariable name="der(arm.qd[6])" valueReference="320" description="Time derivative of arm.qd[6]" causality="local" variability="continuous">
       <Real unit="sqrt(kg).m/s2" derivative="114"/>
     </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" max="15" start="0"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -712,11 +732,11 @@
       <Unknown index="81" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="82" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="83" dependencies="78 79 86 99" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="85" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
       <Unknown index="87" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="88" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
       <Unknown index="89" dependencies="62" dependenciesKind="fixed"/>
       <Unknown index="90" dependencies="62 86" dependenciesKind="fixed dependent"/>
       <Unknown index="91" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -726,17 +746,19 @@
       <Unknown index="95" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
       <Unknown index="97" dependencies="108" dependenciesKind="dependent"/>
-      <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="139" dependencies="103 104 105 106 107 108" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="116" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="116" dependencies="58 59 60 62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="117" dependencies="76 87" dependenciesKind="dependent dependent"/>
       <Unknown index="118" dependencies="65 76 78 79 86 99" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="119" dependencies="87" dependenciesKind="dependent"/>
-      <Unknown index="120" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="121" dependencies="62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="122" dependencies="62 63 64 76 78 79 86 99 100 101 102 138" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="62 63 76 86 99" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="124" dependencies="109" dependenciesKind="dependent"/>
       <Unknown index="125" dependencies="110" dependenciesKind="dependent"/>
@@ -744,12 +766,12 @@
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
       <Unknown index="129" dependencies="114" dependenciesKind="dependent"/>
-      <Unknown index="130" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="131" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="132" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="133" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="134" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="135" dependencies="61 87 99 103 104 105 106 107 108 109 110 111 112 113 114 137" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="27"/>
@@ -827,6 +849,8 @@
       <Unknown index="133"/>
       <Unknown index="134"/>
       <Unknown index="135"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -17,7 +17,9 @@ use crate::model::{
 };
 use std::sync::OnceLock;
 
-/// The five FMUs.
+pub mod controller;
+
+/// The FMUs: the five models of the machine (the plant) and the vibration controller.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ModelKind {
     /// Motor, screw and slider; the arm's force is an input.
@@ -30,10 +32,15 @@ pub enum ModelKind {
     RpRobot,
     /// Both axes, the frame, the screw and the slider; the arm's reaction is an input.
     RpAxes,
+    /// The vibration controller: a discrete state-space system from the plant's sensors to
+    /// the servo's added current (co-simulation only; its variables come from its design,
+    /// [`controller`]).
+    RpController,
 }
 
 impl ModelKind {
-    /// Every model, in a fixed order.
+    /// The five models of the machine, in a fixed order: what every plant test, table and
+    /// state selector runs over (RPController, no plant, is in [`ModelKind::PACKAGED`]).
     pub const ALL: [ModelKind; 5] = [
         ModelKind::RpDrive,
         ModelKind::FlexibleArm,
@@ -41,6 +48,21 @@ impl ModelKind {
         ModelKind::RpRobot,
         ModelKind::RpAxes,
     ];
+
+    /// Every FMU the build packs: the five plant models and the controller.
+    pub const PACKAGED: [ModelKind; 6] = [
+        ModelKind::RpDrive,
+        ModelKind::FlexibleArm,
+        ModelKind::RpSystem,
+        ModelKind::RpRobot,
+        ModelKind::RpAxes,
+        ModelKind::RpController,
+    ];
+
+    /// Whether this is the controller (no plant: co-simulation only, no continuous states).
+    pub fn is_controller(self) -> bool {
+        self == ModelKind::RpController
+    }
 
     /// FMI modelIdentifier (also the binary's file name).
     pub fn identifier(self) -> &'static str {
@@ -50,6 +72,7 @@ impl ModelKind {
             ModelKind::RpSystem => "RPSystem",
             ModelKind::RpRobot => "RPRobot",
             ModelKind::RpAxes => "RPAxes",
+            ModelKind::RpController => "RPController",
         }
     }
 
@@ -71,23 +94,37 @@ impl ModelKind {
             ModelKind::RpAxes => {
                 "RP robot drive: both motors, the turning frame, the screw and the slider; the arm's reaction is an input, its rigid share a payload"
             }
+            ModelKind::RpController => {
+                "Vibration controller of the RP arm: a discrete state-space system sampled every T_s, from the plant's sensors to the servo's added q current"
+            }
         }
     }
 
-    /// The model variant behind it.
-    pub fn variant(self) -> Variant {
-        match self {
+    /// The plant model variant behind it (None for the controller, which is no plant).
+    pub fn plant(self) -> Option<Variant> {
+        Some(match self {
             ModelKind::RpDrive => Variant::Drive,
             ModelKind::FlexibleArm => Variant::Arm,
             ModelKind::RpSystem => Variant::System,
             ModelKind::RpRobot => Variant::Robot,
             ModelKind::RpAxes => Variant::Axes,
-        }
+            ModelKind::RpController => return None,
+        })
+    }
+
+    /// The model variant behind a plant model (the five of [`ModelKind::ALL`]).
+    ///
+    /// # Panics
+    /// For RPController, which no caller of a plant's model asks for (its instances run
+    /// [`crate::model::controller`]; see [`ModelKind::plant`]).
+    pub fn variant(self) -> Variant {
+        self.plant()
+            .unwrap_or_else(|| panic!("{} is no plant model", self.identifier()))
     }
 
     /// The model with this identifier.
     pub fn from_identifier(id: &str) -> Option<ModelKind> {
-        Self::ALL.into_iter().find(|k| k.identifier() == id)
+        Self::PACKAGED.into_iter().find(|k| k.identifier() == id)
     }
 
     fn bit(self) -> u8 {
@@ -97,6 +134,7 @@ impl ModelKind {
             ModelKind::RpSystem => SYSTEM,
             ModelKind::RpRobot => ROBOT,
             ModelKind::RpAxes => AXES,
+            ModelKind::RpController => CONTROLLER,
         }
     }
 }
@@ -106,6 +144,8 @@ const ARM: u8 = 2;
 const SYSTEM: u8 = 4;
 const ROBOT: u8 = 8;
 const AXES: u8 = 16;
+/// RPController's rows (its own table, [`controller`]).
+const CONTROLLER: u8 = 32;
 const EVERY: u8 = DRIVE | ARM | SYSTEM | ROBOT | AXES;
 const MOTOR: u8 = DRIVE | SYSTEM | ROBOT | AXES;
 const BEAM: u8 = ARM | SYSTEM | ROBOT;
@@ -129,10 +169,14 @@ pub enum Causality {
 /// Variability of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
+    /// Never changes (RPController's sample time).
+    Constant,
     /// Set before initialization only.
     Fixed,
     /// May also change at communication points.
     Tunable,
+    /// Changes only at events: RPController's outputs and state, at its samples.
+    Discrete,
     Continuous,
 }
 
@@ -588,6 +632,16 @@ pub enum Slot {
     Strain,
     /// The tip's acceleration along the bending direction.
     TipAccel,
+    /// RPController ([`controller`]): the sample time, the output limit, element k (row-major)
+    /// of A, B, C, input i, output j, state i.
+    ControllerTs,
+    ControllerUMax,
+    ControllerA(usize),
+    ControllerB(usize),
+    ControllerC(usize),
+    ControllerInput(usize),
+    ControllerOutput(usize),
+    ControllerState(usize),
 }
 
 /// One public variable.
@@ -618,8 +672,15 @@ impl Variable {
         self.models & kind.bit() != 0
     }
 
-    /// Start value (parameters and inputs), from the default parameter set.
+    /// Start value (parameters, inputs and constants), from the default parameter set (the
+    /// controller's from its design).
     pub fn start(&self) -> Option<f64> {
+        if self.models == CONTROLLER {
+            return match self.causality {
+                Causality::Input => Some(0.0),
+                _ => controller::start(self.slot),
+            };
+        }
         match self.causality {
             Causality::Parameter => parameter_value(&Params::default(), self.slot),
             Causality::Input => Some(0.0),
@@ -1391,8 +1452,12 @@ pub fn input_index(slot: Slot) -> Option<usize> {
 }
 
 /// The continuous states of `kind`, as indices of the state vector, in model-exchange order
-/// (the state vector's order: the translational drive, the arm's modes, the rotation axis).
+/// (the state vector's order: the translational drive, the arm's modes, the rotation axis);
+/// none for the controller.
 pub fn state_indices(kind: ModelKind) -> &'static [usize] {
+    if kind.is_controller() {
+        return &[];
+    }
     static STATES: OnceLock<[Vec<usize>; 5]> = OnceLock::new();
     let all = STATES.get_or_init(|| {
         ModelKind::ALL.map(|k| {
@@ -1402,6 +1467,7 @@ pub fn state_indices(kind: ModelKind) -> &'static [usize] {
                 ModelKind::RpSystem => (0..ix::ROT_I_A, 0..0),
                 ModelKind::RpRobot => (0..NX, 0..0),
                 ModelKind::RpAxes => (0..ix::Q, ix::ROT_I_A..NX),
+                ModelKind::RpController => (0..0, 0..0),
             };
             a.chain(b).collect()
         })
@@ -1439,7 +1505,12 @@ pub fn table() -> &'static [Variable] {
 
 /// The variables of `kind`, in modelDescription order (ordered by value reference).
 pub fn variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
-    table().iter().filter(move |v| v.in_model(kind))
+    let rows = if kind.is_controller() {
+        controller::table()
+    } else {
+        table()
+    };
+    rows.iter().filter(move |v| v.in_model(kind))
 }
 
 /// Value of a parameter slot in `p` (None for slots that are not parameters).
@@ -1876,6 +1947,9 @@ pub fn retune(sim: &mut Simulation, params: &Params) {
 
 /// The variable of `kind` with value reference `vr`, if any.
 pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    if kind.is_controller() {
+        return controller::by_vr(vr);
+    }
     static LOOKUP: OnceLock<[Vec<Option<&'static Variable>>; 5]> = OnceLock::new();
     let tables = LOOKUP.get_or_init(|| {
         ModelKind::ALL.map(|k| {
@@ -1897,7 +1971,12 @@ pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
 /// Found by probing the exact Jacobian (forward-mode differentiation) at a generic point where
 /// every state and input is non-zero, with the external supply and every mode retained, so the
 /// pattern is the union over all parameter settings and cannot drift from the equations.
+///
+/// The controller's outputs depend on its state only (it is strictly proper): none.
 pub fn dependencies(kind: ModelKind, unknown: u32) -> &'static [u32] {
+    if kind.is_controller() {
+        return &[];
+    }
     static DEPS: OnceLock<[Dependencies; 5]> = OnceLock::new();
     let all = DEPS.get_or_init(|| ModelKind::ALL.map(probe_dependencies));
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
@@ -2094,6 +2173,10 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::PayloadM => "set to FlexibleArm's arm.m when coupled",
         Slot::PayloadS => "set to FlexibleArm's arm.s_residual when coupled",
         Slot::PayloadJ => "set to FlexibleArm's arm.J_residual when coupled",
+        Slot::ControllerUMax => "design: the drive's current limit servo.i_max",
+        Slot::ControllerA(_) | Slot::ControllerB(_) | Slot::ControllerC(_) => {
+            "design: rpstudy control design on fmu-build linearize's model (designs/lqg.json)"
+        }
         _ => return None,
     })
 }

@@ -131,6 +131,8 @@ fn the_model_exchange_loop_allocates_nothing() {
             ModelKind::RpSystem => 21,
             ModelKind::RpRobot => 28,
             ModelKind::RpAxes => 16,
+            // Not in ModelKind::ALL: the controller has no model exchange.
+            ModelKind::RpController => 0,
         };
         let mut x = vec![0.0; nx];
         let mut dx = vec![0.0; nx];

@@ -103,6 +103,9 @@ fn input(f: &Fmu3) -> u32 {
         ModelKind::RpDrive | ModelKind::RpAxes => f.vr("slider.F_arm"),
         ModelKind::FlexibleArm => f.vr("base.a"),
         ModelKind::RpSystem | ModelKind::RpRobot => f.vr("slider.F_ext"),
+        // The matrix runs over the plant models (ModelKind::ALL); the controller's calls are
+        // tests/controller.rs's.
+        ModelKind::RpController => f.vr("arm.strain_root"),
     }
 }
 

@@ -34,7 +34,7 @@ struct Cli {
 enum Cmd {
     /// Compile the library, check its exports, write modelDescription/*.xml and pack the FMUs
     Build {
-        /// Folder for RPDrive.fmu, FlexibleArm.fmu and RPSystem.fmu
+        /// Folder for the FMI 2.0 FMUs (RPDrive.fmu ... RPController.fmu); fmi3/ for FMI 3.0
         #[arg(long, value_name = "DIR")]
         out: PathBuf,
         /// Pack even if the exports are not exactly the FMI 2.0 API (reported as a warning)
@@ -42,6 +42,18 @@ enum Cmd {
         skip_symbol_check: bool,
         /// Link with the system's toolchain instead of the portable zig link (also
         /// RP_FMU_NATIVE_LINK=1); the binaries then need this machine's glibc
+        #[arg(long)]
+        native_link: bool,
+    },
+    /// Pack RPController (FMI 2.0 and FMI 3.0) from a controller design file (the JSON of
+    /// `python -m rpstudy control design`); `build` packs the default, designs/lqg.json
+    Controller {
+        /// The design file
+        design: PathBuf,
+        /// Folder for RPController.fmu (FMI 2.0) and fmi3/RPController.fmu
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Link with the system's toolchain instead of the portable zig link
         #[arg(long)]
         native_link: bool,
     },
@@ -101,6 +113,47 @@ enum Cmd {
         /// Start value for the arm, e.g. --set-arm arm.n_modes=2 (repeatable)
         #[arg(long = "set-arm", value_name = "NAME=VALUE", value_parser = parse_assignment)]
         set_arm: Vec<(String, f64)>,
+        /// Write the results to this CSV file
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Turn on the FMUs' debug logging and print every message
+        #[arg(long)]
+        log: bool,
+    },
+    /// Co-simulate a plant FMU (RPSystem, RPRobot) with RPController, connected by name: the
+    /// controller's inputs from the plant's outputs of their names, its outputs to the
+    /// plant's inputs (a fixed-step Jacobi master at the controller's sample time)
+    Loop {
+        /// The plant .fmu
+        #[arg(long, value_name = "FMU")]
+        plant: PathBuf,
+        /// The RPController .fmu
+        #[arg(long, value_name = "FMU")]
+        controller: PathBuf,
+        /// Start time [s] (default: the controller's DefaultExperiment)
+        #[arg(long)]
+        start: Option<f64>,
+        /// Stop time [s]
+        #[arg(long)]
+        stop: Option<f64>,
+        /// Communication step [s] (default: the controller's sample time)
+        #[arg(long)]
+        step: Option<f64>,
+        /// Relative tolerance of the plant's integrator
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Start value for the plant, e.g. --set-plant arm.m_tip=0.05 (repeatable)
+        #[arg(long = "set-plant", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_plant: Vec<(String, f64)>,
+        /// Start value for the controller, e.g. --set-controller controller.u_max=5
+        #[arg(long = "set-controller", value_name = "NAME=VALUE", value_parser = parse_assignment)]
+        set_controller: Vec<(String, f64)>,
+        /// A hammer blow on arm.F_tip: FORCE,T0,DURATION [N, s, s]
+        #[arg(long, value_name = "F,T0,DT", value_parser = parse_pulse)]
+        hammer: Option<(f64, f64, f64)>,
+        /// FMI 3.0: drive the controller's input clock in Event Mode
+        #[arg(long)]
+        clocked: bool,
         /// Write the results to this CSV file
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
@@ -265,15 +318,22 @@ enum Cmd {
         /// Stop time of the DefaultExperiment [s]
         #[arg(long, default_value_t = 1.0)]
         stop: f64,
-        /// Fixed communication step of the OSP annotation [s]
-        #[arg(long, default_value_t = 1e-4)]
-        step: f64,
+        /// Fixed communication step of the OSP annotation [s] (default 1e-4; with
+        /// --controller the controller's sample time)
+        #[arg(long)]
+        step: Option<f64>,
         /// Parameter value of the drive, e.g. --set-drive supply.f=50 (repeatable)
         #[arg(long = "set-drive", value_name = "NAME=VALUE", value_parser = parse_assignment)]
         set_drive: Vec<(String, f64)>,
         /// Parameter value of the arm, e.g. --set-arm arm.zeta=0.02 (repeatable)
         #[arg(long = "set-arm", value_name = "NAME=VALUE", value_parser = parse_assignment)]
         set_arm: Vec<(String, f64)>,
+        /// Package the plant --drive (e.g. RPSystem) with RPController.fmu instead of a drive
+        /// with FlexibleArm: connected by name, the step the controller's sample time unless
+        /// --step is given; --set-drive binds the plant's parameters, --set-arm the
+        /// controller's
+        #[arg(long)]
+        controller: bool,
     },
     /// Write the FMI cross-check tree fmus/<2.0|3.0>/cs/linux64/rp-fmu/<version>/<Model>/ (the
     /// FMUs' FMI version) with reference results
@@ -324,6 +384,20 @@ fn parse_speed_sweep(s: &str) -> Result<(f64, f64, usize), String> {
         .parse()
         .map_err(|_| format!("\"{}\" is not a whole number of values", n.trim()))?;
     Ok((num(lo)?, num(hi)?, n))
+}
+
+fn parse_pulse(s: &str) -> Result<(f64, f64, f64), String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|e| format!("{s}: {e}"))?;
+    match v[..] {
+        [f, t0, dt] if f.is_finite() && t0.is_finite() && dt > 0.0 => Ok((f, t0, dt)),
+        _ => Err(format!(
+            "{s}: expected FORCE,T0,DURATION with a duration > 0 (e.g. 5,0.1,0.002)"
+        )),
+    }
 }
 
 fn parse_assignment(s: &str) -> Result<(String, f64), String> {
@@ -378,6 +452,42 @@ fn save(table: &Table, csv: Option<PathBuf>) -> Result<()> {
 /// Runs the command; the exit code is 0 unless `sweep` wrote a table with failed runs.
 fn run(cli: Cli) -> Result<ExitCode> {
     match cli.command {
+        Cmd::Controller {
+            design,
+            out,
+            native_link,
+        } => {
+            let opts = BuildOptions {
+                check_symbols: true,
+                linking: if native_link {
+                    Linking::Native
+                } else {
+                    Linking::from_env()
+                },
+            };
+            let fmus = pipeline::controller(&design, &out, &opts)?;
+            let d = rp_fmu::variables::controller::design();
+            println!(
+                "{} ({}): {} states, T_s = {} s, reads {}, drives {}",
+                d.name,
+                d.description,
+                d.n(),
+                d.t_s,
+                d.inputs
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                d.outputs
+                    .iter()
+                    .map(|s| s.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            for f in fmus {
+                println!("wrote {}", f.display());
+            }
+        }
         Cmd::Build {
             out,
             skip_symbol_check,
@@ -470,6 +580,53 @@ fn run(cli: Cli) -> Result<ExitCode> {
             let table = coupling::cosimulate(&drive, &arm, &opts).with_context(|| {
                 format!("co-simulating {} with {}", drive.display(), arm.display())
             })?;
+            summary(&table);
+            save(&table, csv)?;
+        }
+        Cmd::Loop {
+            plant,
+            controller,
+            start,
+            stop,
+            step,
+            tolerance,
+            set_plant,
+            set_controller,
+            hammer,
+            clocked,
+            csv,
+            log,
+        } => {
+            let opts = fmu_host::cosim::LoopOptions {
+                start,
+                stop,
+                step,
+                tolerance,
+                plant_start_values: set_plant,
+                controller_start_values: set_controller,
+                pulses: hammer
+                    .map(|(value, t0, duration)| fmu_host::cosim::Pulse {
+                        input: "arm.F_tip".into(),
+                        value,
+                        t0,
+                        duration,
+                    })
+                    .into_iter()
+                    .collect(),
+                clocked,
+                logging: log,
+            };
+            let load = |p: &PathBuf| {
+                fmu_host::importer::Fmu::load(p).with_context(|| format!("loading {}", p.display()))
+            };
+            let table = fmu_host::cosim::closed_loop(&load(&plant)?, &load(&controller)?, &opts)
+                .with_context(|| {
+                    format!(
+                        "co-simulating {} with {}",
+                        plant.display(),
+                        controller.display()
+                    )
+                })?;
             summary(&table);
             save(&table, csv)?;
         }
@@ -676,11 +833,35 @@ fn run(cli: Cli) -> Result<ExitCode> {
             step,
             set_drive,
             set_arm,
+            controller,
         } => {
+            if controller {
+                let opts = ssp::SspOptions {
+                    start: 0.0,
+                    stop,
+                    step: step.unwrap_or(0.0),
+                    drive_values: set_drive,
+                    arm_values: set_arm,
+                    drive: if drive == "RPDrive" {
+                        "RPSystem".into()
+                    } else {
+                        drive
+                    },
+                };
+                let written = ssp::write_control_ssp(&fmus, &out, &opts)?;
+                println!(
+                    "{}: {} connections, step {} s",
+                    written.path.display(),
+                    written.spec.connections.len(),
+                    number(written.spec.step)
+                );
+                println!("wrote {}", written.path.display());
+                return Ok(ExitCode::SUCCESS);
+            }
             let opts = ssp::SspOptions {
                 start: 0.0,
                 stop,
-                step,
+                step: step.unwrap_or(1e-4),
                 drive_values: set_drive,
                 arm_values: set_arm,
                 drive,

@@ -1,5 +1,7 @@
 //! An SSP 1.0 package (System Structure and Parameterization) of RPDrive + FlexibleArm, or of
-//! RPAxes + FlexibleArm (the whole robot split, [`SspOptions::drive`]).
+//! RPAxes + FlexibleArm (the whole robot split, [`SspOptions::drive`]), or of a plant and
+//! RPController in its loop ([`write_control_ssp`]: connected by name, the step the
+//! controller's sample time).
 //!
 //! The package is a zip archive with `SystemStructure.ssd` at its root and the two FMUs under
 //! `resources/`. The SSD names the two components `drive` and `arm`, declares the connectors the
@@ -130,6 +132,9 @@ pub struct SystemSpec {
     pub stop: f64,
     /// Step [s].
     pub step: f64,
+    /// What the SSD says of itself: the description, the system's name and its description
+    /// (None: the drive and arm's, as [`write_ssd`] states them).
+    pub title: Option<(String, String, String)>,
 }
 
 /// A parameter of `md` with `value`, checked: it must be a parameter (not a calculated one) of
@@ -357,7 +362,202 @@ pub fn system_spec_with(
         start: opts.start,
         stop: opts.stop,
         step: opts.step,
+        title: None,
     })
+}
+
+/// Component name of the plant in a closed-loop package.
+pub const PLANT: &str = "plant";
+/// Component name of RPController.
+pub const CONTROLLER: &str = "controller";
+
+/// The system of a plant (`plant`) and RPController (`controller`, whose inputs and outputs
+/// carry the names of the plant's variables): every controller input connected from the plant
+/// output of its name, every controller output to the plant input of its name, the plant's
+/// values of `opts` (`drive_values`) and the controller's (`arm_values`) bound as parameter
+/// sets, the step the controller's sample time unless `opts.step` says otherwise.
+pub fn control_spec(
+    plant: &ModelDescription,
+    controller: &ModelDescription,
+    opts: &SspOptions,
+) -> Result<SystemSpec> {
+    for md in [plant, controller] {
+        ensure!(
+            md.standard == Standard::Fmi2,
+            "{} is an FMI {} FMU: an SSP 1.0 package holds FMI 2.0 FMUs",
+            md.model_identifier,
+            md.fmi_version
+        );
+    }
+    let reads: Vec<String> = controller
+        .variables
+        .iter()
+        .filter(|v| v.causality == "input")
+        .map(|v| v.name.clone())
+        .collect();
+    let drives: Vec<String> = controller.outputs().map(|v| v.name.clone()).collect();
+    ensure!(
+        !reads.is_empty() && !drives.is_empty(),
+        "{} has no inputs or no outputs to connect",
+        controller.model_identifier
+    );
+    for name in &reads {
+        let v = plant
+            .require(name)
+            .context("the controller reads what the plant lacks")?;
+        ensure!(
+            v.causality == "output",
+            "{name} is no output of {}",
+            plant.model_identifier
+        );
+    }
+    for name in &drives {
+        let v = plant
+            .require(name)
+            .context("the controller drives what the plant lacks")?;
+        ensure!(
+            v.causality == "input",
+            "{name} is no input of {}",
+            plant.model_identifier
+        );
+    }
+    let mut plant_params = Vec::new();
+    for (name, value) in &opts.drive_values {
+        put(&mut plant_params, parameter(plant, name, *value)?);
+    }
+    let mut ctrl_params = Vec::new();
+    for (name, value) in &opts.arm_values {
+        put(&mut ctrl_params, parameter(controller, name, *value)?);
+    }
+    let mut plant_c: Vec<(String, &'static str, VarType)> = Vec::new();
+    let mut ctrl_c: Vec<(String, &'static str, VarType)> = Vec::new();
+    for name in &reads {
+        plant_c.push((name.clone(), "output", VarType::Real));
+        ctrl_c.push((name.clone(), "input", VarType::Real));
+    }
+    for name in &drives {
+        plant_c.push((name.clone(), "input", VarType::Real));
+        ctrl_c.push((name.clone(), "output", VarType::Real));
+    }
+    for name in ["slider.x", "arm.w_tip", "motor.i_q"] {
+        if plant
+            .variable(name)
+            .is_some_and(|v| v.causality == "output")
+            && !plant_c.iter().any(|(n, _, _)| n == name)
+        {
+            plant_c.push((name.into(), "output", VarType::Real));
+        }
+    }
+    for (list, params) in [(&mut plant_c, &plant_params), (&mut ctrl_c, &ctrl_params)] {
+        for p in params {
+            if !list.iter().any(|(n, _, _)| *n == p.name) {
+                list.push((p.name.clone(), "parameter", p.ty));
+            }
+        }
+    }
+    let step = if opts.step > 0.0 {
+        opts.step
+    } else {
+        controller
+            .default_experiment
+            .step
+            .context("the controller states no stepSize")?
+    };
+    ensure!(opts.stop > opts.start, "need stop > start");
+    let source = |id: &str| format!("resources/{id}.fmu");
+    Ok(SystemSpec {
+        components: vec![
+            Component {
+                name: PLANT.into(),
+                source: source(&plant.model_identifier),
+                connectors: plant_c,
+                parameters: plant_params,
+            },
+            Component {
+                name: CONTROLLER.into(),
+                source: source(&controller.model_identifier),
+                connectors: ctrl_c,
+                parameters: ctrl_params,
+            },
+        ],
+        connections: reads
+            .iter()
+            .map(|n| (PLANT.into(), n.clone(), CONTROLLER.into(), n.clone()))
+            .chain(
+                drives
+                    .iter()
+                    .map(|n| (CONTROLLER.into(), n.clone(), PLANT.into(), n.clone())),
+            )
+            .collect(),
+        start: opts.start,
+        stop: opts.stop,
+        step,
+        title: Some((
+            format!(
+                "The RP arm's vibration control: {} in the loop with {}",
+                controller.model_identifier, plant.model_identifier
+            ),
+            "ClosedLoop".into(),
+            format!(
+                "{} drive the controller; its {} drive the plant (connected by name)",
+                reads.join(", "),
+                drives.join(", ")
+            ),
+        )),
+    })
+}
+
+/// Writes the SSP package `out` of the plant `opts.drive` (RPSystem by default in the CLI) and
+/// RPController, both from `fmu_dir` ([`control_spec`]).
+pub fn write_control_ssp(fmu_dir: &Path, out: &Path, opts: &SspOptions) -> Result<SspOutput> {
+    let paths: Vec<PathBuf> = [opts.drive.as_str(), "RPController"]
+        .iter()
+        .map(|id| fmu_dir.join(format!("{id}.fmu")))
+        .collect();
+    for p in &paths {
+        ensure!(p.is_file(), "{} is missing", p.display());
+    }
+    let plant = Fmu::load(&paths[0]).context("loading the plant FMU")?;
+    let controller = Fmu::load(&paths[1]).context("loading the controller FMU")?;
+    let spec = control_spec(plant.model(), controller.model(), opts)?;
+    write_package(out, &spec, &paths)?;
+    Ok(SspOutput {
+        path: out.to_path_buf(),
+        spec,
+        m_residual: 0.0,
+        payload: Vec::new(),
+    })
+}
+
+/// The archive: the SSD of `spec` and the FMUs at `paths` (in the components' order).
+fn write_package(out: &Path, spec: &SystemSpec, paths: &[PathBuf]) -> Result<()> {
+    let ssd = system_structure(spec);
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    let write = || -> Result<()> {
+        let mut zip = ZipWriter::new(BufWriter::new(File::create(out)?));
+        let base = SimpleFileOptions::default()
+            .last_modified_time(DateTime::default())
+            .unix_permissions(0o644);
+        zip.start_file(
+            SSD_ENTRY,
+            base.compression_method(CompressionMethod::Deflated),
+        )?;
+        zip.write_all(ssd.as_bytes())?;
+        for (c, p) in spec.components.iter().zip(paths) {
+            let bytes = std::fs::read(p).with_context(|| format!("reading {}", p.display()))?;
+            // An FMU is compressed already: store it.
+            zip.start_file(
+                c.source.as_str(),
+                base.compression_method(CompressionMethod::Stored),
+            )?;
+            zip.write_all(&bytes)?;
+        }
+        zip.finish()?.flush()?;
+        Ok(())
+    };
+    write().with_context(|| format!("writing {}", out.display()))
 }
 
 fn type_element(ty: VarType, prefix: &str) -> String {
@@ -416,7 +616,9 @@ fn write_ssd(doc: &mut Doc, spec: &SystemSpec) -> std::io::Result<()> {
         .components
         .first()
         .is_some_and(|c| c.source.ends_with("RPAxes.fmu"));
-    let (description, system, coupling) = if robot {
+    let (description, system, coupling) = if let Some((d, s, c)) = &spec.title {
+        (d.as_str(), s.as_str(), c.as_str())
+    } else if robot {
         (
             "The whole RP robot: RPAxes (both motors, the turning frame, the screw, the slider) coupled with FlexibleArm",
             "AxesAndArm",
@@ -575,33 +777,7 @@ pub fn write_ssp(fmu_dir: &Path, out: &Path, opts: &SspOptions) -> Result<SspOut
         .context("reading the arm's rigid share")?;
     let m_residual = payload[0].1;
     let spec = system_spec_with(drive.model(), arm.model(), &coupling, &payload, opts)?;
-    let ssd = system_structure(&spec);
-    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-    }
-    let write = || -> Result<()> {
-        let mut zip = ZipWriter::new(BufWriter::new(File::create(out)?));
-        let base = SimpleFileOptions::default()
-            .last_modified_time(DateTime::default())
-            .unix_permissions(0o644);
-        zip.start_file(
-            SSD_ENTRY,
-            base.compression_method(CompressionMethod::Deflated),
-        )?;
-        zip.write_all(ssd.as_bytes())?;
-        for (c, p) in spec.components.iter().zip(&paths) {
-            let bytes = std::fs::read(p).with_context(|| format!("reading {}", p.display()))?;
-            // An FMU is compressed already: store it.
-            zip.start_file(
-                c.source.as_str(),
-                base.compression_method(CompressionMethod::Stored),
-            )?;
-            zip.write_all(&bytes)?;
-        }
-        zip.finish()?.flush()?;
-        Ok(())
-    };
-    write().with_context(|| format!("writing {}", out.display()))?;
+    write_package(out, &spec, &paths)?;
     Ok(SspOutput {
         path: out.to_path_buf(),
         spec,

@@ -64,6 +64,23 @@ impl Fmu {
         Instance::new(&self.shared, name, &self.shared.model.token, logging)
     }
 
+    /// [`Fmu::instantiate`] with FMI 3.0's eventModeUsed = `event_mode` (the host then drives
+    /// Event Mode: input clocks, the events the FMU reports); FMI 2.0 ignores it.
+    pub fn instantiate_with_events(
+        &self,
+        name: &str,
+        logging: bool,
+        event_mode: bool,
+    ) -> Result<Instance> {
+        Instance::new_with_events(
+            &self.shared,
+            name,
+            &self.shared.model.token,
+            logging,
+            event_mode,
+        )
+    }
+
     /// [`Fmu::instantiate`] with a given GUID or instantiation token (to test that a wrong
     /// one is refused).
     pub fn instantiate_with(&self, name: &str, token: &str, logging: bool) -> Result<Instance> {

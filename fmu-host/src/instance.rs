@@ -13,8 +13,10 @@
 //!   call says why, as an FMI 2.0 FMU does with logging off (FMI 3.0's `loggingOn = false`
 //!   forbids every message).
 //!
-//! The host instantiates with eventModeUsed and earlyReturnAllowed false and no intermediate
-//! update: it drives Step Mode only, like FMPy's default.
+//! The host instantiates with earlyReturnAllowed false and no intermediate update, and with
+//! eventModeUsed false (Step Mode only, like FMPy's default) unless asked for Event Mode
+//! ([`Instance::new_with_events`]): then it enters Event Mode itself to set input clocks
+//! ([`Instance::clock_tick`]).
 
 use super::description::{Element, ModelDescription, VarType};
 use super::library::{Api, Api2, Api3, Shared};
@@ -111,6 +113,10 @@ pub struct Instance {
     _callbacks: Option<Box<fmi2CallbackFunctions>>,
     experiment: Experiment,
     last_step: StepEnd,
+    /// FMI 3.0: instantiated with eventModeUsed (ExitInitializationMode leads to Event Mode).
+    event_mode: bool,
+    /// FMI 3.0 with event mode: the instance is in Event Mode now.
+    in_event_mode: bool,
 }
 
 /// `Option<f64>` as FMI passes it: (defined, value).
@@ -127,6 +133,19 @@ impl Instance {
         token: &str,
         logging: bool,
     ) -> Result<Instance> {
+        Self::new_with_events(shared, name, token, logging, false)
+    }
+
+    /// [`Instance::new`], for FMI 3.0 with eventModeUsed = `event_mode` (ignored for FMI 2.0,
+    /// which has no Event Mode in co-simulation).
+    pub(super) fn new_with_events(
+        shared: &Arc<Shared>,
+        name: &str,
+        token: &str,
+        logging: bool,
+        event_mode: bool,
+    ) -> Result<Instance> {
+        let event_mode = event_mode && shared.model.standard == Standard::Fmi3;
         let sink = Box::new(LogSink::new(name, logging));
         let env = &*sink as *const LogSink as *mut c_void;
         let c_name = CString::new(name).context("the instance name contains NUL")?;
@@ -184,7 +203,7 @@ impl Instance {
                         resources,
                         fmi3False,
                         if logging_on { fmi3True } else { fmi3False },
-                        fmi3False,
+                        if event_mode { fmi3True } else { fmi3False },
                         fmi3False,
                         std::ptr::null(),
                         0,
@@ -218,6 +237,8 @@ impl Instance {
             _callbacks: callbacks,
             experiment: Experiment::default(),
             last_step: StepEnd::default(),
+            event_mode,
+            in_event_mode: false,
         };
         if !status_categories.is_empty() {
             let names: Vec<&str> = status_categories.iter().map(String::as_str).collect();
@@ -441,8 +462,92 @@ impl Instance {
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
         match &self.shared.api {
             Api::Fmi2(a) => self.simple("fmi2ExitInitializationMode", a.exit_initialization_mode),
-            Api::Fmi3(a) => self.simple("fmi3ExitInitializationMode", a.exit_initialization_mode),
+            Api::Fmi3(a) => {
+                self.simple("fmi3ExitInitializationMode", a.exit_initialization_mode)?;
+                // With eventModeUsed the FMU is in Event Mode now (FMI 3.0 §4.2).
+                self.in_event_mode = self.event_mode;
+                if self.event_mode {
+                    self.update_discrete_states()?;
+                }
+                Ok(())
+            }
         }
+    }
+
+    /// FMI 3.0 with Event Mode: fmi3UpdateDiscreteStates until no further update is needed.
+    fn update_discrete_states(&mut self) -> Result<()> {
+        let Some(a) = self.api3() else {
+            bail!("FMI 2.0 co-simulation has no Event Mode");
+        };
+        let f = a.update_discrete_states;
+        for _ in 0..100 {
+            let (mut again, mut terminate, mut nominals, mut values, mut defined) =
+                (fmi3False, fmi3False, fmi3False, fmi3False, fmi3False);
+            let mut next = 0.0;
+            // SAFETY: ptr is live; the six out-pointers are valid slots for the call.
+            self.call(
+                || "fmi3UpdateDiscreteStates".to_string(),
+                || unsafe {
+                    f(
+                        self.ptr,
+                        &mut again,
+                        &mut terminate,
+                        &mut nominals,
+                        &mut values,
+                        &mut defined,
+                        &mut next,
+                    )
+                },
+            )?;
+            ensure!(
+                terminate == fmi3False,
+                "fmi3UpdateDiscreteStates asked to terminate the simulation"
+            );
+            if again == fmi3False {
+                return Ok(());
+            }
+        }
+        bail!("fmi3UpdateDiscreteStates still asks for an update after 100 iterations")
+    }
+
+    /// FMI 3.0 with Event Mode: enters Event Mode if the instance is in Step Mode.
+    fn ensure_event_mode(&mut self) -> Result<()> {
+        ensure!(
+            self.event_mode,
+            "{} was not instantiated with eventModeUsed: no Event Mode",
+            self.name
+        );
+        if !self.in_event_mode {
+            let f = self.api3().map(|a| a.enter_event_mode);
+            if let Some(f) = f {
+                self.simple("fmi3EnterEventMode", f)?;
+            }
+            self.in_event_mode = true;
+        }
+        Ok(())
+    }
+
+    /// FMI 3.0 with Event Mode: one tick of the input clock `clock` (a value reference): Event
+    /// Mode, fmi3SetClock active, the fmi3UpdateDiscreteStates loop; the instance stays in
+    /// Event Mode (its outputs reflect the tick) until the next [`Instance::do_step`].
+    pub fn clock_tick(&mut self, clock: u32) -> Result<()> {
+        self.ensure_event_mode()?;
+        let f = self
+            .api3()
+            .map(|a| a.set_clock)
+            .ok_or_else(|| anyhow!("FMI 2.0 has no clocks"))?;
+        let (vr, active) = ([clock], [fmi3True]);
+        // SAFETY: ptr is live; vr and active hold one element each for the call.
+        self.call(
+            || format!("fmi3SetClock([{clock}], [true])"),
+            || unsafe { f(self.ptr, vr.as_ptr(), 1, active.as_ptr()) },
+        )?;
+        self.update_discrete_states()
+    }
+
+    /// Whether the instance was made with eventModeUsed (FMI 3.0).
+    pub fn uses_event_mode(&self) -> bool {
+        self.event_mode
     }
 
     /// fmi2Terminate or fmi3Terminate.
@@ -464,18 +569,28 @@ impl Instance {
     /// fmi2DoStep or fmi3DoStep from `t` over `h`; earlier states may be discarded. An FMI 3.0
     /// FMU that asks to terminate the simulation, or returns early (which the host does not
     /// allow), fails the step.
+    ///
+    /// With Event Mode (FMI 3.0, [`Instance::new_with_events`]) the step leaves Event Mode
+    /// first, and an event the step reports is handled at once (Event Mode and the
+    /// fmi3UpdateDiscreteStates loop).
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<()> {
-        match &self.shared.api {
+        let event = match &self.shared.api {
             Api::Fmi2(a) => {
                 let f = a.do_step;
                 // SAFETY: ptr is live; the arguments are plain values.
                 self.call(
                     || format!("fmi2DoStep(t = {t}, h = {h})"),
                     || unsafe { f(self.ptr, t, h, fmi2True) },
-                )
+                )?;
+                false
             }
             Api::Fmi3(a) => {
                 let f = a.do_step;
+                if self.in_event_mode {
+                    let enter = a.enter_step_mode;
+                    self.simple("fmi3EnterStepMode", enter)?;
+                    self.in_event_mode = false;
+                }
                 let (mut event, mut terminate, mut early) = (fmi3False, fmi3False, fmi3False);
                 let mut last = t;
                 // SAFETY: ptr is live; the four out-pointers are valid slots for the call.
@@ -508,9 +623,14 @@ impl Instance {
                     "fmi3DoStep(t = {t}, h = {h}) returned early at t = {last}, which the host \
                      did not allow"
                 );
-                Ok(())
+                event != fmi3False
             }
+        };
+        if event && self.event_mode {
+            self.ensure_event_mode()?;
+            self.update_discrete_states()?;
         }
+        Ok(())
     }
 
     /// Reads `n` serialized values of `vrs` with `getter`.

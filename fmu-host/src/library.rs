@@ -82,6 +82,10 @@ api! {
     set_boolean: fmi3SetBooleanTYPE = "fmi3SetBoolean",
     do_step: fmi3DoStepTYPE = "fmi3DoStep",
     get_directional_derivative: fmi3GetDirectionalDerivativeTYPE = "fmi3GetDirectionalDerivative",
+    enter_event_mode: fmi3EnterEventModeTYPE = "fmi3EnterEventMode",
+    enter_step_mode: fmi3EnterStepModeTYPE = "fmi3EnterStepMode",
+    update_discrete_states: fmi3UpdateDiscreteStatesTYPE = "fmi3UpdateDiscreteStates",
+    set_clock: fmi3SetClockTYPE = "fmi3SetClock",
 }
 
 /// The functions of one loaded binary, by its standard.

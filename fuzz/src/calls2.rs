@@ -243,7 +243,9 @@ impl Run {
     /// The FMU's time, read white-box: only to draw communication points near it.
     fn now(&self) -> f64 {
         // SAFETY: `c` is a live instance made by fmi2Instantiate.
-        unsafe { &*(self.c as *const Instance) }.simulation().t()
+        unsafe { &*(self.c as *const Instance) }
+            .simulation()
+            .map_or(f64::NAN, |s| s.t())
     }
 
     fn nx(&self) -> usize {

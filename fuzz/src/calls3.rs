@@ -435,7 +435,9 @@ impl Run {
 
     fn now(&self) -> f64 {
         // SAFETY: `c` is a live instance made by fmi3Instantiate*.
-        unsafe { &*(self.c as *const Instance) }.simulation().t()
+        unsafe { &*(self.c as *const Instance) }
+            .simulation()
+            .map_or(f64::NAN, |s| s.t())
     }
 
     fn nx(&self) -> usize {

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{f2e7762d-0e93-d551-ee41-f4e3bbf1caa0}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="FlexibleArm" instantiationToken="{234c57e9-32ae-6c17-7f95-25ce3c22a70e}" description="Flexible cantilever arm (clamped-free Euler-Bernoulli beam, modal) driven by its base acceleration, on a base that may turn" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="FlexibleArm" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -121,20 +121,26 @@
     <Float64 name="arm.I_xa" valueReference="521" description="State-dependent inertia q.H q / 2 coupling a_x and alpha (connect to RPAxes&apos;s payload.I_xa)" causality="output" variability="continuous" unit="kg.m"/>
     <Float64 name="arm.I_ya" valueReference="522" description="State-dependent inertia Gamma.q - Lambda.H q coupling a_y and alpha (connect to RPAxes&apos;s payload.I_ya)" causality="output" variability="continuous" unit="kg.m"/>
     <Float64 name="arm.I_aa" valueReference="523" description="State-dependent rotary inertia q.(I - G) q (connect to RPAxes&apos;s payload.I_aa)" causality="output" variability="continuous" unit="kg.m2"/>
+    <Float64 name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed" unit="kg" min="0" max="15" start="0"/>
+    <Float64 name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
-    <Output valueReference="230" dependencies="250 260 477" dependenciesKind="dependent dependent fixed"/>
-    <Output valueReference="517" dependencies="250 260 477" dependenciesKind="dependent dependent fixed"/>
-    <Output valueReference="518" dependencies="250 260 477" dependenciesKind="dependent dependent fixed"/>
+    <Output valueReference="230" dependencies="250 260 477 701" dependenciesKind="dependent dependent fixed fixed"/>
+    <Output valueReference="517" dependencies="250 260 477 701" dependenciesKind="dependent dependent fixed fixed"/>
+    <Output valueReference="518" dependencies="250 260 477 701" dependenciesKind="dependent dependent fixed fixed"/>
     <Output valueReference="519" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="520" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="521" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="522" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="523" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="710" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="711" dependencies="105 250 260 476 477 478 701" dependenciesKind="fixed dependent dependent fixed fixed fixed fixed"/>
     <ContinuousStateDerivative valueReference="309" dependencies="260" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="315" dependencies="105 250 260 476 477 478" dependenciesKind="fixed dependent dependent fixed fixed fixed"/>
+    <ContinuousStateDerivative valueReference="315" dependencies="105 250 260 476 477 478 701" dependenciesKind="fixed dependent dependent fixed fixed fixed fixed"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="62"/>
@@ -154,5 +160,7 @@
     <InitialUnknown valueReference="521"/>
     <InitialUnknown valueReference="522"/>
     <InitialUnknown valueReference="523"/>
+    <InitialUnknown valueReference="710"/>
+    <InitialUnknown valueReference="711"/>
   </ModelStructure>
 </fmiModelDescription>

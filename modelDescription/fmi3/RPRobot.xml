@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{1eac70be-03ae-2c3d-bb86-c9908df66019}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{5b43c992-9bfb-d4f6-448c-407f16e2e7bc}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -355,6 +355,12 @@
     <Float64 name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="A"/>
+    <Float64 name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed" unit="kg" min="0" max="15" start="0"/>
+    <Float64 name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous" unit="A" start="0"/>
+    <Float64 name="rot.servo.i_q_ff" valueReference="703" description="q current added to motor 1&apos;s speed-loop output (rot.supply.mode servo)" causality="input" variability="continuous" unit="A" start="0"/>
+    <Float64 name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -365,19 +371,19 @@
     <Output valueReference="205" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="206" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="207" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="208" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="209" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="208" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="209" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="210" dependencies="210" dependenciesKind="dependent"/>
     <Output valueReference="211" dependencies="211" dependenciesKind="dependent"/>
-    <Output valueReference="212" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="212" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="213" dependencies="106" dependenciesKind="fixed"/>
     <Output valueReference="214" dependencies="106 210" dependenciesKind="fixed dependent"/>
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
-    <Output valueReference="230" dependencies="250 260 501" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="230" dependencies="250 260 501 701" dependenciesKind="dependent dependent dependent fixed"/>
     <Output valueReference="500" dependencies="500" dependenciesKind="dependent"/>
     <Output valueReference="501" dependencies="501" dependenciesKind="dependent"/>
-    <Output valueReference="502" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="502" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="503" dependencies="501" dependenciesKind="dependent"/>
     <Output valueReference="504" dependencies="500" dependenciesKind="dependent"/>
     <Output valueReference="505" dependencies="505" dependenciesKind="dependent"/>
@@ -386,14 +392,14 @@
     <Output valueReference="508" dependencies="500 505 506" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="509" dependencies="500 505 506" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="510" dependencies="500 505 506" dependenciesKind="dependent dependent dependent"/>
-    <Output valueReference="511" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="512" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="511" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="512" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="513" dependencies="473" dependenciesKind="fixed"/>
     <Output valueReference="514" dependencies="473 500" dependenciesKind="fixed dependent"/>
-    <Output valueReference="515" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="516" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="517" dependencies="250 260 501" dependenciesKind="dependent dependent dependent"/>
-    <Output valueReference="518" dependencies="250 260 501" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="515" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="516" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="517" dependencies="250 260 501 701" dependenciesKind="dependent dependent dependent fixed"/>
+    <Output valueReference="518" dependencies="250 260 501 701" dependenciesKind="dependent dependent dependent fixed"/>
     <Output valueReference="519" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="520" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="521" dependencies="250" dependenciesKind="dependent"/>
@@ -401,23 +407,25 @@
     <Output valueReference="523" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="524" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="525" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="710" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="711" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="303" dependencies="119 200 202 203 210 240" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="304" dependencies="211" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="305" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="306" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="307" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="305" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="306" dependencies="106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="307" dependencies="106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="308" dependencies="106 107 200 210 240" dependenciesKind="fixed fixed dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="309" dependencies="260" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="315" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="321" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="322" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="315" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="321" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="322" dependencies="470 471 472 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="323" dependencies="501" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="324" dependencies="104 210 211 240 250 260 500 501 505 506" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="325" dependencies="473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="326" dependencies="473 474 475 500 501 505 506 530 531 532" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="324" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="325" dependencies="473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="326" dependencies="473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="327" dependencies="473 474 500 501" dependenciesKind="fixed fixed dependent dependent"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
@@ -509,5 +517,7 @@
     <InitialUnknown valueReference="530"/>
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
+    <InitialUnknown valueReference="710"/>
+    <InitialUnknown valueReference="711"/>
   </ModelStructure>
 </fmiModelDescription>

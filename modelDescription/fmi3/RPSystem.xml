@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{e25c896c-d635-92c9-3313-6f3ff7716438}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPSystem" instantiationToken="{0945d0ad-32a3-e030-4a4c-17cbe1ca1921}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPSystem" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -266,6 +266,11 @@
     <Float64 name="der(arm.qd)" valueReference="315" description="Time derivatives of arm.qd" causality="local" variability="continuous" unit="sqrt(kg).m/s2" derivative="260">
       <Dimension start="6"/>
     </Float64>
+    <Float64 name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed" unit="kg" min="0" max="15" start="0"/>
+    <Float64 name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous" unit="A" start="0"/>
+    <Float64 name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous" unit="1"/>
+    <Float64 name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous" unit="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200" dependencies="200" dependenciesKind="dependent"/>
@@ -276,27 +281,29 @@
     <Output valueReference="205" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="206" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
     <Output valueReference="207" dependencies="202 203 210 240" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="208" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="209" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="208" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="209" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="210" dependencies="210" dependenciesKind="dependent"/>
     <Output valueReference="211" dependencies="211" dependenciesKind="dependent"/>
-    <Output valueReference="212" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
+    <Output valueReference="212" dependencies="104 211 240 250 260 701" dependenciesKind="fixed dependent dependent dependent dependent fixed"/>
     <Output valueReference="213" dependencies="106" dependenciesKind="fixed"/>
     <Output valueReference="214" dependencies="106 210" dependenciesKind="fixed dependent"/>
     <Output valueReference="220" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="221" dependencies="250" dependenciesKind="dependent"/>
-    <Output valueReference="230" dependencies="250 260" dependenciesKind="dependent dependent"/>
-    <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="230" dependencies="250 260 701" dependenciesKind="dependent dependent fixed"/>
+    <Output valueReference="710" dependencies="250" dependenciesKind="dependent"/>
+    <Output valueReference="711" dependencies="104 211 240 250 260 701" dependenciesKind="fixed dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="301" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="302" dependencies="200 211" dependenciesKind="dependent dependent"/>
     <ContinuousStateDerivative valueReference="303" dependencies="119 200 202 203 210 240" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="304" dependencies="211" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="305" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="306" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="307" dependencies="106 107 108 200 202 203 210 240 241 242 243" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="305" dependencies="104 211 240 250 260 701" dependenciesKind="fixed dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="306" dependencies="106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <ContinuousStateDerivative valueReference="307" dependencies="106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="308" dependencies="106 107 200 210 240" dependenciesKind="fixed fixed dependent dependent dependent"/>
     <ContinuousStateDerivative valueReference="309" dependencies="260" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="315" dependencies="104 211 240 250 260" dependenciesKind="fixed dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="315" dependencies="104 211 240 250 260 701" dependenciesKind="fixed dependent dependent dependent dependent fixed"/>
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="62"/>
@@ -342,5 +349,7 @@
     <InitialUnknown valueReference="308"/>
     <InitialUnknown valueReference="309"/>
     <InitialUnknown valueReference="315"/>
+    <InitialUnknown valueReference="710"/>
+    <InitialUnknown valueReference="711"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -20,7 +20,7 @@ pub struct Capabilities {
     pub provides_directional_derivative: bool,
 }
 
-/// The co-simulation capabilities of every model.
+/// The co-simulation capabilities of the plant models ([`co_simulation`] gives each model's).
 pub const CO_SIMULATION: Capabilities = Capabilities {
     can_handle_variable_communication_step_size: true,
     // fmi2SetRealInputDerivatives: inputs follow their Taylor polynomial inside DoStep.
@@ -36,6 +36,26 @@ pub const CO_SIMULATION: Capabilities = Capabilities {
     provides_directional_derivative: true,
 };
 
+/// The co-simulation capabilities of `kind`: the plant models' [`CO_SIMULATION`]; RPController
+/// samples its inputs as they are set and its outputs are piecewise constant, so it neither
+/// interpolates inputs nor serves output derivatives.
+pub fn co_simulation(kind: ModelKind) -> Capabilities {
+    if kind.is_controller() {
+        Capabilities {
+            can_interpolate_inputs: false,
+            max_output_derivative_order: 0,
+            ..CO_SIMULATION
+        }
+    } else {
+        CO_SIMULATION
+    }
+}
+
+/// The model-exchange capabilities of `kind` (None: RPController is co-simulation only).
+pub fn model_exchange(kind: ModelKind) -> Option<ModelExchangeCapabilities> {
+    (!kind.is_controller()).then_some(MODEL_EXCHANGE)
+}
+
 /// Model-exchange capability flags (`<ModelExchange>` attributes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ModelExchangeCapabilities {
@@ -47,7 +67,7 @@ pub struct ModelExchangeCapabilities {
     pub provides_directional_derivative: bool,
 }
 
-/// The model-exchange capabilities of every model.
+/// The model-exchange capabilities of the plant models.
 pub const MODEL_EXCHANGE: ModelExchangeCapabilities = ModelExchangeCapabilities {
     // There are no step events.
     completed_integrator_step_not_needed: true,
@@ -82,8 +102,15 @@ pub const GENERATION_TOOL: &str = concat!("rp-fmu ", env!("CARGO_PKG_VERSION"), 
 /// The GUID of `kind`: a 128-bit FNV-1a hash of everything the model description states
 /// (identifier, version, capabilities, units, types, every variable), so that any change of
 /// the interface changes the GUID.
+///
+/// RPController's states its design (its variables' start values are the matrices), so it is
+/// computed apart, on first use, from the design the process runs.
 pub fn guid(kind: ModelKind) -> String {
     static GUIDS: std::sync::OnceLock<[String; 5]> = std::sync::OnceLock::new();
+    static CONTROLLER: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    if kind.is_controller() {
+        return CONTROLLER.get_or_init(|| compute_guid(kind)).clone();
+    }
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     GUIDS.get_or_init(|| ModelKind::ALL.map(compute_guid))[i].clone()
 }
@@ -95,11 +122,14 @@ fn compute_guid(kind: ModelKind) -> String {
         "{}|{}|{:?}|{:?}|{:?}|",
         kind.identifier(),
         VERSION,
-        CO_SIMULATION,
-        MODEL_EXCHANGE,
+        co_simulation(kind),
+        model_exchange(kind).unwrap_or(MODEL_EXCHANGE),
         LOG_CATEGORIES
     );
-    crate::fmu::describe_shared(&mut text);
+    if kind.is_controller() {
+        text.push_str("no model exchange|");
+    }
+    crate::fmu::describe_shared(&mut text, kind);
     for v in variables::variables(kind) {
         let _ = write!(text, "{v:?}{:?}|", v.start());
     }

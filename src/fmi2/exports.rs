@@ -12,7 +12,7 @@ use crate::fmu::ffi::{
     c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
     slice_mut,
 };
-use crate::variables::{ModelKind, Type};
+use crate::variables::Type;
 use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -85,12 +85,6 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// The model whose GUID is `guid`.
-fn model_for_guid(guid: &str) -> Option<ModelKind> {
-    ModelKind::ALL
-        .into_iter()
-        .find(|k| description::guid(*k) == guid)
-}
-
 /// Decodes a resource location URI to a path. Accepts `file:///abs`, `file:/abs` and
 /// `file://localhost/abs`, with percent-escapes.
 pub fn resource_path(uri: &str) -> Result<String, String> {
@@ -166,15 +160,19 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(guid_str) = guid_str else {
             return error("the GUID is NULL or not UTF-8");
         };
-        let Some(kind) = model_for_guid(guid_str) else {
-            let known: Vec<String> = ModelKind::ALL
-                .iter()
-                .map(|k| format!("{} {}", k.identifier(), description::guid(*k)))
-                .collect();
-            return error(&format!(
-                "GUID {guid_str} is not one of this library's models ({})",
-                known.join(", ")
-            ));
+        // RPController's design comes from its resources: a location that does not parse
+        // leaves the plant models as they are (a warning below) and the controller on its
+        // built-in design.
+        let resource_dir = resources
+            .filter(|r| !r.is_empty())
+            .and_then(|r| resource_path(r).ok());
+        let kind = match crate::fmu::controller::model_for_token(
+            guid_str,
+            resource_dir.as_deref().map(std::path::Path::new),
+            description::guid,
+        ) {
+            Ok(kind) => kind,
+            Err(e) => return error(&format!("GUID {e}")),
         };
         if let Some(served) = crate::fmu::library::served_model().filter(|m| *m != kind) {
             return error(&format!(
@@ -186,6 +184,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         }
         let model_exchange = match fmu_type {
             fmi2CoSimulation => false,
+            fmi2ModelExchange if kind.is_controller() => {
+                return error("RPController is co-simulation only: it declares no ModelExchange")
+            }
             fmi2ModelExchange => true,
             other => {
                 return error(&format!(
@@ -203,8 +204,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(i) => i,
             Err(e) => return error(&e),
         };
-        // The models need no resources: a location that does not parse is worth a warning,
-        // not a refusal.
+        // The plant models need no resources: a location that does not parse is worth a
+        // warning, not a refusal.
         if resources.is_none() && !resource_location.is_null() {
             inst.warn(
                 "fmi2Instantiate",

@@ -10,7 +10,7 @@ use super::logger::{Category, Logger};
 use crate::fmu::core::wrong_type;
 use crate::fmu::serial::Interface;
 use crate::fmu::store::{Framing, Snapshot, Store};
-use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
+use crate::fmu::{check_call, CallSite, Engine, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{ModelKind, Type, Variable};
 use fmi_sys::fmi2::*;
@@ -164,7 +164,7 @@ pub struct Instance {
     model_exchange: bool,
     pub(crate) logger: Logger,
     state: State,
-    core: Core,
+    core: Engine,
     /// The FMU states this instance handed out.
     saved: Store<Snapshot<State>>,
     /// A warning was logged during the current call.
@@ -178,7 +178,7 @@ impl Instance {
             model_exchange,
             logger,
             state: State::Instantiated,
-            core: Core::new(kind)?,
+            core: Engine::new(kind)?,
             saved: Store::default(),
             warned: false,
         })
@@ -194,8 +194,8 @@ impl Instance {
         self.state
     }
 
-    /// The simulation (for tests and debugging).
-    pub fn simulation(&self) -> &Simulation {
+    /// The plant's simulation (for tests and debugging; None for the controller).
+    pub fn simulation(&self) -> Option<&Simulation> {
         self.core.simulation()
     }
 
@@ -295,7 +295,7 @@ impl Instance {
 
     /// fmi2Reset: back to the state after fmi2Instantiate (debug-logging settings kept).
     pub fn reset(&mut self) -> CallResult {
-        self.core = Core::new(self.kind()).map_err(Fail::error)?;
+        self.core = Engine::new(self.kind()).map_err(Fail::error)?;
         self.state = State::Instantiated;
         Ok(())
     }
@@ -343,11 +343,7 @@ impl Instance {
         let t_end = self.core.check_step(t, h)?;
         let result = self.core.advance(t_end, false);
         self.debug(Category::Solver, || {
-            format!(
-                "t = {}: {:?}",
-                self.core.time(),
-                self.core.simulation().stats()
-            )
+            format!("t = {}: {}", self.core.time(), self.core.stats())
         });
         if result.is_err() {
             self.state = State::StepFailed;
@@ -481,7 +477,7 @@ impl Instance {
     // -- Model exchange ---------------------------------------------------------------------
 
     /// The shared core, for the model-exchange calls that need nothing of FMI 2.0.
-    pub fn core(&mut self) -> &mut Core {
+    pub fn core(&mut self) -> &mut Engine {
         &mut self.core
     }
 

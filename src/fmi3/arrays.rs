@@ -1,7 +1,9 @@
 //! The FMI 3.0 view of the variable table: the rows `name[1]`…`name[6]` of one quantity form
 //! one Float64 array `name` of fixed dimension [`MAX_MODES`] (elements beyond `arm.n_modes`
-//! read 0, as in FMI 2.0), whose value reference is its first element's. Every other row is a
-//! scalar of its own. Values of an array are serialized element by element.
+//! read 0, as in FMI 2.0), whose value reference is its first element's; RPController's rows
+//! `controller.A[i,j]` form two-dimensional arrays the same way, of the design's sizes. Every
+//! other row is a scalar of its own. Values of an array are serialized element by element,
+//! row-major.
 //!
 //! The dimension is fixed rather than a structural parameter `arm.n_modes` because FMPy 0.3.32
 //! sets structural parameters in Instantiated (not Configuration Mode, as FMI 3.0 requires)
@@ -24,6 +26,10 @@ pub struct Variable3 {
     pub elements: Vec<&'static Variable>,
     /// Whether it is declared with a `<Dimension>`.
     pub array: bool,
+    /// Its dimensions (one `<Dimension>` each; empty for a scalar): [`DIMENSION`] for the
+    /// modes' arrays, (n, n), (n, inputs), (outputs, n) and (n) for RPController's matrices
+    /// and state. Elements are serialized row-major (the last index fastest), as FMI 3.0 says.
+    pub dims: Vec<usize>,
 }
 
 impl Variable3 {
@@ -33,12 +39,16 @@ impl Variable3 {
     }
 }
 
-/// The name of the array a row belongs to and its 0-based element index, if it is an element.
-fn split(name: &str) -> Option<(String, usize)> {
+/// The name of the array a row belongs to and its 1-based indices (`x[2]`, `A[1,3]`), if it is
+/// an element.
+fn split(name: &str) -> Option<(String, Vec<usize>)> {
     let open = name.find('[')?;
     let close = open + name[open..].find(']')?;
-    let k: usize = name[open + 1..close].parse().ok()?;
-    Some((format!("{}{}", &name[..open], &name[close + 1..]), k - 1))
+    let idx: Option<Vec<usize>> = name[open + 1..close]
+        .split(',')
+        .map(|k| k.trim().parse().ok().filter(|k| *k >= 1))
+        .collect();
+    Some((format!("{}{}", &name[..open], &name[close + 1..]), idx?))
 }
 
 fn array_description(name: &str) -> Option<&'static str> {
@@ -49,6 +59,10 @@ fn array_description(name: &str) -> Option<&'static str> {
         "arm.qd" => "Modal velocities [sqrt(kg) m/s] (continuous states)",
         "der(arm.q)" => "Time derivatives of arm.q",
         "der(arm.qd)" => "Time derivatives of arm.qd",
+        "controller.A" => "State matrix A of x[k+1] = A x[k] + B y[k] (n x n)",
+        "controller.B" => "Input matrix B of x[k+1] = A x[k] + B y[k] (n x inputs)",
+        "controller.C" => "Output matrix C of u[k] = C x[k] (outputs x n)",
+        "controller.x" => "Controller state (discrete; changes at the samples)",
         _ => return None,
     })
 }
@@ -57,13 +71,16 @@ fn build(kind: ModelKind) -> Vec<Variable3> {
     let mut out: Vec<Variable3> = Vec::new();
     for v in variables::variables(kind) {
         match split(&v.name) {
-            Some((name, k)) if k > 0 => {
+            Some((name, idx)) if idx.iter().any(|k| *k > 1) => {
                 let a = out.iter_mut().find(|a| a.name == name);
                 if let Some(a) = a {
                     a.elements.push(v);
+                    for (d, k) in a.dims.iter_mut().zip(&idx) {
+                        *d = (*d).max(*k);
+                    }
                 }
             }
-            Some((name, _)) => out.push(Variable3 {
+            Some((name, idx)) => out.push(Variable3 {
                 vr: v.vr,
                 description: array_description(&name)
                     .unwrap_or(&v.description)
@@ -71,6 +88,7 @@ fn build(kind: ModelKind) -> Vec<Variable3> {
                 name,
                 elements: vec![v],
                 array: true,
+                dims: vec![1; idx.len()],
             }),
             None => out.push(Variable3 {
                 vr: v.vr,
@@ -78,6 +96,7 @@ fn build(kind: ModelKind) -> Vec<Variable3> {
                 description: v.description.clone(),
                 elements: vec![v],
                 array: false,
+                dims: Vec::new(),
             }),
         }
     }
@@ -94,18 +113,22 @@ pub fn variables3(kind: ModelKind) -> &'static [Variable3] {
 /// once, together, so that the first lookup allocates nothing (tests/alloc.rs).
 #[allow(clippy::type_complexity)]
 fn tables(kind: ModelKind) -> &'static (Vec<Variable3>, Vec<Option<usize>>) {
+    fn indexed(kind: ModelKind) -> (Vec<Variable3>, Vec<Option<usize>>) {
+        let vars = build(kind);
+        let max = vars.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
+        let mut index = vec![None; max + 1];
+        for (i, v) in vars.iter().enumerate() {
+            index[v.vr as usize] = Some(i);
+        }
+        (vars, index)
+    }
     static ALL: OnceLock<[(Vec<Variable3>, Vec<Option<usize>>); 5]> = OnceLock::new();
-    let all = ALL.get_or_init(|| {
-        ModelKind::ALL.map(|k| {
-            let vars = build(k);
-            let max = vars.iter().map(|v| v.vr).max().unwrap_or(0) as usize;
-            let mut index = vec![None; max + 1];
-            for (i, v) in vars.iter().enumerate() {
-                index[v.vr as usize] = Some(i);
-            }
-            (vars, index)
-        })
-    });
+    // RPController's table follows its design: made apart, on first use.
+    static CONTROLLER: OnceLock<(Vec<Variable3>, Vec<Option<usize>>)> = OnceLock::new();
+    if kind.is_controller() {
+        return CONTROLLER.get_or_init(|| indexed(kind));
+    }
+    let all = ALL.get_or_init(|| ModelKind::ALL.map(indexed));
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     &all[i]
 }
@@ -135,5 +158,5 @@ pub fn type_name(ty: Type) -> &'static str {
     }
 }
 
-/// Every array has this many elements.
+/// The modes' arrays have this many elements.
 pub const DIMENSION: usize = MAX_MODES;

@@ -26,7 +26,8 @@ pub struct Capabilities {
     pub needs_completed_integrator_step: bool,
 }
 
-/// The capabilities of every model, both interfaces.
+/// The capabilities of the plant models, both interfaces ([`capabilities`] gives each
+/// model's).
 pub const CAPABILITIES: Capabilities = Capabilities {
     can_get_and_set_fmu_state: true,
     can_serialize_fmu_state: true,
@@ -45,6 +46,25 @@ pub const CAPABILITIES: Capabilities = Capabilities {
     needs_completed_integrator_step: false,
 };
 
+/// The capabilities of `kind`: the plant models' [`CAPABILITIES`]; RPController serves no
+/// output derivatives (its outputs are piecewise constant) and has no model exchange
+/// ([`has_model_exchange`]).
+pub fn capabilities(kind: ModelKind) -> Capabilities {
+    if kind.is_controller() {
+        Capabilities {
+            max_output_derivative_order: 0,
+            ..CAPABILITIES
+        }
+    } else {
+        CAPABILITIES
+    }
+}
+
+/// Whether `kind` has the model-exchange interface (RPController is co-simulation only).
+pub fn has_model_exchange(kind: ModelKind) -> bool {
+    !kind.is_controller()
+}
+
 /// Log categories (name, description). Nothing is sent while logging is off (FMI 3.0
 /// §2.3.1); with logging on, the status categories always, the others when enabled.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -61,6 +81,10 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
 /// states, so that any change of the interface changes it (and differs from the FMI 2.0 GUID).
 pub fn token(kind: ModelKind) -> String {
     static TOKENS: std::sync::OnceLock<[String; 5]> = std::sync::OnceLock::new();
+    static CONTROLLER: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    if kind.is_controller() {
+        return CONTROLLER.get_or_init(|| compute_token(kind)).clone();
+    }
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
     TOKENS.get_or_init(|| ModelKind::ALL.map(compute_token))[i].clone()
 }
@@ -70,13 +94,21 @@ fn compute_token(kind: ModelKind) -> String {
     let mut text = String::new();
     let _ = write!(
         text,
-        "FMI 3.0|{}|{}|{CAPABILITIES:?}|{LOG_CATEGORIES:?}|",
+        "FMI 3.0|{}|{}|{:?}|{LOG_CATEGORIES:?}|",
         kind.identifier(),
         env!("CARGO_PKG_VERSION"),
+        capabilities(kind),
     );
-    crate::fmu::describe_shared(&mut text);
+    if kind.is_controller() {
+        use crate::variables::controller::{CLOCK_NAME, CLOCK_VR};
+        let _ = write!(text, "no model exchange|clock {CLOCK_VR} {CLOCK_NAME}|");
+    }
+    crate::fmu::describe_shared(&mut text, kind);
     for v in variables3(kind) {
         let _ = write!(text, "{}|{}|{}|", v.vr, v.name, v.array);
+        if kind.is_controller() {
+            let _ = write!(text, "{:?}|", v.dims);
+        }
         for e in &v.elements {
             let _ = write!(text, "{e:?}{:?}|", e.start());
         }

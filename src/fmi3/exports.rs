@@ -18,7 +18,6 @@ use crate::fmu::ffi::{
     c_str, c_strings, copy_serialized, free_at, given, out, restore_from, save_into, slice,
     slice_mut,
 };
-use crate::variables::ModelKind;
 use fmi_sys::fmi3::*;
 use std::ffi::c_char;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -93,6 +92,7 @@ struct Request<'a> {
     function: &'a str,
     name: fmi3String,
     token: fmi3String,
+    resources: fmi3String,
     logging_on: bool,
     env: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
@@ -126,16 +126,19 @@ unsafe fn instantiate(r: Request) -> fmi3Instance {
         let Some(tok) = tok else {
             return error("the instantiation token is NULL or not UTF-8");
         };
-        let Some(kind) = ModelKind::ALL.into_iter().find(|k| token(*k) == tok) else {
-            let known: Vec<String> = ModelKind::ALL
-                .iter()
-                .map(|k| format!("{} {}", k.identifier(), token(*k)))
-                .collect();
-            return error(&format!(
-                "instantiation token {tok} is not one of this library's models ({})",
-                known.join(", ")
-            ));
+        // SAFETY: NULL or a C string per the caller.
+        let resources = unsafe { c_str(r.resources) }.filter(|p| !p.is_empty());
+        let kind = match crate::fmu::controller::model_for_token(
+            tok,
+            resources.map(std::path::Path::new),
+            token,
+        ) {
+            Ok(kind) => kind,
+            Err(e) => return error(&format!("instantiation token {e}")),
         };
+        if kind.is_controller() && r.model_exchange {
+            return error("RPController is co-simulation only: it declares no ModelExchange");
+        }
         if let Some(served) = crate::fmu::library::served_model().filter(|m| *m != kind) {
             return error(&format!(
                 "token {tok} belongs to {}, but this binary is {}.so, whose token is {}",
@@ -165,13 +168,13 @@ unsafe fn instantiate(r: Request) -> fmi3Instance {
 }
 
 /// # Safety
-/// FMI 3.0 contract: string arguments are NULL or NUL-terminated. The models need no
-/// resources, so `resourcePath` is not read.
+/// FMI 3.0 contract: string arguments are NULL or NUL-terminated. The plant models need no
+/// resources; RPController reads its design from `resourcePath`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_name: fmi3String,
     instantiation_token: fmi3String,
-    _resource_path: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     env: fmi3InstanceEnvironment,
@@ -183,6 +186,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
             function: "fmi3InstantiateModelExchange",
             name: instance_name,
             token: instantiation_token,
+            resources: resource_path,
             logging_on: logging_on != fmi3False,
             env,
             log_message,
@@ -196,13 +200,13 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
 }
 
 /// # Safety
-/// FMI 3.0 contract: string arguments are NULL or NUL-terminated. The models need no
-/// resources, so `resourcePath` is not read.
+/// FMI 3.0 contract: string arguments are NULL or NUL-terminated. The plant models need no
+/// resources; RPController reads its design from `resourcePath`.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     instance_name: fmi3String,
     instantiation_token: fmi3String,
-    _resource_path: fmi3String,
+    resource_path: fmi3String,
     _visible: fmi3Boolean,
     logging_on: fmi3Boolean,
     event_mode_used: fmi3Boolean,
@@ -219,6 +223,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             function: "fmi3InstantiateCoSimulation",
             name: instance_name,
             token: instantiation_token,
+            resources: resource_path,
             logging_on: logging_on != fmi3False,
             env,
             log_message,
@@ -513,31 +518,47 @@ fn undeclared(what: &str) -> CallResult {
     )))
 }
 
+/// RPController's input clock cannot be read; the plant models declare no clocks.
+///
 /// # Safety
-/// FMI 3.0 contract.
+/// FMI 3.0 contract: `vr` holds `nvr` references.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetClock(
     c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _values: *mut fmi3Clock,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Clock,
 ) -> fmi3Status {
-    call(c, "fmi3GetClock", Function::Undeclared, |_| {
-        undeclared("clocks")
+    call(c, "fmi3GetClock", Function::Clocks, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let vrs = unsafe { slice(vr, nvr, "valueReferences")? };
+        // SAFETY: as above.
+        unsafe { slice_mut(values, nvr, "values")? };
+        inst.get_clock(vrs)
     })
 }
 
+/// RPController's sampling clock: active takes a sample at the next fmi3UpdateDiscreteStates.
+///
 /// # Safety
-/// FMI 3.0 contract.
+/// FMI 3.0 contract: `vr` and `values` hold `nvr` elements.
 #[no_mangle]
 pub unsafe extern "C" fn fmi3SetClock(
     c: fmi3Instance,
-    _vr: *const fmi3ValueReference,
-    _nvr: usize,
-    _values: *const fmi3Clock,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Clock,
 ) -> fmi3Status {
-    call(c, "fmi3SetClock", Function::Undeclared, |_| {
-        undeclared("clocks")
+    call(c, "fmi3SetClock", Function::Clocks, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, vals) = unsafe {
+            (
+                slice(vr, nvr, "valueReferences")?,
+                slice(values, nvr, "values")?,
+            )
+        };
+        let active: Vec<bool> = vals.iter().map(|v| *v != 0).collect();
+        inst.set_clock(vrs, &active)
     })
 }
 
@@ -830,33 +851,89 @@ pub unsafe extern "C" fn fmi3ExitConfigurationMode(c: fmi3Instance) -> fmi3Statu
     )
 }
 
-macro_rules! clock_stub {
+/// The sampling clock's interval: controller.T_s, unchanged.
+///
+/// # Safety
+/// FMI 3.0 contract: `vr`, `intervals` and `qualifiers` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetIntervalDecimal(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    intervals: *mut fmi3Float64,
+    qualifiers: *mut fmi3IntervalQualifier,
+) -> fmi3Status {
+    call(c, "fmi3GetIntervalDecimal", Function::Intervals, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, iv, q) = unsafe {
+            (
+                slice(vr, nvr, "valueReferences")?,
+                slice_mut(intervals, nvr, "intervals")?,
+                slice_mut(qualifiers, nvr, "qualifiers")?,
+            )
+        };
+        let t_s = inst.interval_decimal(vrs)?;
+        iv.fill(t_s);
+        q.fill(fmi3IntervalUnchanged);
+        Ok(())
+    })
+}
+
+/// The sampling clock's shift: 0.
+///
+/// # Safety
+/// FMI 3.0 contract: `vr` and `shifts` hold `nvr` elements.
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    shifts: *mut fmi3Float64,
+) -> fmi3Status {
+    call(c, "fmi3GetShiftDecimal", Function::Intervals, |inst| {
+        // SAFETY: FMI contract for the array arguments.
+        let (vrs, sh) = unsafe {
+            (
+                slice(vr, nvr, "valueReferences")?,
+                slice_mut(shifts, nvr, "shifts")?,
+            )
+        };
+        inst.shift_decimal(vrs)?;
+        sh.fill(0.0);
+        Ok(())
+    })
+}
+
+macro_rules! interval_refused {
     ($name:ident, $($arg:ident: $t:ty),*) => {
-        /// Clocks are not declared.
+        /// Refused: the sampling clock's interval is a constant decimal (the plant models
+        /// declare no clocks).
         ///
         /// # Safety
-        /// FMI 3.0 contract.
+        /// FMI 3.0 contract: `vr` holds `nvr` references.
         #[no_mangle]
         pub unsafe extern "C" fn $name(
             c: fmi3Instance,
-            _vr: *const fmi3ValueReference,
-            _nvr: usize,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
             $($arg: $t),*
         ) -> fmi3Status {
             $(let _ = $arg;)*
-            call(c, stringify!($name), Function::Undeclared, |_| undeclared("clocks"))
+            call(c, stringify!($name), Function::Intervals, |inst| {
+                // SAFETY: FMI contract for the array argument.
+                let vrs = unsafe { slice(vr, nvr, "valueReferences")? };
+                inst.interval_refused(vrs, stringify!($name))
+            })
         }
     };
 }
 
-clock_stub!(fmi3GetIntervalDecimal, intervals: *mut fmi3Float64, qualifiers: *mut fmi3IntervalQualifier);
-clock_stub!(fmi3GetIntervalFraction, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier);
-clock_stub!(fmi3GetShiftDecimal, shifts: *mut fmi3Float64);
-clock_stub!(fmi3GetShiftFraction, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64);
-clock_stub!(fmi3SetIntervalDecimal, intervals: *const fmi3Float64);
-clock_stub!(fmi3SetIntervalFraction, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
-clock_stub!(fmi3SetShiftDecimal, shifts: *const fmi3Float64);
-clock_stub!(fmi3SetShiftFraction, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
+interval_refused!(fmi3GetIntervalFraction, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64, qualifiers: *mut fmi3IntervalQualifier);
+interval_refused!(fmi3GetShiftFraction, counters: *mut fmi3UInt64, resolutions: *mut fmi3UInt64);
+interval_refused!(fmi3SetIntervalDecimal, intervals: *const fmi3Float64);
+interval_refused!(fmi3SetIntervalFraction, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
+interval_refused!(fmi3SetShiftDecimal, shifts: *const fmi3Float64);
+interval_refused!(fmi3SetShiftFraction, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64);
 
 /// # Safety
 /// FMI 3.0 contract: `c` from fmi3Instantiate*.

@@ -12,7 +12,7 @@ use super::logger::{Category, Logger};
 use crate::fmu::core::wrong_type;
 use crate::fmu::serial::Interface;
 use crate::fmu::store::{Framing, Snapshot, Store};
-use crate::fmu::{check_call, CallSite, Core, Phase, Severity};
+use crate::fmu::{check_call, CallSite, Engine, Phase, Severity};
 use crate::model::Simulation;
 use crate::variables::{self, Causality, ModelKind, Type, Variable};
 use fmi_sys::fmi3::*;
@@ -64,7 +64,12 @@ pub enum Function {
     Dependencies,
     Derivatives,
     UpdateDiscreteStates,
-    /// Clocks, EvaluateDiscreteStates, ActivateModelPartition: not declared.
+    /// fmi3SetClock and fmi3GetClock (RPController's sampling clock).
+    Clocks,
+    /// fmi3GetIntervalDecimal, fmi3GetShiftDecimal and the other interval functions.
+    Intervals,
+    /// EvaluateDiscreteStates, ActivateModelPartition, and clock functions on the plant
+    /// models: not declared.
     Undeclared,
     /// The DoStep loop, back from the importer's intermediate-update callback.
     IntermediateReturn,
@@ -109,6 +114,8 @@ fn allowed(f: Function) -> u32 {
         Dependencies => I | IM | EM | SM | CT | T,
         Derivatives => IM | EM | SM | CT | T,
         UpdateDiscreteStates => EM,
+        Clocks => EM,
+        Intervals => IM | EM,
         EnterStepMode => EM,
         DoStep => SM,
         OutputDerivatives => SM | T,
@@ -178,7 +185,7 @@ pub struct Instance {
     pub(crate) intermediate: IntermediateUpdate,
     pub(crate) logger: Logger,
     state: State,
-    core: Core,
+    core: Engine,
     saved: Store<Snapshot<State>>,
 }
 
@@ -199,9 +206,19 @@ impl Instance {
             intermediate,
             logger,
             state: State::Instantiated,
-            core: Core::new(kind)?,
+            core: Self::engine(kind, event_mode_used)?,
             saved: Store::default(),
         })
+    }
+
+    /// A new engine of `kind`: RPController is sampled by the importer's clock when the
+    /// importer drives Event Mode, else on its own grid inside the steps.
+    fn engine(kind: ModelKind, event_mode_used: bool) -> Result<Engine, String> {
+        let mut e = Engine::new(kind)?;
+        if let Some(c) = e.controller() {
+            c.set_clocked(event_mode_used);
+        }
+        Ok(e)
     }
 
     /// The model this instance runs.
@@ -220,13 +237,13 @@ impl Instance {
         self.state = state;
     }
 
-    /// The simulation (for tests and debugging).
-    pub fn simulation(&self) -> &Simulation {
+    /// The plant's simulation (for tests and debugging; None for the controller).
+    pub fn simulation(&self) -> Option<&Simulation> {
         self.core.simulation()
     }
 
     /// The shared core, for the calls that need nothing of FMI 3.0.
-    pub fn core(&mut self) -> &mut Core {
+    pub fn core(&mut self) -> &mut Engine {
         &mut self.core
     }
 
@@ -327,7 +344,7 @@ impl Instance {
 
     /// fmi3Reset: back to Instantiated (logging settings and callbacks kept).
     pub fn reset(&mut self) -> CallResult {
-        self.core = Core::new(self.kind()).map_err(Fail::error)?;
+        self.core = Self::engine(self.kind(), self.event_mode_used).map_err(Fail::error)?;
         self.state = State::Instantiated;
         Ok(())
     }
@@ -335,6 +352,14 @@ impl Instance {
     /// fmi3UpdateDiscreteStates: nothing discrete; the end of the V/f ramp is the next time
     /// event. Returns (valuesOfContinuousStatesChanged, nextEventTime).
     pub fn update_discrete_states(&mut self) -> CallResult<(bool, Option<f64>)> {
+        if let Some(c) = self.core.controller() {
+            c.update_discrete_states();
+            let t = c.time();
+            self.debug(Category::Events, || {
+                format!("fmi3UpdateDiscreteStates at t = {t}: the controller's sample")
+            });
+            return Ok((false, None));
+        }
         let next = self.core.next_time_event();
         self.debug(Category::Events, || {
             format!(
@@ -343,6 +368,68 @@ impl Instance {
             )
         });
         Ok((self.core.take_states_changed(), next))
+    }
+
+    // -- Clocks -----------------------------------------------------------------------------
+
+    /// The controller's clock references `vrs`, each RPController's sampling clock.
+    fn clock_refs(&mut self, vrs: &[u32], function: &str) -> CallResult {
+        use crate::variables::controller::{CLOCK_NAME, CLOCK_VR};
+        if !self.kind().is_controller() {
+            return Err(Fail::error(format!(
+                "{function}: {} declares no clocks",
+                self.kind().identifier()
+            )));
+        }
+        match vrs.iter().find(|vr| **vr != CLOCK_VR) {
+            Some(vr) => Err(Fail::error(format!(
+                "{function}: value reference {vr} is no clock (RPController's clock {CLOCK_NAME} is {CLOCK_VR})"
+            ))),
+            None => Ok(()),
+        }
+    }
+
+    /// fmi3SetClock: the sampling clock active (a sample at the next UpdateDiscreteStates)
+    /// or not. Only with eventModeUsed: without it the controller samples on its own grid.
+    pub fn set_clock(&mut self, vrs: &[u32], values: &[bool]) -> CallResult {
+        self.clock_refs(vrs, "fmi3SetClock")?;
+        if !self.event_mode_used {
+            return Err(Fail::error(
+                "fmi3SetClock: the instance was created with eventModeUsed = false, so it samples                  on its own grid every controller.T_s",
+            ));
+        }
+        if let Some(c) = self.core.controller() {
+            c.set_clock(values.iter().any(|v| *v));
+        }
+        Ok(())
+    }
+
+    /// fmi3GetClock: refused, the sampling clock is an input.
+    pub fn get_clock(&mut self, vrs: &[u32]) -> CallResult {
+        self.clock_refs(vrs, "fmi3GetClock")?;
+        Err(Fail::error(
+            "fmi3GetClock: controller.sample is an input clock (the importer sets it with fmi3SetClock)",
+        ))
+    }
+
+    /// fmi3GetIntervalDecimal: the sample time, constant.
+    pub fn interval_decimal(&mut self, vrs: &[u32]) -> CallResult<f64> {
+        self.clock_refs(vrs, "fmi3GetIntervalDecimal")?;
+        Ok(crate::variables::controller::design().t_s)
+    }
+
+    /// fmi3GetShiftDecimal: no shift.
+    pub fn shift_decimal(&mut self, vrs: &[u32]) -> CallResult {
+        self.clock_refs(vrs, "fmi3GetShiftDecimal")
+    }
+
+    /// The interval functions the clock does not serve (fractions, and every setter: its
+    /// interval is constant).
+    pub fn interval_refused(&mut self, vrs: &[u32], function: &str) -> CallResult {
+        self.clock_refs(vrs, function)?;
+        Err(Fail::error(format!(
+            "{function}: controller.sample has the constant intervalDecimal controller.T_s              (fmi3GetIntervalDecimal and fmi3GetShiftDecimal serve it)"
+        )))
     }
 
     // -- Values -----------------------------------------------------------------------------
@@ -448,11 +535,7 @@ impl Instance {
     pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
         let r = self.core.advance(t_end, one_step);
         self.debug(Category::Solver, || {
-            format!(
-                "t = {}: {:?}",
-                self.core.time(),
-                self.core.simulation().stats()
-            )
+            format!("t = {}: {}", self.core.time(), self.core.stats())
         });
         r
     }

@@ -47,14 +47,12 @@ pub struct Core {
 impl Core {
     /// A new core of `kind` with default parameters and experiment.
     pub fn new(kind: ModelKind) -> Result<Core, String> {
+        let variant = kind
+            .plant()
+            .ok_or_else(|| format!("{} is no plant model", kind.identifier()))?;
         let params = Params::default();
-        let sim = build::simulation(
-            kind.variant(),
-            params.clone(),
-            DEFAULT_START,
-            DEFAULT_TOLERANCE,
-        )
-        .map_err(|e| format!("default parameters rejected: {e}"))?;
+        let sim = build::simulation(variant, params.clone(), DEFAULT_START, DEFAULT_TOLERANCE)
+            .map_err(|e| format!("default parameters rejected: {e}"))?;
         Ok(Core {
             kind,
             params,
@@ -579,7 +577,10 @@ impl Core {
     /// Reads what [`Core::encode`] wrote, checking every value.
     pub fn decode(kind: ModelKind, d: &mut Dec) -> Result<Core, String> {
         let params = Params::decode(d)?;
-        let sim = Simulation::decode(kind.variant(), d)?;
+        let variant = kind
+            .plant()
+            .ok_or_else(|| format!("{} is no plant model", kind.identifier()))?;
+        let sim = Simulation::decode(variant, d)?;
         let flag = |v: u8| match v {
             0 => Ok(false),
             1 => Ok(true),

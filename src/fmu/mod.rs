@@ -5,13 +5,16 @@
 //! types or state machine, and nothing of motors: it reaches the model through
 //! [`crate::variables`] and [`crate::model::Simulation`].
 
+pub mod controller;
 pub mod core;
+pub mod engine;
 pub mod ffi;
 pub mod library;
 pub mod serial;
 pub mod store;
 
 pub use self::core::{Core, Phase};
+pub use self::engine::Engine;
 
 /// Default experiment: start, stop, step size [s] and relative tolerance.
 pub const DEFAULT_START: f64 = 0.0;
@@ -59,13 +62,30 @@ impl Fail {
 /// Result of the safe instance methods.
 pub type CallResult<T = ()> = Result<T, Fail>;
 
+/// The default communication step of `kind` [s]: RPController's sample time, else
+/// [`DEFAULT_STEP`].
+pub fn default_step(kind: crate::variables::ModelKind) -> f64 {
+    if kind.is_controller() {
+        crate::variables::controller::design().t_s
+    } else {
+        DEFAULT_STEP
+    }
+}
+
+/// The default tolerance of `kind`: none for RPController (exact arithmetic, no integrator).
+pub fn default_tolerance(kind: crate::variables::ModelKind) -> Option<f64> {
+    (!kind.is_controller()).then_some(DEFAULT_TOLERANCE)
+}
+
 /// Appends to an identity text what both standards' descriptions state alike: the default
 /// experiment, the units and the enumeration types.
-pub fn describe_shared(text: &mut String) {
+pub fn describe_shared(text: &mut String, kind: crate::variables::ModelKind) {
     use std::fmt::Write;
+    let tolerance = default_tolerance(kind).map_or("none".into(), |t| t.to_string());
     let _ = write!(
         text,
-        "{DEFAULT_START}|{DEFAULT_STOP}|{DEFAULT_STEP}|{DEFAULT_TOLERANCE}|"
+        "{DEFAULT_START}|{DEFAULT_STOP}|{}|{tolerance}|",
+        default_step(kind),
     );
     for u in crate::variables::UNITS {
         let _ = write!(text, "{}{:?}{:?}|", u.name, u.exponents, u.display);

@@ -4,7 +4,7 @@
 //! did not.
 
 use super::serial::{self, Interface};
-use super::{CallResult, Core, Fail};
+use super::{CallResult, Engine, Fail};
 use crate::variables::ModelKind;
 
 /// Owned snapshots of type `S`, identified by their addresses.
@@ -75,7 +75,7 @@ fn address<S>(b: &S) -> usize {
 #[derive(Clone, Debug)]
 pub struct Snapshot<S> {
     pub state: S,
-    pub core: Core,
+    pub core: Engine,
 }
 
 /// How a layer tells its serialized states apart and writes its state machine: the interface
@@ -89,13 +89,13 @@ pub struct Framing<'a, S> {
 
 impl<S: Copy> Store<Snapshot<S>> {
     /// Saves `state` and a copy of `core` into the existing state `id` or a new one.
-    pub fn save(&mut self, state: S, core: &Core, id: Option<usize>) -> CallResult<usize> {
+    pub fn save(&mut self, state: S, core: &Engine, id: Option<usize>) -> CallResult<usize> {
         let core = core.clone();
         self.put(Snapshot { state, core }, id)
     }
 
     /// The state machine and core saved as `id`.
-    pub fn restore(&self, id: usize) -> CallResult<(S, Core)> {
+    pub fn restore(&self, id: usize) -> CallResult<(S, Engine)> {
         let s = self.get(id)?;
         Ok((s.state, s.core.clone()))
     }
@@ -123,7 +123,7 @@ impl<S: Copy> Store<Snapshot<S>> {
             let state = (f.from_byte)(b).ok_or_else(|| format!("bad instance state {b}"))?;
             Ok(Snapshot {
                 state,
-                core: Core::decode(kind, d)?,
+                core: Engine::decode(kind, d)?,
             })
         })
         .map_err(|e| Fail::error(format!("the serialized FMU state is not usable: {e}")))?;

@@ -4,6 +4,7 @@
 pub mod arm;
 pub mod build;
 pub mod codec;
+pub mod controller;
 pub mod linear;
 pub mod motion;
 pub mod params;

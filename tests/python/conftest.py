@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from rp_helpers import MODELS
+from rp_helpers import PACKAGED
 
 
 def _fmu_dir() -> Path:
@@ -23,7 +23,7 @@ def _fmu_dir() -> Path:
     path = Path(value).resolve()
     if not path.is_dir():
         pytest.fail(f"RP_FMU_DIR={value} is not a directory", pytrace=False)
-    missing = [m for m in MODELS if not (path / f"{m}.fmu").is_file()]
+    missing = [m for m in PACKAGED if not (path / f"{m}.fmu").is_file()]
     if missing:
         pytest.fail(
             f"missing FMU(s) in RP_FMU_DIR={path}: {', '.join(m + '.fmu' for m in missing)}",

@@ -13,6 +13,9 @@ import zipfile
 import numpy as np
 
 MODELS = ("RPDrive", "FlexibleArm", "RPSystem", "RPRobot", "RPAxes")
+# The vibration controller: packed by the build beside the plant models (test_control.py).
+CONTROLLER = "RPController"
+PACKAGED = (*MODELS, CONTROLLER)
 
 # Seconds one child simulation may take before the test gives up on it.
 SIM_TIMEOUT = float(os.environ.get("RP_SIM_TIMEOUT", "600"))

@@ -78,7 +78,7 @@ def fmu_build_binary() -> Path:
 
 def workdir(fmu_dir: Path, tmp: Path) -> tuple[Path, dict[str, str]]:
     """A fresh folder as a user's, and the environment the blocks run in."""
-    for model in ("RPDrive", "FlexibleArm", "RPSystem", "RPRobot", "RPAxes"):
+    for model in ("RPDrive", "FlexibleArm", "RPSystem", "RPRobot", "RPAxes", "RPController"):
         shutil.copy(fmu_dir / f"{model}.fmu", tmp / f"{model}.fmu")
     shutil.copytree(fmu_dir / "fmi3", tmp / "fmi3")
     (tmp / "target").mkdir()

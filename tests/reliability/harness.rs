@@ -297,12 +297,12 @@ pub fn state_of(fmu: &Fmu) -> State {
 }
 
 pub fn sim_time(fmu: &Fmu) -> f64 {
-    instance(fmu).simulation().t()
+    instance(fmu).simulation().expect("a plant model").t()
 }
 
 /// The whole state vector of the simulation.
 pub fn sim_state(fmu: &Fmu) -> rp_fmu::model::State {
-    *instance(fmu).simulation().x()
+    *instance(fmu).simulation().expect("a plant model").x()
 }
 
 // -- Variables of a model ---------------------------------------------------------------------

@@ -125,6 +125,17 @@ pub fn interpolate(s: &[(f64, f64)], t: f64) -> f64 {
 /// The variables of `kind` in `_ref.csv` (at most ten, the rules recommend).
 pub fn reference_variables(kind: ModelKind) -> &'static [&'static str] {
     match kind {
+        // The outputs of the design the process runs.
+        ModelKind::RpController => {
+            static OUTPUTS: std::sync::OnceLock<Vec<&'static str>> = std::sync::OnceLock::new();
+            OUTPUTS.get_or_init(|| {
+                rp_fmu::variables::controller::design()
+                    .outputs
+                    .iter()
+                    .map(|o| &*Box::leak(o.name.clone().into_boxed_str()))
+                    .collect()
+            })
+        }
         ModelKind::RpDrive => &[
             "motor.speed",
             "motor.theta",

@@ -27,13 +27,21 @@ pub fn model_of(fmu: &Path) -> Result<ModelKind> {
     let xml = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
         .context("reading modelDescription.xml")?;
     let md = ModelDescription::parse(&xml)?;
-    ModelKind::from_identifier(&md.model_identifier).with_context(|| {
+    let kind = ModelKind::from_identifier(&md.model_identifier).with_context(|| {
         format!(
             "{}: model {} is not one of this project's",
             fmu.display(),
             md.model_identifier
         )
-    })
+    })?;
+    if kind.is_controller() {
+        bail!(
+            "{}: RPController is a discrete controller, not a plant model: its matrices are its \
+             linear model (controller.A, B, C)",
+            fmu.display()
+        );
+    }
+    Ok(kind)
 }
 
 /// The default parameters of `kind` with `set` applied, by public variable name.

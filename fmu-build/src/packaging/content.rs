@@ -46,6 +46,8 @@ pub enum Part {
     /// The rotation axis (RPRobot, RPAxes): motor 1 with its supply, the reducer and the
     /// frame that carries the screw, turning about the vertical axis.
     Rotation,
+    /// RPController: the sampler, the discrete state-space system and the held output.
+    Controller,
 }
 
 /// One equation: what it states, and its MathML (`<math display="block">`).
@@ -164,8 +166,101 @@ pub fn entry(kind: ModelKind) -> &'static Entry {
         ModelKind::RpSystem => &SYSTEM,
         ModelKind::RpRobot => &ROBOT,
         ModelKind::RpAxes => &AXES,
+        ModelKind::RpController => controller_entry(),
     }
 }
+
+/// RPController's entry: its signals are its design's (rp_fmu::variables::controller), so the
+/// entry is made once from the design the process runs.
+fn controller_entry() -> &'static Entry {
+    use rp_fmu::variables::controller::design;
+    static ENTRY: std::sync::OnceLock<Entry> = std::sync::OnceLock::new();
+    ENTRY.get_or_init(|| {
+        let d = design();
+        let leak = |s: String| -> &'static str { Box::leak(s.into_boxed_str()) };
+        let input = leak(d.inputs[0].name.clone());
+        let step = 1e-5;
+        let outputs: Vec<(&'static str, &'static str, f64)> = d
+            .outputs
+            .iter()
+            .map(|o| {
+                let name = leak(o.name.clone());
+                let label = leak(format!("{name} [{}]", o.unit));
+                (name, label, 1.0)
+            })
+            .collect();
+        let outputs: &'static [(&'static str, &'static str, f64)] =
+            Box::leak(outputs.into_boxed_slice());
+        let plotted: Vec<&'static str> = outputs.iter().map(|o| o.0).collect();
+        let set: &'static [(&'static str, f64)] = Box::leak(vec![(input, step)].into_boxed_slice());
+        let experiments: &'static [Experiment] = Box::leak(
+            vec![
+                Experiment {
+                    name: "rest",
+                    description: "The default experiment: the inputs at 0, the output at 0",
+                    set: &[],
+                },
+                Experiment {
+                    name: "step",
+                    description: leak(format!(
+                        "The response to {input} held at {step} from t = 0 (its step response)"
+                    )),
+                    set,
+                },
+            ]
+            .into_boxed_slice(),
+        );
+        Entry {
+            purpose: Box::leak(
+                vec![
+                    leak(format!(
+                        "An active vibration controller for the RP arm ({}: {}): a discrete \
+                         state-space system that samples the plant's {} every controller.T_s = \
+                         {} s and drives {}, the q current the servo adds to its speed loop.",
+                        d.name,
+                        d.description,
+                        d.inputs
+                            .iter()
+                            .map(|s| s.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", "),
+                        d.t_s,
+                        d.outputs
+                            .iter()
+                            .map(|s| s.name.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )),
+                    "Connect its inputs to the plant's outputs of the same names and its \
+                     outputs to the plant's inputs of the same names (RPSystem or RPRobot with \
+                     supply.mode = servo), with a communication step of controller.T_s. Its \
+                     output is one sample behind its input (the drive's computation delay, \
+                     part of the design), so no algebraic loop arises. In FMI 3.0 an importer \
+                     that uses Event Mode triggers each sample with the input clock \
+                     controller.sample.",
+                    "The matrices are parameters: rpstudy control design writes them from the \
+                     linear model (fmu-build linearize), and fmu-build controller packs any \
+                     design file as this FMU.",
+                ]
+                .into_boxed_slice(),
+            ),
+            parts: &[Part::Controller],
+            equations: CONTROLLER_EQUATIONS,
+            experiments,
+            outputs,
+            plotted: Box::leak(plotted.into_boxed_slice()),
+            terminals: &[],
+        }
+    })
+}
+
+static CONTROLLER_EQUATIONS: &[&Equation] = &[&CONTROLLER_LAW];
+
+static CONTROLLER_LAW: Equation = Equation {
+    caption: "The controller at its samples t_k = t_0 + k T_s: the state takes the input \
+              sampled at t_k, the output is C x within the limit u_max (held from t_k to t_k+1)",
+    mathml: r#"<math display="block"><mrow><mi>x</mi><mo>[</mo><mi>k</mi><mo>+</mo><mn>1</mn><mo>]</mo><mo>=</mo><mi>A</mi><mi>x</mi><mo>[</mo><mi>k</mi><mo>]</mo><mo>+</mo><mi>B</mi><mi>y</mi><mo>[</mo><mi>k</mi><mo>]</mo><mo>,</mo><mspace width="1em"></mspace><mi>u</mi><mo>[</mo><mi>k</mi><mo>]</mo><mo>=</mo><mi>sat</mi><mo>(</mo><mi>C</mi><mi>x</mi><mo>[</mo><mi>k</mi><mo>]</mo><mo>,</mo><msub><mi>u</mi><mi>max</mi></msub><mo>)</mo></mrow></math>"#,
+};
 
 static SYSTEM: Entry = Entry {
     purpose: &[

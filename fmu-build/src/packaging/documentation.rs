@@ -10,7 +10,7 @@ use super::related::{self, Run};
 use super::{schematic, terminals, xml};
 use crate::plot::{Figure, Panel, Series};
 use fmu_host::Standard;
-use rp_fmu::fmu::{Core, DEFAULT_START, DEFAULT_STEP, DEFAULT_STOP, DEFAULT_TOLERANCE};
+use rp_fmu::fmu::{Engine, DEFAULT_START, DEFAULT_STOP, DEFAULT_TOLERANCE};
 use rp_fmu::variables::{self, Causality, ModelKind, Type, Variable};
 
 /// The type column.
@@ -77,7 +77,7 @@ pub fn calculated_values(kind: ModelKind) -> Vec<(&'static Variable, f64)> {
         .filter(|v| v.causality == Causality::CalculatedParameter)
         .collect();
     let mut values = vec![f64::NAN; vars.len()];
-    if let Ok(mut core) = Core::new(kind) {
+    if let Ok(mut core) = Engine::new(kind) {
         // A default model always builds; if it did not, the table shows NaN.
         let _ = core.get(vars.iter().map(|v| Ok(*v)), |k, x| values[k] = x);
     }
@@ -189,6 +189,70 @@ fn equations(h: &mut String, entry: &Entry) {
     }
 }
 
+/// One row of a variables table: the variable, or for RPController's matrices and state one
+/// row for the whole matrix.
+pub struct Listed {
+    /// The name shown: the variable's, or `controller.A[1..n,1..n]`.
+    pub name: String,
+    /// The description shown.
+    pub description: String,
+    /// The variable (a matrix's first element).
+    pub var: &'static Variable,
+    /// The default shown (parameters): the start value, or the matrix's size.
+    pub default: String,
+}
+
+/// The rows of `kind`'s variables tables, in value-reference order: every variable, but
+/// RPController's matrix and state elements as one row each matrix (their values are the
+/// design's, listed in its file and the model description).
+pub fn listed(kind: ModelKind) -> Vec<Listed> {
+    use rp_fmu::variables::Slot;
+    let mut out: Vec<Listed> = Vec::new();
+    for v in variables::variables(kind) {
+        let matrix = match v.slot {
+            Slot::ControllerA(k) => Some(("controller.A", "state matrix A", k)),
+            Slot::ControllerB(k) => Some(("controller.B", "input matrix B", k)),
+            Slot::ControllerC(k) => Some(("controller.C", "output matrix C", k)),
+            Slot::ControllerState(k) => Some(("controller.x", "state x", k)),
+            _ => None,
+        };
+        match matrix {
+            Some((_, _, k)) if k > 0 => {}
+            Some((name, what, _)) => {
+                let d = rp_fmu::variables::controller::design();
+                let (n, ny, nu) = (d.n(), d.inputs.len(), d.outputs.len());
+                let (rows, cols) = match name {
+                    "controller.A" => (n, n),
+                    "controller.B" => (n, ny),
+                    "controller.C" => (nu, n),
+                    _ => (n, 1),
+                };
+                let shown = if cols == 1 && name == "controller.x" {
+                    format!("{name}[1..{rows}]")
+                } else {
+                    format!("{name}[1..{rows},1..{cols}]")
+                };
+                out.push(Listed {
+                    name: shown,
+                    description: format!(
+                        "The controller's {what} ({rows} x {cols}{}): x[k+1] = A x[k] + B y[k], u[k] = C x[k]",
+                        if name == "controller.x" { ", discrete" } else { ", from the design" }
+                    ),
+                    var: v,
+                    default: format!("{rows} x {cols} from the design"),
+                });
+            }
+            None => out.push(Listed {
+                name: v.name.clone(),
+                description: v.description.clone(),
+                var: v,
+                default: v.start().map(|x| value_text(v, x)).unwrap_or_default(),
+            }),
+        }
+    }
+    out
+}
+
 fn parameters(h: &mut String, kind: ModelKind) {
     *h += "<h2 id=\"parameters\">Parameters</h2>\n";
     table_head(
@@ -203,14 +267,17 @@ fn parameters(h: &mut String, kind: ModelKind) {
             "source",
         ],
     );
-    for v in variables::variables(kind).filter(|v| v.causality == Causality::Parameter) {
-        let default = v.start().map(|x| value_text(v, x)).unwrap_or_default();
+    for l in listed(kind)
+        .into_iter()
+        .filter(|l| l.var.causality == Causality::Parameter)
+    {
+        let v = l.var;
         row(
             h,
             &[
-                (code(&v.name), false),
-                (escape_html(&v.description), false),
-                (escape_html(&default), true),
+                (code(&l.name), false),
+                (escape_html(&l.description), false),
+                (escape_html(&l.default), true),
                 (escape_html(&unit_text(v)), false),
                 (escape_html(&range_text(v)), false),
                 (xml::variability_name(v.variability).into(), false),
@@ -264,19 +331,28 @@ fn interface(h: &mut String, kind: ModelKind) {
     }
     *h += "</tbody>\n</table>\n";
     *h += "<p>Inputs start at 0 and hold over a communication step. ";
-    *h += "The time and the model-exchange states and derivatives are listed below.</p>\n";
-    *h += "<h3 id=\"states\">Time, states and derivatives</h3>\n";
+    *h += if kind.is_controller() {
+        "The outputs change at the samples only (variability discrete).</p>\n"
+    } else {
+        "The time and the model-exchange states and derivatives are listed below.</p>\n"
+    };
+    *h += if kind.is_controller() {
+        "<h3 id=\"states\">Time, sample time and state</h3>\n"
+    } else {
+        "<h3 id=\"states\">Time, states and derivatives</h3>\n"
+    };
     table_head(h, &["name", "causality", "unit", "description"]);
-    for v in variables::variables(kind)
-        .filter(|v| matches!(v.causality, Causality::Local | Causality::Independent))
+    for l in listed(kind)
+        .into_iter()
+        .filter(|l| matches!(l.var.causality, Causality::Local | Causality::Independent))
     {
         row(
             h,
             &[
-                (code(&v.name), false),
-                (xml::causality_name(v.causality).into(), false),
-                (escape_html(&unit_text(v)), false),
-                (escape_html(&v.description), false),
+                (code(&l.name), false),
+                (xml::causality_name(l.var.causality).into(), false),
+                (escape_html(&unit_text(l.var)), false),
+                (escape_html(&l.description), false),
             ],
         );
     }
@@ -306,15 +382,18 @@ fn experiments(h: &mut String, kind: ModelKind, runs: &[Run]) {
     *h += "<h2 id=\"experiments\">Default experiment and reference results</h2>\n";
     *h += &format!(
         "<p>The default experiment runs from {} s to {} s with a communication step of {} s \
-         and tolerance {}, every parameter at its default. The experiments below are shipped \
+         {}, every parameter at its default. The experiments below are shipped \
          in this FMU under the layered standard FMI-LS-REF (<a href=\"../{}/{}\">manifest</a>): \
          a parameter set (SSP <code>.ssv</code>), the settings (<code>.opt</code>, the FMI \
          cross-check's form: {} s to {} s, step {} s) and the result (<code>_ref.csv</code>) \
          each. The figure plots those results.</p>\n",
         number(DEFAULT_START),
         number(DEFAULT_STOP),
-        number(DEFAULT_STEP),
-        number(DEFAULT_TOLERANCE),
+        number(rp_fmu::fmu::default_step(kind)),
+        rp_fmu::fmu::default_tolerance(kind).map_or(
+            "(no tolerance: the controller is exact arithmetic)".into(),
+            |t| { format!("and tolerance {}", number(t)) }
+        ),
         related::DIR,
         related::MANIFEST,
         number(content::EXPERIMENT_START),

@@ -54,6 +54,13 @@ pub fn files(kind: ModelKind, standard: Standard, date: &str) -> Result<Vec<(Str
     if standard == Standard::Fmi3 {
         out.extend(terminals::files(kind)?);
     }
+    if kind.is_controller() {
+        // The design the binary reads at instantiation (its GUID states it).
+        out.push((
+            format!("resources/{}", rp_fmu::fmu::controller::DESIGN_RESOURCE),
+            rp_fmu::variables::controller::source().as_bytes().to_vec(),
+        ));
+    }
     Ok(out)
 }
 

@@ -251,7 +251,7 @@ pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> 
     for (sub, write) in writers {
         let dir = workspace.join("modelDescription").join(sub);
         std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-        for kind in ModelKind::ALL {
+        for kind in ModelKind::PACKAGED {
             let path = dir.join(format!("{}.xml", kind.identifier()));
             // Renamed into place: the drift test may read the file while a build rewrites it.
             let partial = dir.join(format!(
@@ -270,9 +270,36 @@ pub fn write_descriptions(workspace: &Path, date: &str) -> Result<Vec<PathBuf>> 
 
 /// Compiles the library for each standard, checks its exports and dependencies, writes the
 /// model descriptions into the workspace and packs `<out_dir>/<Identifier>.fmu` (FMI 2.0) and
-/// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0) for every model.
+/// `<out_dir>/fmi3/<Identifier>.fmu` (FMI 3.0) for every model and the controller (its
+/// default design, designs/lqg.json).
 pub fn build(out_dir: &Path) -> Result<BuildOutput> {
     build_with(out_dir, &BuildOptions::default())
+}
+
+/// Packs RPController of the design file `design` as `<out_dir>/RPController.fmu` (FMI 2.0)
+/// and `<out_dir>/fmi3/RPController.fmu` (FMI 3.0), compiling the library for each standard
+/// (a no-op when it is current). The design becomes this process's controller design: call
+/// it before anything else reads RPController's variables. Returns the two archives.
+pub fn controller(design: &Path, out_dir: &Path, opts: &BuildOptions) -> Result<[PathBuf; 2]> {
+    let text =
+        std::fs::read_to_string(design).with_context(|| format!("reading {}", design.display()))?;
+    rp_fmu::variables::controller::install_text(&text)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", design.display()))?;
+    let compile_for = |standard| {
+        compile(&CompileOptions {
+            linking: opts.linking,
+            standard,
+            features: Vec::new(),
+        })
+    };
+    let so = compile_for(Standard::Fmi2)?;
+    let so3 = compile_for(Standard::Fmi3)?;
+    let date = xml::generation_date();
+    let kind = ModelKind::RpController;
+    Ok([
+        package::package_with_date(kind, &so, out_dir, &date)?,
+        package::package3(kind, &so3, &out_dir.join("fmi3"), &date)?,
+    ])
 }
 
 /// [`build`] with options.
@@ -308,11 +335,11 @@ pub fn build_with(out_dir: &Path, opts: &BuildOptions) -> Result<BuildOutput> {
     };
     let (symbols, dependencies) = check(&so, Standard::Fmi2)?;
     let (symbols3, dependencies3) = check(&so3, Standard::Fmi3)?;
-    let fmus = ModelKind::ALL
+    let fmus = ModelKind::PACKAGED
         .into_iter()
         .map(|kind| package::package_with_date(kind, &so, out_dir, &date))
         .collect::<Result<Vec<_>>>()?;
-    let fmus3 = ModelKind::ALL
+    let fmus3 = ModelKind::PACKAGED
         .into_iter()
         .map(|kind| package::package3(kind, &so3, &out_dir.join("fmi3"), &date))
         .collect::<Result<Vec<_>>>()?;

@@ -5,7 +5,7 @@
 //! differ from what this module writes.
 
 use super::content;
-use super::documentation::{calculated_values, rounded, unit_text, value_text};
+use super::documentation::{calculated_values, listed, rounded, unit_text, value_text};
 use super::xml;
 use anyhow::{Context, Result};
 use rp_fmu::variables::{self, Causality, ModelKind, Variable};
@@ -64,13 +64,15 @@ pub fn page(kind: ModelKind) -> String {
             "variability",
             "source",
         ],
-        vars()
-            .filter(|v| v.causality == Causality::Parameter)
-            .map(|v| {
+        listed(kind)
+            .into_iter()
+            .filter(|l| l.var.causality == Causality::Parameter)
+            .map(|l| {
+                let v = l.var;
                 vec![
-                    code(&v.name),
-                    v.description.clone(),
-                    v.start().map(|x| value_text(v, x)).unwrap_or_default(),
+                    code(&l.name),
+                    l.description,
+                    l.default,
                     unit_text(v),
                     range(v),
                     xml::variability_name(v.variability).to_string(),
@@ -111,18 +113,23 @@ pub fn page(kind: ModelKind) -> String {
             }),
         );
     }
-    s += "## Time, states and derivatives (model exchange)\n\n";
+    s += if kind.is_controller() {
+        "## Time, sample time and state\n\n"
+    } else {
+        "## Time, states and derivatives (model exchange)\n\n"
+    };
     table(
         &mut s,
         &["name", "description", "unit", "value reference"],
-        vars()
-            .filter(|v| matches!(v.causality, Causality::Local | Causality::Independent))
-            .map(|v| {
+        listed(kind)
+            .into_iter()
+            .filter(|l| matches!(l.var.causality, Causality::Local | Causality::Independent))
+            .map(|l| {
                 vec![
-                    code(&v.name),
-                    v.description.clone(),
-                    unit_text(v),
-                    v.vr.to_string(),
+                    code(&l.name),
+                    l.description,
+                    unit_text(l.var),
+                    l.var.vr.to_string(),
                 ]
             }),
     );
@@ -135,6 +142,18 @@ pub fn page(kind: ModelKind) -> String {
                 .iter()
                 .map(|(name, value, text)| vec![value.to_string(), code(name), text.to_string()]),
         );
+    }
+    if kind.is_controller() {
+        s += &format!(
+            "The value references are those of both model descriptions: in FMI 3.0 the matrices \
+             and the state are arrays (`controller.A`, `controller.B`, `controller.C`, \
+             `controller.x`) whose value reference is their first element's, and the input \
+             clock `{}` (value reference {}) of constant interval controller.T_s triggers the \
+             samples of an importer that uses Event Mode.\n",
+            rp_fmu::variables::controller::CLOCK_NAME,
+            rp_fmu::variables::controller::CLOCK_VR
+        );
+        return s;
     }
     s += "The value references are those of the FMI 2.0 model description; in FMI 3.0 an \
           array (`arm.w_mode`, `arm.f`, `arm.q`, `arm.qd` and their derivatives) has its first \
@@ -150,7 +169,7 @@ pub fn index() -> String {
          Written from the variable table (`src/variables.rs`), the same source as the model \
          descriptions; `fmu-build/tests/reference.rs` fails when these files drift from it.\n\n",
     );
-    for kind in ModelKind::ALL {
+    for kind in ModelKind::PACKAGED {
         s += &format!(
             "- [{0}]({0}.md): {1}\n",
             kind.identifier(),
@@ -164,7 +183,7 @@ pub fn index() -> String {
 pub fn pages() -> Vec<(String, String)> {
     let mut out = vec![("README.md".to_string(), index())];
     out.extend(
-        ModelKind::ALL
+        ModelKind::PACKAGED
             .into_iter()
             .map(|k| (format!("{}.md", k.identifier()), page(k))),
     );

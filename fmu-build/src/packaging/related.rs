@@ -3,7 +3,7 @@
 //! as a parameter set (SSP's `.ssv`), its settings (the FMI cross-check's `.opt`) and its
 //! reference result (`_ref.csv`), listed with their roles in `fmi-ls-manifest.xml`.
 //!
-//! The results are simulated here, in process, through the same [`Core`] every FMU instance
+//! The results are simulated here, in process, through the same [`Engine`] every FMU instance
 //! runs (parameters set before initialization, communication points `start + k step`, nothing
 //! set between steps, as FMPy's `simulate_fmu` does), so a replay through the packaged FMU
 //! reproduces them to its tolerance.
@@ -11,7 +11,7 @@
 use super::content::{self, Experiment, EXPERIMENT_START, EXPERIMENT_STEP, EXPERIMENT_STOP};
 use super::xml::real;
 use anyhow::{anyhow, Result};
-use rp_fmu::fmu::{Core, Phase, DEFAULT_TOLERANCE};
+use rp_fmu::fmu::{Engine, Phase, DEFAULT_TOLERANCE};
 use rp_fmu::variables::{self, ModelKind, Variable};
 
 /// The folder of the layered standard in the archive.
@@ -52,7 +52,7 @@ pub fn simulate(kind: ModelKind, exp: &Experiment) -> Result<Run> {
         .iter()
         .map(|(name, _, _)| variable(kind, name))
         .collect::<Result<_>>()?;
-    let mut core = Core::new(kind).map_err(|e| anyhow!(e))?;
+    let mut core = Engine::new(kind).map_err(|e| anyhow!(e))?;
     let set: Vec<(&'static Variable, f64)> = exp
         .set
         .iter()
@@ -75,7 +75,7 @@ pub fn simulate(kind: ModelKind, exp: &Experiment) -> Result<Run> {
             .map(|v| (v.name.as_str(), Vec::with_capacity(n + 1)))
             .collect(),
     };
-    let record = |core: &mut Core, t: f64, run: &mut Run| -> Result<()> {
+    let record = |core: &mut Engine, t: f64, run: &mut Run| -> Result<()> {
         run.time.push(t);
         let mut values = vec![0.0; outputs.len()];
         core.get(outputs.iter().map(|v| Ok(*v)), |k, x| values[k] = x)

@@ -157,6 +157,28 @@ fn part(p: Part, text: bool) -> String {
                 s += &label(592.0, 206.0, "end", "turning frame, rot.frame.J");
             }
         }
+        Part::Controller => {
+            // The sampled input, the state-space block, the held output.
+            s += &arrow(40.0, 120.0, 150.0, 120.0, "#1f77b4");
+            s += &format!(
+                "<line x1=\"150\" y1=\"120\" x2=\"176\" y2=\"106\" stroke=\"{INK}\" stroke-width=\"2.5\"/>\
+                 <circle cx=\"150\" cy=\"120\" r=\"3\" fill=\"{INK}\"/><circle cx=\"180\" cy=\"120\" r=\"3\" fill=\"{INK}\"/>\
+                 <line x1=\"180\" y1=\"120\" x2=\"220\" y2=\"120\" stroke=\"{INK}\" stroke-width=\"2.5\"/>\
+                 <rect x=\"220\" y=\"76\" width=\"200\" height=\"88\" rx=\"8\" fill=\"#e8f0e0\" stroke=\"{INK}\" stroke-width=\"2\"/>\
+                 <rect x=\"440\" y=\"100\" width=\"40\" height=\"40\" fill=\"#fff\" stroke=\"{INK}\" stroke-width=\"2\"/>\
+                 <path d=\"M 446 130 H 456 V 114 H 466 V 124 H 474\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2\"/>\
+                 <line x1=\"420\" y1=\"120\" x2=\"440\" y2=\"120\" stroke=\"{INK}\" stroke-width=\"2.5\"/>"
+            );
+            s += &arrow(480.0, 120.0, 590.0, 120.0, "#2ca02c");
+            if text {
+                s += &label(90.0, 110.0, "middle", "y: the plant's sensors");
+                s += &label(165.0, 150.0, "middle", "every T_s");
+                s += &label(320.0, 112.0, "middle", "x[k+1] = A x[k] + B y[k]");
+                s += &label(320.0, 136.0, "middle", "u[k] = C x[k]");
+                s += &label(460.0, 156.0, "middle", "hold, ±u_max");
+                s += &label(535.0, 110.0, "middle", "u: to the servo");
+            }
+        }
         Part::Arm => {
             s += "<path d=\"M 360 98 Q 360 44 384 14\" fill=\"none\" stroke=\"#8c564b\" stroke-width=\"7\" stroke-linecap=\"round\"/>";
             s += "<circle cx=\"384\" cy=\"14\" r=\"5\" fill=\"#d62728\"/>";

@@ -95,8 +95,10 @@ pub fn causality_name(c: Causality) -> &'static str {
 /// The FMI spelling of a variability.
 pub fn variability_name(v: Variability) -> &'static str {
     match v {
+        Variability::Constant => "constant",
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
         Variability::Continuous => "continuous",
     }
 }
@@ -333,31 +335,36 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
     let mut attrs = header_attrs(kind, "2.0", ("guid", description::guid(kind)), date);
     attrs.push(("numberOfEventIndicators", "0".into()));
     doc.start("fmiModelDescription", &attrs)?;
-    write_model_exchange(doc, kind)?;
+    if let Some(me) = description::model_exchange(kind) {
+        write_model_exchange(doc, kind, me)?;
+    }
     write_co_simulation(doc, kind)?;
     write_units(doc, kind)?;
     write_types(doc, kind)?;
     write_log_categories(doc, description::LOG_CATEGORIES)?;
-    write_default_experiment(doc)?;
+    write_default_experiment(doc, kind)?;
     write_variables(doc, kind)?;
     write_structure(doc, kind)?;
     doc.end("fmiModelDescription")
 }
 
-/// `<DefaultExperiment>`, the same in both standards (the shared core's defaults).
-pub(crate) fn write_default_experiment(doc: &mut Doc) -> io::Result<()> {
-    doc.empty(
-        "DefaultExperiment",
-        &vec![
-            ("startTime", real(description::DEFAULT_START)),
-            ("stopTime", real(description::DEFAULT_STOP)),
-            ("tolerance", real(description::DEFAULT_TOLERANCE)),
-            ("stepSize", real(description::DEFAULT_STEP)),
-        ],
-    )
+/// `<DefaultExperiment>`, the same in both standards (the shared core's defaults; RPController
+/// steps at its sample time and has no tolerance).
+pub(crate) fn write_default_experiment(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+    let mut attrs = vec![
+        ("startTime", real(description::DEFAULT_START)),
+        ("stopTime", real(description::DEFAULT_STOP)),
+    ];
+    attrs.extend(rp_fmu::fmu::default_tolerance(kind).map(|t| ("tolerance", real(t))));
+    attrs.push(("stepSize", real(rp_fmu::fmu::default_step(kind))));
+    doc.empty("DefaultExperiment", &attrs)
 }
 
-fn write_model_exchange(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
+fn write_model_exchange(
+    doc: &mut Doc,
+    kind: ModelKind,
+    capabilities: ModelExchangeCapabilities,
+) -> io::Result<()> {
     // Destructured without `..`, as in write_co_simulation.
     let ModelExchangeCapabilities {
         completed_integrator_step_not_needed,
@@ -366,7 +373,7 @@ fn write_model_exchange(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         can_get_and_set_fmu_state,
         can_serialize_fmu_state,
         provides_directional_derivative,
-    } = description::MODEL_EXCHANGE;
+    } = capabilities;
     doc.empty(
         "ModelExchange",
         &vec![
@@ -406,7 +413,7 @@ fn write_co_simulation(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         can_get_and_set_fmu_state,
         can_serialize_fmu_state,
         provides_directional_derivative,
-    } = description::CO_SIMULATION;
+    } = description::co_simulation(kind);
     doc.empty(
         "CoSimulation",
         &vec![

@@ -7,7 +7,7 @@ use crate::packaging::xml::{
     variability_name, write_default_experiment, write_items, write_log_categories, write_units,
     Attrs, Doc,
 };
-use rp_fmu::fmi3::arrays::{of_row, variables3, Variable3, DIMENSION};
+use rp_fmu::fmi3::arrays::{of_row, variables3, Variable3};
 use rp_fmu::fmi3::description::{self as d3, Capabilities};
 use rp_fmu::variables::{self, Causality, ModelKind, Slot, Type};
 use std::io;
@@ -100,7 +100,7 @@ fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<(
     write_units(doc, kind)?;
     write_types(doc, kind)?;
     write_log_categories(doc, d3::LOG_CATEGORIES)?;
-    write_default_experiment(doc)?;
+    write_default_experiment(doc, kind)?;
     write_variables(doc, kind)?;
     write_structure(doc, kind)?;
     doc.end("fmiModelDescription")
@@ -122,7 +122,7 @@ fn write_interfaces(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         might_return_early_from_do_step,
         can_return_early_after_intermediate_update,
         needs_completed_integrator_step,
-    } = d3::CAPABILITIES;
+    } = d3::capabilities(kind);
     let common: Attrs = vec![
         ("modelIdentifier", kind.identifier().into()),
         ("canGetAndSetFMUState", flag(can_get_and_set_fmu_state)),
@@ -140,12 +140,14 @@ fn write_interfaces(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
             flag(provides_per_element_dependencies),
         ),
     ];
-    let mut me = common.clone();
-    me.push((
-        "needsCompletedIntegratorStep",
-        flag(needs_completed_integrator_step),
-    ));
-    doc.empty("ModelExchange", &me)?;
+    if d3::has_model_exchange(kind) {
+        let mut me = common.clone();
+        me.push((
+            "needsCompletedIntegratorStep",
+            flag(needs_completed_integrator_step),
+        ));
+        doc.empty("ModelExchange", &me)?;
+    }
     let mut cs = common;
     cs.extend([
         (
@@ -212,8 +214,12 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         }
         attrs.extend(f.min.map(|x| ("min", number(x))));
         attrs.extend(f.max.map(|x| ("max", number(x))));
-        // Arrays hold outputs, states and calculated parameters only: no start values.
-        attrs.extend(f.start().map(|x| ("start", number(x))));
+        // The modes' arrays hold outputs, states and calculated parameters only: no start
+        // values; RPController's matrices are parameters, whose start lists every element in
+        // serialization order.
+        let starts: Option<Vec<String>> =
+            v.elements.iter().map(|e| e.start().map(&number)).collect();
+        attrs.extend(starts.map(|s| ("start", s.join(" "))));
         if let Some((_, state)) = derivatives.iter().find(|(d, _)| d.vr == v.vr) {
             attrs.push(("derivative", state.to_string()));
         }
@@ -224,13 +230,41 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
         };
         if v.array {
             doc.start(element, &attrs)?;
-            doc.empty("Dimension", &vec![("start", DIMENSION.to_string())])?;
+            for d in &v.dims {
+                doc.empty("Dimension", &vec![("start", d.to_string())])?;
+            }
             doc.end(element)?;
         } else {
             doc.empty(element, &attrs)?;
         }
     }
+    if kind.is_controller() {
+        write_clock(doc)?;
+    }
     doc.end("ModelVariables")
+}
+
+/// RPController's sampling clock: an input clock of constant interval controller.T_s, after
+/// the other variables (its value reference is the highest).
+fn write_clock(doc: &mut Doc) -> io::Result<()> {
+    use rp_fmu::variables::controller::{design, CLOCK_NAME, CLOCK_VR};
+    doc.empty(
+        "Clock",
+        &vec![
+            ("name", CLOCK_NAME.into()),
+            ("valueReference", CLOCK_VR.to_string()),
+            (
+                "description",
+                "Sampling clock: an importer in Event Mode sets it at every sample \
+                 (fmi3SetClock, then fmi3UpdateDiscreteStates); without Event Mode the \
+                 controller samples every controller.T_s inside its steps"
+                    .into(),
+            ),
+            ("causality", "input".into()),
+            ("intervalVariability", "constant".into()),
+            ("intervalDecimal", real(design().t_s)),
+        ],
+    )
 }
 
 /// The attributes of an `<Output>` or `<ContinuousStateDerivative>`; the dependencies are

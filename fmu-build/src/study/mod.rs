@@ -2,6 +2,7 @@
 //! servo moves and their shapers, the whole robot's axes, with their figures and summary
 //! table; and parameter sweeps of any FMU on every core.
 
+pub mod control;
 pub mod experiments;
 pub mod output;
 pub mod ripple;
