@@ -661,5 +661,50 @@ def _main() -> None:
         os._exit(0)
 
 
+def task_control_libcosim(ssp: str, step: float, n_steps: int, record: list, readback: list) -> dict:
+    """A plant + RPController SSP package (fmu-build ssp --controller) in libcosim: `n_steps`
+    steps of `step` (the package's own fixed step must be the same), recording `record`
+    ["inst::var"] after every step and reading back `readback` at the end."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(ssp)
+    index = {info.name.decode(): info.index for info in ex.slave_infos()}
+    variables = {name: {v.name.decode(): (v.reference, v.type) for v in ex.slave_variables(i)}
+                 for name, i in index.items()}
+
+    def var(ident: str) -> tuple[int, int]:
+        inst, name = ident.split("::", 1)
+        if inst not in index or name not in variables[inst]:
+            raise RuntimeError(f"libcosim does not see {ident}")
+        return index[inst], variables[inst][name][0]
+
+    observer = CosimObserver.create_last_value()
+    ex.add_observer(observer)
+    times = np.empty(n_steps)
+    data = {r: np.empty(n_steps) for r in record}
+    for k in range(n_steps):
+        if not ex.step():
+            raise RuntimeError(f"libcosim: step {k} failed")
+        times[k] = ex.status().current_time * 1e-9
+        for r in record:
+            s, ref = var(r)
+            data[r][k] = observer.last_real_values(s, [ref])[0]
+    if abs(times[0] - step) > 1e-9:
+        raise RuntimeError(f"libcosim stepped {times[0]} s, the package's step is not {step} s")
+    out = {"time": times, **data}
+    for ident in readback:
+        inst, name = ident.split("::", 1)
+        ref, ty = variables[inst][name]
+        s = index[inst]
+        if ty == 1:  # Integer
+            out["readback:" + ident] = float(observer.last_integer_values(s, [ref])[0])
+        else:
+            out["readback:" + ident] = observer.last_real_values(s, [ref])[0]
+    return out
+
+
 if __name__ == "__main__":
     _main()
