@@ -111,6 +111,41 @@ fn experiments_reproduce_the_study_numbers_and_write_every_figure() {
         let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
         assert!(svg.contains("<polyline"), "{fig}");
     }
+    // Active vibration control: the hammer's first mode, passive about 0.01 at 18.6 Hz, with
+    // the feedback the design's pole (the row's pole cells against the text's prediction)
+    // within 10 % and damping >= 0.3, the controller within the drive's 10 A; the feedback
+    // settles the tip to 10 um at every payload, the unshaped move not within the run.
+    let cells = |prefix: &str| -> Vec<String> {
+        summary
+            .lines()
+            .find(|l| l.starts_with(prefix))
+            .unwrap_or_else(|| panic!("no row {prefix:?} in\n{summary}"))
+            .split('|')
+            .map(|c| c.trim().to_string())
+            .collect()
+    };
+    let num = |c: &str| c.parse::<f64>().unwrap();
+    let passive = cells("| passive |");
+    assert!((num(&passive[2]) - 0.01).abs() < 1e-3 && (num(&passive[4]) - 18.6).abs() < 0.1);
+    let active = cells("| feedback |");
+    let (f, zeta) = (num(&active[4]), num(&active[5]));
+    assert!(
+        (f - 29.24).abs() < 2.9 && (zeta - 0.325).abs() < 0.0325 && zeta >= 0.3,
+        "{active:?}"
+    );
+    assert!(
+        num(&active[7]) <= 10.0 && num(&active[8]) <= 10.0,
+        "{active:?}"
+    );
+    for g in ["0 g", "50 g", "100 g"] {
+        let fb = cells(&format!("| feedback (LQG) | {g} |"));
+        assert!(num(&fb[4]) < 1.0 && num(&fb[6]) <= 10.0, "{fb:?}");
+        assert_eq!(cells(&format!("| unshaped | {g} |"))[4], "> run");
+    }
+    for fig in ["control_move_50g", "control_hammer"] {
+        let svg = std::fs::read_to_string(out.path().join(format!("{fig}.svg"))).unwrap();
+        assert!(svg.contains("<polyline"), "{fig}");
+    }
 }
 
 #[test]

@@ -6,6 +6,8 @@
         [--set NAME=VALUE]... --scheduler ADDRESS|local:N --out FILE.csv|FILE.parquet [--resume]
     python -m rpstudy sweep --fmu FMU --design FILE.csv ...   (the samples of a table)
     python -m rpstudy control design --fmu RPSystem.fmu [--kind lqg|ppf] --out FILE.json
+    python -m rpstudy control montecarlo --plant RPSystem.fmu --controller RPController.fmu
+        [--samples N] [--seed S] [--scheduler ADDRESS|local:N] --out FILE.json [--csv FILE.csv]
 
 Exit status 0 when the table is written (failed samples are rows with their status), 2 on bad
 input (nothing written), 1 on anything else.
@@ -67,6 +69,14 @@ def parser() -> argparse.ArgumentParser:
     kd.add_argument("--ts", type=float, default=1e-3, help="the controller's sample time [s] (default 1e-3)")
     kd.add_argument("--no-robustness", action="store_true", help="skip the scans over payload and stiffness")
     kd.add_argument("--out", required=True, metavar="FILE.json", help="the controller file to write")
+    km = ksub.add_parser("montecarlo", help="the closed loop over payload, arm E and screw K on Dask")
+    km.add_argument("--plant", required=True, help="RPSystem.fmu (FMI 2.0)")
+    km.add_argument("--controller", required=True, help="RPController.fmu (FMI 2.0)")
+    km.add_argument("--samples", type=int, default=500, help="Monte Carlo draws (default 500)")
+    km.add_argument("--seed", type=int, default=30, help="seed of the draws (default 30)")
+    km.add_argument("--out", required=True, metavar="FILE.json", help="the summary to write")
+    km.add_argument("--csv", default=None, metavar="FILE.csv", help="every sample's row")
+    _add_cluster(km, "local:2")
 
     b = sub.add_parser("bench", help="samples per second: serial FMPy, fmu-build sweep, Dask with 1 and 2 workers")
     b.add_argument("--fmu", required=True, help="RPSystem.fmu")
@@ -139,6 +149,12 @@ def main(argv: list[str] | None = None) -> int:
             from rpstudy.control import DesignError, main as control
 
             try:
+                if a.action == "montecarlo":
+                    from rpstudy.closedloop import main as montecarlo
+
+                    if a.batch is None:
+                        a.batch = 4
+                    return montecarlo(a)
                 return control(a)
             except DesignError as e:
                 print(f"error: {e}", file=sys.stderr)

@@ -65,6 +65,8 @@ pub struct Report {
     pub ripple: crate::study::ripple::RippleReport,
     /// The whole robot: both axes' starts, the split, the polar move, the modes.
     pub robot: crate::study::robot::RobotReport,
+    /// Active vibration control: the move table, the hammer.
+    pub control: crate::study::control::ControlReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -100,7 +102,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + 1
         + crate::study::servo_study::WIDTHS.len()
         + 1
-        + crate::study::robot::TICKS;
+        + crate::study::robot::TICKS
+        + crate::study::control::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -368,6 +371,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     tick("torque ripple: Campbell diagram, run-up, forced response");
     let robot = crate::study::robot::run(fmus, out, &mut tick)?;
     files.extend(robot.files.iter().cloned());
+    let control = crate::study::control::run(fmus, out, &mut tick)?;
+    files.extend(control.files.iter().cloned());
     let report = Report {
         rows,
         ramp: ramp_peaks,
@@ -375,6 +380,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         servo,
         ripple,
         robot,
+        control,
         files,
     };
     let md = summary_markdown(&report);
@@ -445,5 +451,7 @@ pub fn summary_markdown(r: &Report) -> String {
     s.push_str(&crate::study::ripple::markdown(&r.ripple));
     let _ = writeln!(s);
     s.push_str(&crate::study::robot::markdown(&r.robot));
+    let _ = writeln!(s);
+    s.push_str(&crate::study::control::summary(&r.control));
     s
 }
