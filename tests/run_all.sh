@@ -131,6 +131,9 @@ stage_begin fmt
 cargo fmt --all --check
 # The fuzz crate is its own workspace (fuzz/Cargo.toml).
 cargo fmt --manifest-path fuzz/Cargo.toml --check
+# So is the peers' bench (benches/peers/Cargo.toml: diffsol and CVODE stay out of CI's builds; only
+# its formatting is checked here).
+cargo fmt --manifest-path benches/peers/Cargo.toml --check
 stage_end
 
 stage_begin clippy
@@ -144,7 +147,12 @@ stage_end
 
 stage_begin build
 rm -rf "$FMU_DIR"
-cargo run --release -p fmu-build -- build --out "$FMU_DIR"
+# fmu-build itself in the test profile: cargo-test compiles the same crates in that profile, so
+# they compile once, not a second time with release's LTO and one codegen unit. The FMUs' libraries
+# are release builds whatever fmu-build's profile: it compiles them with cargo build --release.
+cargo build --profile suite -p fmu-build
+export RP_FMU_BUILD=$ROOT/target/suite/fmu-build
+"$RP_FMU_BUILD" build --out "$FMU_DIR"
 for model in RPDrive FlexibleArm RPSystem RPRobot RPAxes fmi3/RPDrive fmi3/FlexibleArm fmi3/RPSystem fmi3/RPRobot fmi3/RPAxes; do
     if [[ ! -f $FMU_DIR/$model.fmu ]]; then
         echo "error: the build did not write $FMU_DIR/$model.fmu" >&2

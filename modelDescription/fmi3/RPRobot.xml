@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{5b43c992-9bfb-d4f6-448c-407f16e2e7bc}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPRobot" instantiationToken="{82a7cfe9-0106-d52b-156f-4dd3e4a3fe08}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="RPRobot" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
@@ -142,6 +142,7 @@
     <EnumerationType name="SolverMethod">
       <Item name="dopri5" value="1" description="Dormand-Prince 5(4), 4th-order dense output"/>
       <Item name="dop853" value="2" description="Dormand-Prince 8(5,3), 7th-order dense output"/>
+      <Item name="fixed" value="3" description="classical Runge-Kutta 4 with the fixed substep solver.h_fixed: the same cost every communication step (real time)"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -180,7 +181,7 @@
     <Float64 name="arm.E" valueReference="44" description="Arm Young&apos;s modulus (paper, table 2-1)" causality="parameter" variability="fixed" unit="Pa" min="0" start="25240000000"/>
     <Float64 name="arm.zeta" valueReference="45" description="Modal damping ratio of every mode (estimate)" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="0.01"/>
     <Int32 name="arm.n_modes" valueReference="46" description="Number of retained bending modes" causality="parameter" variability="fixed" min="1" max="6" start="3"/>
-    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (its steps span communication points while the importer changes nothing)" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="2" start="2"/>
+    <Enumeration name="solver.method" valueReference="50" description="Co-simulation integrator: dopri5 = 1, dop853 = 2 (adaptive: their steps span communication points while the importer changes nothing), fixed = 3 (classical Runge-Kutta 4 with the substep solver.h_fixed, the same cost every communication step: for real time); model exchange: the importer integrates" causality="parameter" variability="fixed" declaredType="SolverMethod" min="1" max="3" start="2"/>
     <Float64 name="arm.m" valueReference="60" description="Arm mass rho A L" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.m_residual" valueReference="61" description="Arm mass the retained modes leave out, m - sum Gamma_i^2: it moves rigidly with the base" causality="calculatedParameter" variability="fixed" unit="kg"/>
     <Float64 name="arm.f" valueReference="62" description="Natural frequencies of the bending modes (0 beyond arm.n_modes)" causality="calculatedParameter" variability="fixed" unit="Hz">
@@ -193,7 +194,7 @@
     <Float64 name="servo.f_position" valueReference="74" description="Position-loop bandwidth: K_p = w on the motor angle, semi-closed loop (estimate)" causality="parameter" variability="fixed" unit="Hz" min="0" start="10"/>
     <Float64 name="servo.k_ff" valueReference="75" description="Speed feed-forward gain: share of the command&apos;s speed added to the speed reference" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="1"/>
     <Enumeration name="servo.control" valueReference="76" description="Outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed" declaredType="ServoControl" min="1" max="3" start="1"/>
-    <Enumeration name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed" declaredType="MoveProfile" min="1" max="3" start="2"/>
+    <Enumeration name="servo.profile" valueReference="77" description="Position command: external = 1 (servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed" declaredType="MoveProfile" min="1" max="3" start="2"/>
     <Float64 name="servo.distance" valueReference="78" description="Move distance from the initial position (built-in profiles)" causality="parameter" variability="fixed" unit="m" displayUnit="mm" start="0.1"/>
     <Float64 name="servo.v_max" valueReference="79" description="Speed limit of the move" causality="parameter" variability="fixed" unit="m/s" min="0" start="0.2"/>
     <Float64 name="servo.a_max" valueReference="80" description="Acceleration limit of the move" causality="parameter" variability="fixed" unit="m/s2" min="0" start="2"/>
@@ -302,7 +303,7 @@
     <Float64 name="rot.servo.f_position" valueReference="434" description="Motor 1&apos;s position-loop bandwidth: K_p = w on the motor angle n_g phi (estimate)" causality="parameter" variability="fixed" unit="Hz" min="0" start="10"/>
     <Float64 name="rot.servo.k_ff" valueReference="435" description="Motor 1&apos;s speed feed-forward gain" causality="parameter" variability="fixed" unit="1" min="0" max="1" start="1"/>
     <Enumeration name="rot.servo.control" valueReference="436" description="Motor 1&apos;s outermost closed loop: position = 1, speed = 2, current = 3" causality="parameter" variability="fixed" declaredType="ServoControl" min="1" max="3" start="1"/>
-    <Enumeration name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, S-curve = 3" causality="parameter" variability="fixed" declaredType="MoveProfile" min="1" max="3" start="2"/>
+    <Enumeration name="rot.servo.profile" valueReference="437" description="Frame angle command: external = 1 (rot.servo.x_ref), trapezoid = 2, scurve = 3 (S-curve)" causality="parameter" variability="fixed" declaredType="MoveProfile" min="1" max="3" start="2"/>
     <Float64 name="rot.servo.distance" valueReference="438" description="Frame move from the initial angle (built-in profiles; estimate: a quarter turn)" causality="parameter" variability="fixed" unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     <Float64 name="rot.servo.v_max" valueReference="439" description="Frame speed limit of the move (estimate)" causality="parameter" variability="fixed" unit="rad/s" min="0" start="3"/>
     <Float64 name="rot.servo.a_max" valueReference="440" description="Frame acceleration limit of the move (estimate)" causality="parameter" variability="fixed" unit="rad/s2" min="0" start="15"/>
@@ -355,6 +356,13 @@
     <Float64 name="rot.servo.z_d" valueReference="530" description="Integral term of motor 1&apos;s d-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_q" valueReference="531" description="Integral term of motor 1&apos;s q-current PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="V"/>
     <Float64 name="rot.servo.z_w" valueReference="532" description="Integral term of motor 1&apos;s speed PI (continuous state; 0 outside rot.supply.mode servo)" causality="local" variability="continuous" unit="A"/>
+    <Float64 name="solver.h_fixed" valueReference="650" description="Substep of solver.method = fixed: a communication step H takes ceil(H / h_fixed) equal substeps (H within a relative 1e-9 of a whole number of substeps takes that number), one more for each time event of the model inside a substep; the default models are stable up to 4e-4 s (docs/realtime.md); unused by the adaptive methods and in model exchange" causality="parameter" variability="fixed" unit="s" min="0" start="0.00005"/>
+    <Float64 name="inverter.u_a" valueReference="651" description="Phase a voltage applied to the winding: the servo inverter&apos;s output with the dead time&apos;s averaged error (mode servo), the V/f supply&apos;s (direct, ramp), supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_b" valueReference="652" description="Phase b voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="inverter.u_c" valueReference="653" description="Phase c voltage applied to the winding (see inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_a" valueReference="654" description="Motor 1&apos;s phase a voltage applied to its winding: its servo inverter&apos;s (rot.supply.mode servo), its V/f supply&apos;s (direct, ramp), rot.supply.u_a (external); 0 in mode ideal" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_b" valueReference="655" description="Motor 1&apos;s phase b voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
+    <Float64 name="rot.inverter.u_c" valueReference="656" description="Motor 1&apos;s phase c voltage applied to its winding (see rot.inverter.u_a)" causality="output" variability="continuous" unit="V"/>
     <Float64 name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed" unit="kg" min="0" max="15" start="0"/>
     <Float64 name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous" unit="N" start="0"/>
     <Float64 name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous" unit="A" start="0"/>
@@ -407,6 +415,12 @@
     <Output valueReference="523" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="524" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
     <Output valueReference="525" dependencies="210 250 500" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="651" dependencies="100 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="652" dependencies="101 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="653" dependencies="102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="654" dependencies="470 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="655" dependencies="471 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
+    <Output valueReference="656" dependencies="472 473 474 475 500 501 505 506 530 531 532 703" dependenciesKind="fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <Output valueReference="710" dependencies="250" dependenciesKind="dependent"/>
     <Output valueReference="711" dependencies="104 210 211 240 250 260 500 501 505 506 701" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     <ContinuousStateDerivative valueReference="300" dependencies="100 101 102 106 107 108 200 202 203 210 240 241 242 243 702" dependenciesKind="fixed fixed fixed fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
@@ -517,6 +531,12 @@
     <InitialUnknown valueReference="530"/>
     <InitialUnknown valueReference="531"/>
     <InitialUnknown valueReference="532"/>
+    <InitialUnknown valueReference="651"/>
+    <InitialUnknown valueReference="652"/>
+    <InitialUnknown valueReference="653"/>
+    <InitialUnknown valueReference="654"/>
+    <InitialUnknown valueReference="655"/>
+    <InitialUnknown valueReference="656"/>
     <InitialUnknown valueReference="710"/>
     <InitialUnknown valueReference="711"/>
   </ModelStructure>

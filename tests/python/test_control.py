@@ -6,6 +6,7 @@ FMUs) and libcosim (the SSP package of `fmu-build ssp --controller`)."""
 from __future__ import annotations
 
 import json
+import os
 import pathlib
 import shutil
 import subprocess
@@ -14,7 +15,7 @@ import sys
 import numpy as np
 import pytest
 
-from cosim_engines import fmu_build, retype_supply_modes, start
+from cosim_engines import fmu_build, start
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DESIGNS = ROOT / "designs"
@@ -38,11 +39,12 @@ def controller_response(d: dict, freqs) -> np.ndarray:
 
 @pytest.mark.parametrize("kind", ["lqg", "ppf"])
 def test_the_committed_design_is_what_the_design_makes(fmu_path, tmp_path, kind):
-    fmu_build("--version")  # the release binary, built if it is not current
+    fmu_build("--version")  # the binary of RP_FMU_BUILD, else the release build made current
+    exe = os.environ.get("RP_FMU_BUILD") or str(ROOT / "target/release/fmu-build")
     out = tmp_path / f"{kind}.json"
     p = subprocess.run(
         [sys.executable, "-W", "ignore", "-m", "rpstudy", "control", "design", "--kind", kind,
-         "--fmu", fmu_path("RPSystem"), "--fmu-build", str(ROOT / "target/release/fmu-build"),
+         "--fmu", fmu_path("RPSystem"), "--fmu-build", exe,
          "--no-robustness", "--out", str(out)],
         capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
@@ -126,15 +128,11 @@ def read_csv(path) -> dict:
 
 def test_the_closed_loop_is_the_same_in_three_masters(fmu_dir, tmp_path):
     plant, ctrl = fmu_dir / "RPSystem.fmu", fmu_dir / "RPController.fmu"
-    # libcosim and ecos drop Enumeration variables: the package holds RPSystem with
-    # supply.mode declared Integer (the GUID and the binary as they are).
-    pkg = tmp_path / "fmus"
-    pkg.mkdir()
-    assert retype_supply_modes(str(plant), str(pkg / "RPSystem.fmu")) == 1
-    shutil.copy(ctrl, pkg / "RPController.fmu")
+    # The FMUs as built: FMI 2.0 declares supply.mode Integer, which libcosim sets from the
+    # package's parameter set.
     ssp = tmp_path / "loop.ssp"
     sets = [a for name, v in MOVE.items() for a in ("--set-drive", f"{name}={v}")]
-    fmu_build("ssp", "--controller", "--drive", "RPSystem", "--fmus", pkg, "--out", ssp,
+    fmu_build("ssp", "--controller", "--drive", "RPSystem", "--fmus", fmu_dir, "--out", ssp,
               "--stop", STOP, *sets)
     lib = start("control_libcosim", ssp=str(ssp), step=T_S, n_steps=int(round(STOP / T_S)),
                 record=["plant::arm.w_tip", "plant::slider.x", "controller::servo.i_q_ff"],
