@@ -89,16 +89,15 @@ fn state_seeds_are_current() {
 }
 
 /// Writes the `fmu_state` seeds (RP_FUZZ_WRITE_SEEDS=1): a state of every interface and
-/// model after initialization and three steps.
+/// model after initialization and three steps, and of RPSystem and RPRobot with friction and
+/// stops on after six (see `state::seeds`).
 #[test]
 #[ignore = "writes fuzz/corpus/fmu_state: run with RP_FUZZ_WRITE_SEEDS=1"]
 fn write_state_seeds() {
     if std::env::var("RP_FUZZ_WRITE_SEEDS").as_deref() != Ok("1") {
         return;
     }
-    for seed in state::seeds() {
-        let (i, kind) = (state::interface(seed[0] & 3), state::model_of(seed[0]));
-        let name = format!("seed-{i:?}-{}", kind.identifier());
+    for (name, seed) in state::seeds() {
         std::fs::write(fuzz_dir().join("corpus/fmu_state").join(name), seed).unwrap();
     }
 }
@@ -106,8 +105,9 @@ fn write_state_seeds() {
 /// Rebuilds the three findings' reproducers from the current seeds (RP_FUZZ_WRITE_SEEDS=1, after
 /// [`write_state_seeds`]) when the FMU-state format changes: each is the FMU's own state with
 /// the one defect its finding names, patched at the offsets the format gives (a seed is the
-/// selector byte, the layer's state byte, then Core::encode: the parameters, the simulation,
-/// and a 28-byte tail of flags and the experiment).
+/// selector byte, the layer's state byte, then Core::encode: the parameters, the simulation
+/// (its mode and event counts after the integrator's flags), and a 28-byte tail of flags and
+/// the experiment).
 #[test]
 #[ignore = "writes the findings' reproducers: run with RP_FUZZ_WRITE_SEEDS=1"]
 fn write_finding_reproducers() {
@@ -123,6 +123,11 @@ fn write_finding_reproducers() {
     // modes (4 f64) and supply phase offsets (2 f64): the state vector.
     let x_at = 2 + 2 * params + 6 * 8;
     let inputs_at = x_at + NX * 8 + 8;
+    // After the simulation's `continues` flag: its `restarted` flag, the friction and stops'
+    // mode, the state-event count and the Zeno count (start and count); then the core's tail.
+    let mut m = Enc::default();
+    rp_fmu::model::friction::Mode::default().encode(&mut m);
+    let continues_from_tail = 1 + 1 + m.0.len() + 3 * 8;
     let seed = |name: &str| std::fs::read(fuzz_dir().join("corpus/fmu_state").join(name)).unwrap();
     let put_f64 =
         |b: &mut Vec<u8>, at: usize, v: f64| b[at..at + 8].copy_from_slice(&v.to_le_bytes());
@@ -130,7 +135,11 @@ fn write_finding_reproducers() {
     // first derivative of input 0 (its value, then its derivatives) set.
     let mut b = seed("seed-Fmi3CoSimulation-RPDrive");
     let tail = b.len() - 28;
-    assert_eq!(b[tail - 2], 1, "the seed's integrator continues");
+    assert_eq!(
+        b[tail - continues_from_tail],
+        1,
+        "the seed's integrator continues"
+    );
     put_f64(&mut b, inputs_at + 8, 1.0);
     std::fs::write(
         fuzz_dir().join("corpus/fmu_state/finding-1-continuation-with-input-derivatives"),
@@ -152,7 +161,7 @@ fn write_finding_reproducers() {
     let mut b = seed("seed-Fmi2CoSimulation-RPSystem");
     let tail = b.len() - 28;
     put_f64(&mut b, x_at + 3 * 8, 1e9);
-    b[tail - 2] = 0;
+    b[tail - continues_from_tail] = 0;
     std::fs::write(
         fuzz_dir().join("regressions/fmu_state/finding-3-budget-bound-step"),
         &b,

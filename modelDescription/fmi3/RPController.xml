@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="RPController" instantiationToken="{0fcb4a1c-91cf-45ef-c18f-71ff1eb7432e}" description="Vibration controller of the RP arm: a discrete state-space system sampled every T_s, from the plant&apos;s sensors to the servo&apos;s added q current" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="RPController" instantiationToken="{0483b6c8-29a8-26c4-5132-67a3554c5e37}" description="Vibration controller of the RP arm: a discrete state-space system sampled every T_s, from the plant&apos;s sensors to the servo&apos;s added q current" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="RPController" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" providesPerElementDependencies="true" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" hasEventMode="true" providesIntermediateUpdate="true" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -17,7 +17,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi3Discard"/>
     <Category name="logStatusError" description="Calls that return fmi3Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
-    <Category name="logEvents" description="Time events: the end of the V/f ramp"/>
+    <Category name="logEvents" description="Events: time events, and the switches of friction and end stops"/>
     <Category name="logCalls" description="Every FMI call"/>
     <Category name="logSolver" description="Integrator statistics after each step"/>
   </LogCategories>

@@ -149,12 +149,18 @@ impl Engine {
         }
     }
 
-    /// To `t_end` (a plant's integrator one internal step only if `one_step`; the controller
-    /// has no internal steps but its samples, and goes to `t_end`).
-    pub fn advance(&mut self, t_end: f64, one_step: bool) -> CallResult {
+    /// To `t_end` (a plant's integrator one internal step only if `one_step`, and to its first
+    /// state event if `stop_at_event`, whose time it returns; the controller has no internal
+    /// steps and no state events but its samples, and goes to `t_end`).
+    pub fn advance(
+        &mut self,
+        t_end: f64,
+        one_step: bool,
+        stop_at_event: bool,
+    ) -> CallResult<Option<f64>> {
         match self {
-            Engine::Plant(c) => c.advance(t_end, one_step),
-            Engine::Controller(c) => c.advance(t_end),
+            Engine::Plant(c) => c.advance(t_end, one_step, stop_at_event),
+            Engine::Controller(c) => c.advance(t_end).map(|()| None),
         }
     }
 
@@ -253,8 +259,30 @@ impl Engine {
         self.plant()?.nominals(out)
     }
 
-    pub fn event_indicators(&mut self, n: usize) -> CallResult {
-        self.plant()?.event_indicators(n)
+    pub fn event_indicators(&mut self, z: &mut [f64]) -> CallResult {
+        self.plant()?.event_indicators(z)
+    }
+
+    /// The number of event indicators (none for the controller).
+    pub fn event_indicator_count(&self) -> usize {
+        match self {
+            Engine::Plant(c) => c.event_indicator_count(),
+            Engine::Controller(_) => 0,
+        }
+    }
+
+    /// Event mode's discrete-state update of a plant (the controller's samples are its own,
+    /// [`ControllerCore::update_discrete_states`]).
+    pub fn update_discrete_states(&mut self) -> CallResult<core::Discrete> {
+        self.plant()?.update_discrete_states()
+    }
+
+    /// The number of mode changes of the friction and stops so far (none for the controller).
+    pub fn state_events(&self) -> u64 {
+        match self {
+            Engine::Plant(c) => c.state_events(),
+            Engine::Controller(_) => 0,
+        }
     }
 
     /// The next time event still ahead (none for the controller: its clock is the importer's,

@@ -5,6 +5,8 @@ pub mod arm;
 pub mod build;
 pub mod codec;
 pub mod controller;
+pub mod events;
+pub mod friction;
 pub mod linear;
 pub mod motion;
 pub mod params;

@@ -442,6 +442,9 @@ def task_libcosim(models: dict | None = None, ssp: str | None = None, reals: dic
         if ty == CosimVariableType.INTEGER.value:
             s, ref = var(ident, ty)
             out["readback:" + ident] = float(observer.last_integer_values(s, [ref])[0])
+        elif ty == CosimVariableType.BOOLEAN.value:
+            s, ref = var(ident, ty)
+            out["readback:" + ident] = float(observer.last_boolean_values(s, [ref])[0])
         else:
             s, ref = var(ident)
             out["readback:" + ident] = observer.last_real_values(s, [ref])[0]
@@ -512,10 +515,14 @@ def task_ecos(models: dict | None = None, ssp: str | None = None, parameters: di
                     data[r][k] = sim.get_real(r)
             out.update({"time": times, "wall": time.perf_counter() - t0, **data})
             for ident in readback or []:
-                try:
-                    out["readback:" + ident] = sim.get_real(ident)
-                except Exception:
-                    out["readback:" + ident] = float(sim.get_integer(ident))
+                for get in (sim.get_real, sim.get_integer, sim.get_bool):
+                    try:
+                        out["readback:" + ident] = float(get(ident))
+                        break
+                    except Exception:
+                        continue
+                else:
+                    raise RuntimeError(f"ecos: cannot read back {ident}")
             sim.terminate()
         return out
     finally:
@@ -534,8 +541,8 @@ INTERFACE_STEPS = 10
 def settable(fmu: str) -> list[dict]:
     """The parameters and inputs of an FMU's model description, each with the value the
     interface check sets: an Integer (or Enumeration) parameter a value of its range other
-    than its default (so that a read-back shows the master really set it), a Real its start
-    value, an input 0."""
+    than its default (so that a read-back shows the master really set it), a Boolean the
+    opposite of its default, a Real its start value, an input 0."""
     from fmpy import read_model_description
 
     out = []
@@ -545,6 +552,8 @@ def settable(fmu: str) -> list[dict]:
         real = v.type in ("Real", "Float64")
         if real:
             value = float(v.start)
+        elif v.type == "Boolean":
+            value = v.start not in (True, "true", "1", 1)
         else:
             start, lo, hi = int(v.start), int(v.min), int(v.max)
             value = start + 1 if start < hi else lo
@@ -579,12 +588,14 @@ def task_libcosim_interfaces(models: dict) -> dict:
         missing = []
         for d in declared:
             v = seen.get(d["name"])
-            ty = CosimVariableType.REAL.value if d["real"] else CosimVariableType.INTEGER.value
+            ty = {"Real": CosimVariableType.REAL, "Boolean": CosimVariableType.BOOLEAN}.get(
+                d["type"], CosimVariableType.INTEGER).value
             if v is None or v.type != ty or v.causality != causality[d["causality"]]:
                 missing.append(d["name"])
                 continue
-            ok = (ex.real_initial_value(i, v.reference, d["value"]) if d["real"]
-                  else ex.integer_initial_value(i, v.reference, d["value"]))
+            initial = {"Real": ex.real_initial_value, "Boolean": ex.boolean_initial_value}.get(
+                d["type"], ex.integer_initial_value)
+            ok = initial(i, v.reference, d["value"])
             if not ok:
                 raise RuntimeError(f"libcosim: the initial value of {inst}::{d['name']} was refused")
             plan.append((inst, i, v.reference, d))
@@ -594,7 +605,9 @@ def task_libcosim_interfaces(models: dict) -> dict:
         if not ex.step():
             raise RuntimeError(f"libcosim: step {k} failed")
     for inst, i, ref, d in plan:
-        got = (observer.last_real_values(i, [ref]) if d["real"] else observer.last_integer_values(i, [ref]))[0]
+        last = {"Real": observer.last_real_values, "Boolean": observer.last_boolean_values}.get(
+            d["type"], observer.last_integer_values)
+        got = last(i, [ref])[0]
         # An input is read back only if it is a parameter: its value is the master's own.
         if d["causality"] == "parameter" and got != d["value"]:
             report[inst]["differ"].append(f"{d['name']}: {got} (set {d['value']})")
@@ -628,7 +641,8 @@ def task_ecos_interfaces(models: dict) -> dict:
             for d in ds:
                 ident = f"{inst}::{d['name']}"
                 try:
-                    got = sim.get_real(ident) if d["real"] else sim.get_integer(ident)
+                    get = {"Boolean": sim.get_bool}.get(d["type"], sim.get_real if d["real"] else sim.get_integer)
+                    got = get(ident)
                 except Exception as e:  # ecos has no such property
                     print(f"ecos: {ident}: {e}")
                     missing.append(d["name"])

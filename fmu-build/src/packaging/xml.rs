@@ -336,7 +336,10 @@ pub(crate) fn header_attrs(
 
 fn write_description(doc: &mut Doc, kind: ModelKind, date: &str) -> io::Result<()> {
     let mut attrs = header_attrs(kind, "2.0", ("guid", description::guid(kind)), date);
-    attrs.push(("numberOfEventIndicators", "0".into()));
+    attrs.push((
+        "numberOfEventIndicators",
+        variables::event_indicator_count(kind).to_string(),
+    ));
     doc.start("fmiModelDescription", &attrs)?;
     if let Some(me) = description::model_exchange(kind) {
         write_model_exchange(doc, kind, me)?;
@@ -551,6 +554,9 @@ fn write_variables(doc: &mut Doc, kind: ModelKind) -> io::Result<()> {
                 if let Some((_, state)) = states.iter().find(|(d, _)| *d == i + 1) {
                     attrs.push(("derivative", state.to_string()));
                 }
+            }
+            Type::Boolean => {
+                attrs.extend(v.start().map(|x| ("start", flag(x != 0.0))));
             }
             Type::Integer | Type::Enumeration(_) => {
                 attrs.extend(v.min.map(|x| ("min", integer(x))));

@@ -65,6 +65,9 @@ pub struct Report {
     pub ripple: crate::study::ripple::RippleReport,
     /// The whole robot: both axes' starts, the split, the polar move, the modes.
     pub robot: crate::study::robot::RobotReport,
+    /// Friction and end stops: the start with friction, a reversal, a slow move, the start
+    /// into a stop.
+    pub friction: crate::study::friction_study::FrictionReport,
     /// Active vibration control: the move table, the hammer.
     pub control: crate::study::control::ControlReport,
     /// Every file written.
@@ -103,6 +106,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + crate::study::servo_study::WIDTHS.len()
         + 1
         + crate::study::robot::TICKS
+        + 4
         + crate::study::control::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
@@ -371,6 +375,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     tick("torque ripple: Campbell diagram, run-up, forced response");
     let robot = crate::study::robot::run(fmus, out, &mut tick)?;
     files.extend(robot.files.iter().cloned());
+    let friction = crate::study::friction_study::run_study(fmus, out, &mut tick)?;
+    files.extend(friction.files.iter().cloned());
     let control = crate::study::control::run(fmus, out, &mut tick)?;
     files.extend(control.files.iter().cloned());
     let report = Report {
@@ -380,6 +386,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         servo,
         ripple,
         robot,
+        friction,
         control,
         files,
     };
@@ -452,6 +459,7 @@ pub fn summary_markdown(r: &Report) -> String {
     let _ = writeln!(s);
     s.push_str(&crate::study::robot::markdown(&r.robot));
     let _ = writeln!(s);
+    s.push_str(&crate::study::friction_study::markdown(&r.friction));
     s.push_str(&crate::study::control::summary(&r.control));
     s
 }
