@@ -760,8 +760,18 @@ impl Variable {
             | Slot::SliderAy
             | Slot::FrictionForce => BASE,
             // The frame's held torque is its row's residual at the slider's acceleration,
-            // which the frame's own rotary inertia does not enter.
-            Slot::FrameFrictionTorque => &BASE[..7],
+            // which the frame's own rotary inertia does not enter (the tip force's moment
+            // does).
+            Slot::FrameFrictionTorque => &[
+                Slot::Force,
+                Slot::ArmForceYIn,
+                Slot::ArmMomentIn,
+                Slot::ArmInertiaIn(0),
+                Slot::ArmInertiaIn(1),
+                Slot::ArmInertiaIn(2),
+                Slot::ArmInertiaIn(3),
+                Slot::TipForce,
+            ],
             Slot::ServoCommand | Slot::ServoError => &[Slot::XRef],
             Slot::VoltageD | Slot::VoltageQ => &[
                 Slot::VoltageA,
