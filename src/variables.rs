@@ -22,7 +22,9 @@ use crate::model::{
 };
 use std::sync::OnceLock;
 
-/// The five FMUs.
+pub mod controller;
+
+/// The FMUs: the five models of the machine (the plant) and the vibration controller.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum ModelKind {
     /// Motor, screw and slider; the arm's force is an input.
@@ -35,10 +37,15 @@ pub enum ModelKind {
     RpRobot,
     /// Both axes, the frame, the screw and the slider; the arm's reaction is an input.
     RpAxes,
+    /// The vibration controller: a discrete state-space system from the plant's sensors to
+    /// the servo's added current (co-simulation only; its variables come from its design,
+    /// [`controller`]).
+    RpController,
 }
 
 impl ModelKind {
-    /// Every model, in a fixed order.
+    /// The five models of the machine, in a fixed order: what every plant test, table and
+    /// state selector runs over (RPController, no plant, is in [`ModelKind::PACKAGED`]).
     pub const ALL: [ModelKind; 5] = [
         ModelKind::RpDrive,
         ModelKind::FlexibleArm,
@@ -46,6 +53,21 @@ impl ModelKind {
         ModelKind::RpRobot,
         ModelKind::RpAxes,
     ];
+
+    /// Every FMU the build packs: the five plant models and the controller.
+    pub const PACKAGED: [ModelKind; 6] = [
+        ModelKind::RpDrive,
+        ModelKind::FlexibleArm,
+        ModelKind::RpSystem,
+        ModelKind::RpRobot,
+        ModelKind::RpAxes,
+        ModelKind::RpController,
+    ];
+
+    /// Whether this is the controller (no plant: co-simulation only, no continuous states).
+    pub fn is_controller(self) -> bool {
+        self == ModelKind::RpController
+    }
 
     /// FMI modelIdentifier (also the binary's file name).
     pub fn identifier(self) -> &'static str {
@@ -55,6 +77,7 @@ impl ModelKind {
             ModelKind::RpSystem => "RPSystem",
             ModelKind::RpRobot => "RPRobot",
             ModelKind::RpAxes => "RPAxes",
+            ModelKind::RpController => "RPController",
         }
     }
 
@@ -76,23 +99,37 @@ impl ModelKind {
             ModelKind::RpAxes => {
                 "RP robot drive: both motors, the turning frame, the screw and the slider; the arm's reaction is an input, its rigid share a payload"
             }
+            ModelKind::RpController => {
+                "Vibration controller of the RP arm: a discrete state-space system sampled every T_s, from the plant's sensors to the servo's added q current"
+            }
         }
     }
 
-    /// The model variant behind it.
-    pub fn variant(self) -> Variant {
-        match self {
+    /// The plant model variant behind it (None for the controller, which is no plant).
+    pub fn plant(self) -> Option<Variant> {
+        Some(match self {
             ModelKind::RpDrive => Variant::Drive,
             ModelKind::FlexibleArm => Variant::Arm,
             ModelKind::RpSystem => Variant::System,
             ModelKind::RpRobot => Variant::Robot,
             ModelKind::RpAxes => Variant::Axes,
-        }
+            ModelKind::RpController => return None,
+        })
+    }
+
+    /// The model variant behind a plant model (the five of [`ModelKind::ALL`]).
+    ///
+    /// # Panics
+    /// For RPController, which no caller of a plant's model asks for (its instances run
+    /// [`crate::model::controller`]; see [`ModelKind::plant`]).
+    pub fn variant(self) -> Variant {
+        self.plant()
+            .unwrap_or_else(|| panic!("{} is no plant model", self.identifier()))
     }
 
     /// The model with this identifier.
     pub fn from_identifier(id: &str) -> Option<ModelKind> {
-        Self::ALL.into_iter().find(|k| k.identifier() == id)
+        Self::PACKAGED.into_iter().find(|k| k.identifier() == id)
     }
 
     fn bit(self) -> u8 {
@@ -102,6 +139,7 @@ impl ModelKind {
             ModelKind::RpSystem => SYSTEM,
             ModelKind::RpRobot => ROBOT,
             ModelKind::RpAxes => AXES,
+            ModelKind::RpController => CONTROLLER,
         }
     }
 }
@@ -111,6 +149,8 @@ const ARM: u8 = 2;
 const SYSTEM: u8 = 4;
 const ROBOT: u8 = 8;
 const AXES: u8 = 16;
+/// RPController's rows (its own table, [`controller`]).
+const CONTROLLER: u8 = 32;
 const EVERY: u8 = DRIVE | ARM | SYSTEM | ROBOT | AXES;
 const MOTOR: u8 = DRIVE | SYSTEM | ROBOT | AXES;
 const BEAM: u8 = ARM | SYSTEM | ROBOT;
@@ -134,11 +174,14 @@ pub enum Causality {
 /// Variability of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
+    /// Never changes (RPController's sample time).
+    Constant,
     /// Set before initialization only.
     Fixed,
     /// May also change at communication points.
     Tunable,
-    /// Changes only at events (the friction's held state).
+    /// Changes only at events: RPController's outputs and state at its samples, the
+    /// friction's held state.
     Discrete,
     Continuous,
 }
@@ -601,6 +644,26 @@ pub enum Slot {
     /// The tip's position in the ground frame.
     TipX,
     TipY,
+    /// The point mass at the arm's tip (payload).
+    ArmTipMass,
+    /// The force at the arm's tip along the bending direction.
+    TipForce,
+    /// The q current added to the servo's speed-loop output (motor 1's under [`Slot::Rot`]).
+    IqFf,
+    /// The surface strain at the arm's clamp.
+    Strain,
+    /// The tip's acceleration along the bending direction.
+    TipAccel,
+    /// RPController ([`controller`]): the sample time, the output limit, element k (row-major)
+    /// of A, B, C, input i, output j, state i.
+    ControllerTs,
+    ControllerUMax,
+    ControllerA(usize),
+    ControllerB(usize),
+    ControllerC(usize),
+    ControllerInput(usize),
+    ControllerOutput(usize),
+    ControllerState(usize),
     /// The slider's friction (guide and nut): Coulomb F_c, static F_s, Stribeck v_s.
     SliderFC,
     SliderFS,
@@ -654,8 +717,15 @@ impl Variable {
         self.models & kind.bit() != 0
     }
 
-    /// Start value (parameters and inputs), from the default parameter set.
+    /// Start value (parameters, inputs and constants), from the default parameter set (the
+    /// controller's from its design).
     pub fn start(&self) -> Option<f64> {
+        if self.models == CONTROLLER {
+            return match self.causality {
+                Causality::Input => Some(0.0),
+                _ => controller::start(self.slot),
+            };
+        }
         match self.causality {
             Causality::Parameter => parameter_value(&Params::default(), self.slot),
             Causality::Input => Some(0.0),
@@ -680,6 +750,7 @@ impl Variable {
             Slot::ArmInertiaIn(2),
             Slot::ArmInertiaIn(3),
             Slot::ArmInertiaIn(4),
+            Slot::TipForce,
         ];
         match self.slot {
             // A held axis's friction is the force the rest puts on it, the inputs' among them.
@@ -689,8 +760,18 @@ impl Variable {
             | Slot::SliderAy
             | Slot::FrictionForce => BASE,
             // The frame's held torque is its row's residual at the slider's acceleration,
-            // which the frame's own rotary inertia does not enter.
-            Slot::FrameFrictionTorque => &BASE[..7],
+            // which the frame's own rotary inertia does not enter (the tip force's moment
+            // does).
+            Slot::FrameFrictionTorque => &[
+                Slot::Force,
+                Slot::ArmForceYIn,
+                Slot::ArmMomentIn,
+                Slot::ArmInertiaIn(0),
+                Slot::ArmInertiaIn(1),
+                Slot::ArmInertiaIn(2),
+                Slot::ArmInertiaIn(3),
+                Slot::TipForce,
+            ],
             Slot::ServoCommand | Slot::ServoError => &[Slot::XRef],
             Slot::VoltageD | Slot::VoltageQ => &[
                 Slot::VoltageA,
@@ -699,27 +780,49 @@ impl Variable {
                 Slot::XRef,
                 Slot::SpeedRef,
                 Slot::IqRef,
+                Slot::IqFf,
             ],
-            Slot::InverterU(0) => &[Slot::VoltageA, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
-            Slot::InverterU(1) => &[Slot::VoltageB, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
-            Slot::InverterU(_) => &[Slot::VoltageC, Slot::XRef, Slot::SpeedRef, Slot::IqRef],
+            Slot::InverterU(0) => &[
+                Slot::VoltageA,
+                Slot::XRef,
+                Slot::SpeedRef,
+                Slot::IqRef,
+                Slot::IqFf,
+            ],
+            Slot::InverterU(1) => &[
+                Slot::VoltageB,
+                Slot::XRef,
+                Slot::SpeedRef,
+                Slot::IqRef,
+                Slot::IqFf,
+            ],
+            Slot::InverterU(_) => &[
+                Slot::VoltageC,
+                Slot::XRef,
+                Slot::SpeedRef,
+                Slot::IqRef,
+                Slot::IqFf,
+            ],
             Slot::Rot(Slot::InverterU(0)) => &[
                 Slot::Rot(&Slot::VoltageA),
                 Slot::Rot(&Slot::XRef),
                 Slot::Rot(&Slot::SpeedRef),
                 Slot::Rot(&Slot::IqRef),
+                Slot::Rot(&Slot::IqFf),
             ],
             Slot::Rot(Slot::InverterU(1)) => &[
                 Slot::Rot(&Slot::VoltageB),
                 Slot::Rot(&Slot::XRef),
                 Slot::Rot(&Slot::SpeedRef),
                 Slot::Rot(&Slot::IqRef),
+                Slot::Rot(&Slot::IqFf),
             ],
             Slot::Rot(Slot::InverterU(_)) => &[
                 Slot::Rot(&Slot::VoltageC),
                 Slot::Rot(&Slot::XRef),
                 Slot::Rot(&Slot::SpeedRef),
                 Slot::Rot(&Slot::IqRef),
+                Slot::Rot(&Slot::IqFf),
             ],
             Slot::Rot(Slot::ServoCommand | Slot::ServoError) => &[Slot::Rot(&Slot::XRef)],
             Slot::Rot(Slot::VoltageD | Slot::VoltageQ) => &[
@@ -729,9 +832,23 @@ impl Variable {
                 Slot::Rot(&Slot::XRef),
                 Slot::Rot(&Slot::SpeedRef),
                 Slot::Rot(&Slot::IqRef),
+                Slot::Rot(&Slot::IqFf),
             ],
-            // The lone arm's reaction: the frame rate enters with the arm's state.
-            Slot::BaseForce | Slot::AxialForce | Slot::BaseMoment => &[Slot::BaseOmega],
+            // The lone arm's reaction: the frame rate enters with the arm's state; a tip force
+            // reaches the root through the arm.
+            Slot::BaseForce | Slot::AxialForce | Slot::BaseMoment => {
+                &[Slot::BaseOmega, Slot::TipForce]
+            }
+            // The accelerometer: the base's acceleration (an input of the lone arm, else
+            // through the slider's equation) and the tip force's share of q''.
+            Slot::TipAccel => &[
+                Slot::Force,
+                Slot::BaseAccel,
+                Slot::BaseAccelY,
+                Slot::BaseOmega,
+                Slot::BaseAlpha,
+                Slot::TipForce,
+            ],
             _ => &[],
         }
     }
@@ -751,8 +868,11 @@ impl Variable {
             (Slot::Rot(Slot::VoltageD | Slot::VoltageQ), _) => false,
             (Slot::ServoCommand | Slot::ServoError, Slot::XRef) => true,
             (Slot::Rot(Slot::ServoCommand | Slot::ServoError), Slot::Rot(Slot::XRef)) => true,
-            (_, Slot::XRef | Slot::SpeedRef | Slot::IqRef) => false,
-            (_, Slot::Rot(Slot::XRef | Slot::SpeedRef | Slot::IqRef)) => false,
+            (_, Slot::XRef | Slot::SpeedRef | Slot::IqRef | Slot::IqFf) => false,
+            (_, Slot::Rot(Slot::XRef | Slot::SpeedRef | Slot::IqRef | Slot::IqFf)) => false,
+            // The tip force's moment arm along the arm and the axial force's H q depend on q.
+            (Slot::AxialForce | Slot::BaseMoment, Slot::TipForce) => false,
+            (_, Slot::TipForce) if rotating => false,
             (_, Slot::Force | Slot::ArmForceYIn | Slot::ArmMomentIn | Slot::ArmInertiaIn(_))
                 if rotating =>
             {
@@ -1191,6 +1311,20 @@ const SPECS: &[Spec] = &[
     output(655, "rot.inverter.u_b", "V", None, ROT, Slot::Rot(&Slot::InverterU(1)), "Motor 1's phase b voltage applied to its winding (see rot.inverter.u_a)"),
     output(656, "rot.inverter.u_c", "V", None, ROT, Slot::Rot(&Slot::InverterU(2)), "Motor 1's phase c voltage applied to its winding (see rot.inverter.u_a)"),
     output(525, "tip.y", "m", Some("mm"), ROBOT, Slot::TipY, "End effector (arm tip) position in the ground frame, y"),
+    // Vibration control (issue 30): the payload, the sensors a real arm carries, a tip force
+    // and the servo's added q current (physics.md, "Payload, sensors and a tip force").
+    param(700, "arm.m_tip", "kg", (Some(0.0), Some(15.0)), BEAM, Slot::ArmTipMass,
+        "Point mass at the arm's tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm"),
+    input(701, "arm.F_tip", "N", BEAM, Slot::TipForce,
+        "Force at the arm's tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm"),
+    input(702, "servo.i_q_ff", "A", SYSTEM | ROBOT, Slot::IqFf,
+        "q current added to the servo's speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller's command (mode servo)"),
+    input(703, "rot.servo.i_q_ff", "A", ROBOT, Slot::Rot(&Slot::IqFf),
+        "q current added to motor 1's speed-loop output (rot.supply.mode servo)"),
+    output(710, "arm.strain_root", "1", None, BEAM, Slot::Strain,
+        "Surface strain at the clamp, (h / 2) sum phi_i''(0) q_i (a strain gauge at the root)"),
+    output(711, "arm.a_tip", "m/s2", None, BEAM, Slot::TipAccel,
+        "Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i'' on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base's acceleration)"),
     // Friction and end stops (physics.md, "Friction and end stops"): every default the smooth
     // model. F_s comes before F_c and the stops' switch after their ends, so that setting
     // them in order of value reference meets the relations checked at each set.
@@ -1444,9 +1578,9 @@ fn add_states(v: &mut Vec<Variable>) {
 
 /// The number of event indicators of `kind`: its variables `slider.z_friction`,
 /// `slider.z_stop_max`, `slider.z_stop_min` and (RPRobot, RPAxes) `rot.frame.z_friction`, in
-/// value-reference order, the order of fmi2GetEventIndicators.
+/// value-reference order, the order of fmi2GetEventIndicators (none for RPController).
 pub fn event_indicator_count(kind: ModelKind) -> usize {
-    indicator_count(kind.variant())
+    kind.plant().map_or(0, indicator_count)
 }
 
 /// Value reference of der(state i): 300 + i, so that the derivatives' order by value reference
@@ -1496,13 +1630,20 @@ pub fn input_index(slot: Slot) -> Option<usize> {
         Slot::ArmForceYIn => Some(18),
         Slot::ArmMomentIn => Some(19),
         Slot::ArmInertiaIn(k) if k < 5 => Some(20 + k),
+        Slot::TipForce => Some(25),
+        Slot::IqFf => Some(26),
+        Slot::Rot(Slot::IqFf) => Some(27),
         _ => None,
     }
 }
 
 /// The continuous states of `kind`, as indices of the state vector, in model-exchange order
-/// (the state vector's order: the translational drive, the arm's modes, the rotation axis).
+/// (the state vector's order: the translational drive, the arm's modes, the rotation axis);
+/// none for the controller.
 pub fn state_indices(kind: ModelKind) -> &'static [usize] {
+    if kind.is_controller() {
+        return &[];
+    }
     static STATES: OnceLock<[Vec<usize>; 5]> = OnceLock::new();
     let all = STATES.get_or_init(|| {
         ModelKind::ALL.map(|k| {
@@ -1512,6 +1653,7 @@ pub fn state_indices(kind: ModelKind) -> &'static [usize] {
                 ModelKind::RpSystem => (0..ix::ROT_I_A, 0..0),
                 ModelKind::RpRobot => (0..NX, 0..0),
                 ModelKind::RpAxes => (0..ix::Q, ix::ROT_I_A..NX),
+                ModelKind::RpController => (0..0, 0..0),
             };
             a.chain(b).collect()
         })
@@ -1549,7 +1691,12 @@ pub fn table() -> &'static [Variable] {
 
 /// The variables of `kind`, in modelDescription order (ordered by value reference).
 pub fn variables(kind: ModelKind) -> impl Iterator<Item = &'static Variable> {
-    table().iter().filter(move |v| v.in_model(kind))
+    let rows = if kind.is_controller() {
+        controller::table()
+    } else {
+        table()
+    };
+    rows.iter().filter(move |v| v.in_model(kind))
 }
 
 /// Value of a parameter slot in `p` (None for slots that are not parameters).
@@ -1582,6 +1729,7 @@ pub fn parameter_value(p: &Params, slot: Slot) -> Option<f64> {
         Slot::ArmZeta => p.arm.zeta,
         Slot::ArmNModes => p.arm.n_modes as f64,
         Slot::BaseV0 => p.arm.v0,
+        Slot::ArmTipMass => p.arm.m_tip,
         Slot::SolverMethod => p.method as i32 as f64,
         Slot::SliderFC => p.slider.friction.coulomb,
         Slot::SliderFS => p.slider.friction.stiction,
@@ -1658,6 +1806,8 @@ pub fn output_value<T: Copy>(out: &Outputs<T>, slot: Slot) -> Option<T> {
         Slot::ArmInertia(k) => *out.inertia.get(k)?,
         Slot::TipX => out.tip_x,
         Slot::TipY => out.tip_y,
+        Slot::Strain => out.strain,
+        Slot::TipAccel => out.a_tip,
         Slot::Speed => out.speed,
         Slot::Theta => out.theta,
         Slot::CurrentA => out.i[0],
@@ -1729,6 +1879,7 @@ fn kinematic(slot: Slot) -> Option<Kinematic> {
         Slot::BaseForce => Kinematic::BaseForce,
         Slot::ServoCommand => Kinematic::ServoCommand,
         Slot::ServoError => Kinematic::ServoError,
+        Slot::Strain => Kinematic::Strain,
         _ => return None,
     })
 }
@@ -1846,6 +1997,7 @@ pub fn set_parameter(
                 p.arm.n_modes = n as usize
             }
             Slot::BaseV0 => p.arm.v0 = v,
+            Slot::ArmTipMass => p.arm.m_tip = v,
             Slot::SliderFC => p.slider.friction.coulomb = v,
             Slot::SliderFS => p.slider.friction.stiction = v,
             Slot::SliderVS => p.slider.friction.stribeck = v,
@@ -2021,6 +2173,9 @@ pub fn retune(sim: &mut Simulation, params: &Params) {
 
 /// The variable of `kind` with value reference `vr`, if any.
 pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
+    if kind.is_controller() {
+        return controller::by_vr(vr);
+    }
     static LOOKUP: OnceLock<[Vec<Option<&'static Variable>>; 5]> = OnceLock::new();
     let tables = LOOKUP.get_or_init(|| {
         ModelKind::ALL.map(|k| {
@@ -2042,7 +2197,12 @@ pub fn by_vr(kind: ModelKind, vr: u32) -> Option<&'static Variable> {
 /// Found by probing the exact Jacobian (forward-mode differentiation) at a generic point where
 /// every state and input is non-zero, with the external supply and every mode retained, so the
 /// pattern is the union over all parameter settings and cannot drift from the equations.
+///
+/// The controller's outputs depend on its state only (it is strictly proper): none.
 pub fn dependencies(kind: ModelKind, unknown: u32) -> &'static [u32] {
+    if kind.is_controller() {
+        return &[];
+    }
     static DEPS: OnceLock<[Dependencies; 5]> = OnceLock::new();
     let all = DEPS.get_or_init(|| ModelKind::ALL.map(probe_dependencies));
     let i = ModelKind::ALL.iter().position(|k| *k == kind).unwrap_or(0);
@@ -2171,6 +2331,9 @@ fn probe_dependencies_with(kind: ModelKind, mut p: Params, mode: Option<Mode>) -
         arm_f_y: 0.4,
         arm_m: 0.15,
         arm_inertia: [0.013, -0.011, 0.017, 0.019, 0.023],
+        f_tip: 0.6,
+        i_q_ff: 0.3,
+        rot_i_q_ff: 0.2,
     };
     let unknowns: Vec<&Variable> = variables(kind)
         .filter(|v| v.causality == Causality::Output || matches!(v.slot, Slot::Derivative(_)))
@@ -2226,6 +2389,7 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::ArmZeta => "estimate for epoxy-glass (0.005 to 0.02)",
         Slot::ArmNModes => "choice (1 to 6)",
         Slot::BaseV0 => "choice: 0, the arm at rest",
+        Slot::ArmTipMass => "choice: 0, the empty arm (physics.md checks 20, 50 and 100 g)",
         Slot::InverterUdc => "200 V class drive",
         Slot::ServoIMax => "estimate: about 3 x the rated 2.7 A rms",
         Slot::ServoFCurrent => "estimate (1 to 3 kHz)",
@@ -2264,6 +2428,10 @@ pub fn parameter_source(slot: Slot) -> Option<&'static str> {
         Slot::PayloadM => "set to FlexibleArm's arm.m when coupled",
         Slot::PayloadS => "set to FlexibleArm's arm.s_residual when coupled",
         Slot::PayloadJ => "set to FlexibleArm's arm.J_residual when coupled",
+        Slot::ControllerUMax => "design: the drive's current limit servo.i_max",
+        Slot::ControllerA(_) | Slot::ControllerB(_) | Slot::ControllerC(_) => {
+            "design: rpstudy control design on fmu-build linearize's model (designs/lqg.json)"
+        }
         Slot::SliderFS => {
             "choice: 0, no friction (physics.md estimates 25 N for a preloaded guide and ball nut)"
         }

@@ -250,7 +250,7 @@ impl Run {
                         // SAFETY: a live instance created by the harness; read between calls.
                         (&*(self.fmu.c as *const Instance))
                             .simulation()
-                            .state_events()
+                            .map_or(0, |s| s.state_events())
                     };
                     let before = events();
                     let (st, [handling, _, early], last) = self.fmu.step(self.t, h);

@@ -366,6 +366,9 @@ fn input_values<T: Scalar>(i: &Inputs<T>) -> Inputs {
         arm_f_y: v(i.arm_f_y),
         arm_m: v(i.arm_m),
         arm_inertia: i.arm_inertia.map(v),
+        f_tip: v(i.f_tip),
+        i_q_ff: v(i.i_q_ff),
+        rot_i_q_ff: v(i.rot_i_q_ff),
     }
 }
 
@@ -390,5 +393,8 @@ fn constant_inputs(i: &Inputs) -> Inputs<Dual> {
         arm_f_y: c(i.arm_f_y),
         arm_m: c(i.arm_m),
         arm_inertia: i.arm_inertia.map(c),
+        f_tip: c(i.f_tip),
+        i_q_ff: c(i.i_q_ff),
+        rot_i_q_ff: c(i.rot_i_q_ff),
     }
 }

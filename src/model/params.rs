@@ -24,6 +24,9 @@ pub const MAX_COGGING_ORDER: u32 = 1000;
 pub const MAX_DEAD_TIME_SHARE: f64 = 0.1;
 /// The largest gain error of the phase-b current sensor [-].
 pub const MAX_GAIN_ERROR: f64 = 0.5;
+/// The largest tip mass `arm.m_tip` [kg]: ten times the slider's 1.5 kg, far beyond what a
+/// 4 mm epoxy arm carries.
+pub const MAX_TIP_MASS: f64 = 15.0;
 /// The fixed method's default substep [s] (`solver.h_fixed`).
 pub const DEFAULT_H_FIXED: f64 = 5e-5;
 
@@ -194,6 +197,9 @@ pub struct Arm {
     /// give centrifugal stiffening). Always on in the FMUs; off only to show, in a test, the
     /// model physics.md warns of, which goes unstable at high spin.
     pub stiffening: bool,
+    /// Point mass at the tip, the payload the robot carries [kg]; 0 is the empty arm (a
+    /// choice: the study's arm carries nothing).
+    pub m_tip: f64,
 }
 
 /// Which loop the servo closes outermost (an amplifier's control mode).
@@ -489,6 +495,7 @@ impl Default for Params {
                 n_modes: 3,
                 v0: 0.0,
                 stiffening: true,
+                m_tip: 0.0,
             },
             servo,
             rot,
@@ -569,6 +576,7 @@ impl Params {
         e.f64s(&[st.x_min, st.x_max, st.k, st.d]);
         let f = &r.friction;
         e.f64s(&[f.coulomb, f.stiction, f.stribeck]);
+        e.f64(a.m_tip);
     }
 
     /// Reads what [`Params::encode`] wrote and validates it.
@@ -612,6 +620,7 @@ impl Params {
         };
         let [x_min, x_max, k_stop, d_stop] = d.f64s()?;
         let frame_friction = friction(d)?;
+        let m_tip = d.f64()?;
         let p = Params {
             supply,
             motor,
@@ -644,6 +653,7 @@ impl Params {
                 n_modes,
                 v0,
                 stiffening,
+                m_tip,
             },
             servo,
             rot: Rotation {
@@ -694,6 +704,11 @@ impl Params {
         check(a.v0.is_finite(), "base.v0", || {
             format!("must be finite, got {}", a.v0)
         })?;
+        check(
+            a.m_tip.is_finite() && (0.0..=MAX_TIP_MASS).contains(&a.m_tip),
+            "arm.m_tip",
+            || format!("must be in [0, {MAX_TIP_MASS}] kg, got {}", a.m_tip),
+        )?;
         self.servo.validate(&TRANSLATION)?;
         self.slider.friction.validate(&SLIDER_FRICTION)?;
         self.slider.stops.validate()?;

@@ -35,7 +35,7 @@ def test_npz_loads_in_python_control(linear_model):
     # Every input of the model, also those the direct supply leaves unused (their columns are 0).
     assert list(m["inputs"]) == ["supply.u_a", "supply.u_b", "supply.u_c", "slider.F_ext",
                                  "servo.x_ref", "servo.speed_ref", "servo.i_q_ref",
-                                 "motor.T_load"]
+                                 "motor.T_load", "arm.F_tip", "servo.i_q_ff"]
     # The load torque decelerates the rotor: -1 / (J_m + J_b) in the speed's row.
     speed = list(m["states"]).index("motor.speed")
     assert abs(m["B"][speed, 7] * (0.67e-4 + 1.56e-5) + 1) < 1e-9

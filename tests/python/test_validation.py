@@ -1,4 +1,5 @@
-"""Static checks of the three FMUs with FMPy's validator and the FMU Manipulation Toolbox."""
+"""Static checks of the FMUs (the plant models and RPController) with FMPy's validator and the FMU
+Manipulation Toolbox."""
 
 from __future__ import annotations
 
@@ -10,7 +11,7 @@ import zipfile
 
 import pytest
 
-from rp_helpers import MODELS, model_description_xml
+from rp_helpers import PACKAGED as MODELS, model_description_xml
 
 ANSI = re.compile(r"\x1b\[[0-9;]*m")
 

@@ -830,7 +830,7 @@ impl Run<'_> {
                 let events = || {
                     crate::harness::instance(&self.fmu)
                         .simulation()
-                        .state_events()
+                        .map_or(0, |s| s.state_events())
                 };
                 let before = events();
                 let got = unsafe { fmi2DoStep(c, t, h, 1) };

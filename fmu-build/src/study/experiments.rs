@@ -68,6 +68,8 @@ pub struct Report {
     /// Friction and end stops: the start with friction, a reversal, a slow move, the start
     /// into a stop.
     pub friction: crate::study::friction_study::FrictionReport,
+    /// Active vibration control: the move table, the hammer.
+    pub control: crate::study::control::ControlReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -104,7 +106,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + crate::study::servo_study::WIDTHS.len()
         + 1
         + crate::study::robot::TICKS
-        + 4;
+        + 4
+        + crate::study::control::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -374,6 +377,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     files.extend(robot.files.iter().cloned());
     let friction = crate::study::friction_study::run_study(fmus, out, &mut tick)?;
     files.extend(friction.files.iter().cloned());
+    let control = crate::study::control::run(fmus, out, &mut tick)?;
+    files.extend(control.files.iter().cloned());
     let report = Report {
         rows,
         ramp: ramp_peaks,
@@ -382,6 +387,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         ripple,
         robot,
         friction,
+        control,
         files,
     };
     let md = summary_markdown(&report);
@@ -454,5 +460,6 @@ pub fn summary_markdown(r: &Report) -> String {
     s.push_str(&crate::study::robot::markdown(&r.robot));
     let _ = writeln!(s);
     s.push_str(&crate::study::friction_study::markdown(&r.friction));
+    s.push_str(&crate::study::control::summary(&r.control));
     s
 }
