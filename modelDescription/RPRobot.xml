@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{61227add-98bf-6a07-4ff5-a7399d1980b7}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="4">
+<fmiModelDescription fmiVersion="2.0" modelName="RPRobot" guid="{82b22db5-6d77-a4f7-f35d-1ebf6bf6a8a6}" description="The whole RP robot: motor 1 turning the frame, motor 2 driving the screw, the slider and the flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="4">
   <ModelExchange modelIdentifier="RPRobot" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPRobot" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -1142,6 +1142,30 @@
     <ScalarVariable name="rot.encoder.bits" valueReference="666" description="Motor 1&apos;s encoder resolution in bits per revolution of motor 1 (see encoder.bits); 0: ideal" causality="parameter" variability="fixed">
       <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
+    <!-- index 255 -->
+    <ScalarVariable name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" max="15" start="0"/>
+    </ScalarVariable>
+    <!-- index 256 -->
+    <ScalarVariable name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 257 -->
+    <ScalarVariable name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 258 -->
+    <ScalarVariable name="rot.servo.i_q_ff" valueReference="703" description="q current added to motor 1&apos;s speed-loop output (rot.supply.mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 259 -->
+    <ScalarVariable name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 260 -->
+    <ScalarVariable name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -1153,11 +1177,11 @@
       <Unknown index="80" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="82" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="85" dependencies="85" dependenciesKind="dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="88" dependencies="61" dependenciesKind="fixed"/>
       <Unknown index="89" dependencies="61 85" dependenciesKind="fixed dependent"/>
       <Unknown index="90" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -1167,10 +1191,10 @@
       <Unknown index="94" dependencies="105" dependenciesKind="dependent"/>
       <Unknown index="95" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
-      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="189" dependencies="189" dependenciesKind="dependent"/>
       <Unknown index="190" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="191" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="191" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="192" dependencies="190" dependenciesKind="dependent"/>
       <Unknown index="193" dependencies="189" dependenciesKind="dependent"/>
       <Unknown index="194" dependencies="194" dependenciesKind="dependent"/>
@@ -1179,14 +1203,14 @@
       <Unknown index="197" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="198" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
       <Unknown index="199" dependencies="189 194 195" dependenciesKind="dependent dependent dependent"/>
-      <Unknown index="200" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="201" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="200" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="201" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="202" dependencies="186" dependenciesKind="fixed"/>
       <Unknown index="203" dependencies="186 189" dependenciesKind="fixed dependent"/>
-      <Unknown index="204" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="205" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="207" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="204" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="205" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 190 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="208" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="209" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="210" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -1194,27 +1218,29 @@
       <Unknown index="212" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="213" dependencies="85 102 103 104 105 106 107 189" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="214" dependencies="85 102 103 104 105 106 107 189" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="229" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="229" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="230" dependencies="85 86" dependenciesKind="dependent dependent"/>
       <Unknown index="231" dependencies="" dependenciesKind=""/>
-      <Unknown index="232" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="232" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="233" dependencies="" dependenciesKind=""/>
-      <Unknown index="239" dependencies="57 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="240" dependencies="58 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="241" dependencies="59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="242" dependencies="183 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="243" dependencies="184 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="244" dependencies="185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="239" dependencies="57 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="240" dependencies="58 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="241" dependencies="59 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="242" dependencies="183 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="243" dependencies="184 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="244" dependencies="185 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="259" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="260" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="116" dependencies="75 86" dependenciesKind="dependent dependent"/>
       <Unknown index="117" dependencies="64 75 77 78 85 98" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="118" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="120" dependencies="61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="61 62 63 75 77 78 85 98 99 100 101 257" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="122" dependencies="61 62 75 85 98" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="124" dependencies="109" dependenciesKind="dependent"/>
@@ -1222,18 +1248,18 @@
       <Unknown index="126" dependencies="111" dependenciesKind="dependent"/>
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
-      <Unknown index="129" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="135" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="130" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="131" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="132" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="133" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="134" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="183 184 185 186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="137" dependencies="190" dependenciesKind="dependent"/>
-      <Unknown index="138" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="139" dependencies="186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="186 187 188 189 190 194 195 215 216 217" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 189 190 194 195 256" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="139" dependencies="186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="140" dependencies="186 187 188 189 190 194 195 215 216 217 258" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="141" dependencies="186 187 189 190" dependenciesKind="dependent dependent dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
@@ -1368,6 +1394,8 @@
       <Unknown index="242"/>
       <Unknown index="243"/>
       <Unknown index="244"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

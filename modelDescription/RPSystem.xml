@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{7341006e-ec6d-c789-4516-078b3ea6a441}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="RPSystem" guid="{087b3478-d320-3270-f250-1bbf81996357}" description="RP flexible manipulator: PMSM, ball screw, slider and flexible arm, coupled both ways" author="rp-fmu developers" version="0.1.0" generationTool="rp-fmu 0.1.0 (fmu-build)" generationDateAndTime="2026-12-12T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="RPSystem" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="RPSystem" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -748,6 +748,26 @@
     <ScalarVariable name="encoder.bits" valueReference="661" description="Encoder resolution in bits per revolution: the sampled drive reads the rotor angle rounded down to 2 pi / 2^bits and the speed as the change of that angle over the speed loop&apos;s period; 0: ideal angle and speed (servo.f_sample &gt; 0 only)" causality="parameter" variability="fixed">
       <Integer min="0" max="32" start="0"/>
     </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="arm.m_tip" valueReference="700" description="Point mass at the arm&apos;s tip, the payload: the modes solve the tip-mass frequency equation, mass-normalised with it; 0: the empty arm" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0" max="15" start="0"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="arm.F_tip" valueReference="701" description="Force at the arm&apos;s tip along the bending direction (a hammer test, a collision): phi_i(L) F_tip on each mode, the rest reaches the base through the arm" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="servo.i_q_ff" valueReference="702" description="q current added to the servo&apos;s speed-loop output (to servo.i_q_ref in current control), within the current limit: an outer damping controller&apos;s command (mode servo)" causality="input" variability="continuous">
+      <Real unit="A" start="0"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="arm.strain_root" valueReference="710" description="Surface strain at the clamp, (h / 2) sum phi_i&apos;&apos;(0) q_i (a strain gauge at the root)" causality="output" variability="continuous">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="arm.a_tip" valueReference="711" description="Tip acceleration along the bending direction, slider.a + sum phi_i(L) q_i&apos;&apos; on a base that does not turn (an accelerometer at the tip; depends directly on the tip force and the base&apos;s acceleration)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -759,11 +779,11 @@
       <Unknown index="80" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="81" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
       <Unknown index="82" dependencies="77 78 85 98" dependenciesKind="dependent dependent dependent dependent"/>
-      <Unknown index="83" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="84" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="83" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="84" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="85" dependencies="85" dependenciesKind="dependent"/>
       <Unknown index="86" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="87" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
       <Unknown index="88" dependencies="61" dependenciesKind="fixed"/>
       <Unknown index="89" dependencies="61 85" dependenciesKind="fixed dependent"/>
       <Unknown index="90" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
@@ -773,23 +793,25 @@
       <Unknown index="94" dependencies="105" dependenciesKind="dependent"/>
       <Unknown index="95" dependencies="106" dependenciesKind="dependent"/>
       <Unknown index="96" dependencies="107" dependenciesKind="dependent"/>
-      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="143" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="97" dependencies="102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="143" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
       <Unknown index="144" dependencies="85 86" dependenciesKind="dependent dependent"/>
       <Unknown index="145" dependencies="" dependenciesKind=""/>
-      <Unknown index="150" dependencies="57 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="151" dependencies="58 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="152" dependencies="59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="150" dependencies="57 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="151" dependencies="58 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="152" dependencies="59 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="161" dependencies="102 103 104 105 106 107" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="162" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="115" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies="57 58 59 61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="fixed fixed fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="116" dependencies="75 86" dependenciesKind="dependent dependent"/>
       <Unknown index="117" dependencies="64 75 77 78 85 98" dependenciesKind="fixed dependent dependent dependent dependent dependent"/>
       <Unknown index="118" dependencies="86" dependenciesKind="dependent"/>
-      <Unknown index="119" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="120" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="121" dependencies="61 62 63 75 77 78 85 98 99 100 101" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="120" dependencies="61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="121" dependencies="61 62 63 75 77 78 85 98 99 100 101 160" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="122" dependencies="61 62 75 85 98" dependenciesKind="dependent dependent dependent dependent dependent"/>
       <Unknown index="123" dependencies="108" dependenciesKind="dependent"/>
       <Unknown index="124" dependencies="109" dependenciesKind="dependent"/>
@@ -797,12 +819,12 @@
       <Unknown index="126" dependencies="111" dependenciesKind="dependent"/>
       <Unknown index="127" dependencies="112" dependenciesKind="dependent"/>
       <Unknown index="128" dependencies="113" dependenciesKind="dependent"/>
-      <Unknown index="129" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="130" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="131" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="134" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="129" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="130" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="131" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="132" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="133" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
+      <Unknown index="134" dependencies="60 85 86 98 102 103 104 105 106 107 108 109 110 111 112 113 159" dependenciesKind="fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent fixed"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -886,6 +908,8 @@
       <Unknown index="150"/>
       <Unknown index="151"/>
       <Unknown index="152"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

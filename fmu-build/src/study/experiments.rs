@@ -68,6 +68,8 @@ pub struct Report {
     /// Friction and end stops: the start with friction, a reversal, a slow move, the start
     /// into a stop.
     pub friction: crate::study::friction_study::FrictionReport,
+    /// Active vibration control: the move table, the hammer.
+    pub control: crate::study::control::ControlReport,
     /// The digital drive: the sampled servo against the continuous one.
     pub drive: crate::study::drive::DriveReport,
     /// Every file written.
@@ -107,6 +109,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + 1
         + crate::study::robot::TICKS
         + 4
+        + crate::study::control::TICKS
         + crate::study::drive::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
@@ -377,6 +380,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     files.extend(robot.files.iter().cloned());
     let friction = crate::study::friction_study::run_study(fmus, out, &mut tick)?;
     files.extend(friction.files.iter().cloned());
+    let control = crate::study::control::run(fmus, out, &mut tick)?;
+    files.extend(control.files.iter().cloned());
     let drive_study = crate::study::drive::run(fmus, out, &mut tick)?;
     files.extend(drive_study.files.iter().cloned());
     let report = Report {
@@ -388,6 +393,7 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         ripple,
         robot,
         friction,
+        control,
         files,
     };
     let md = summary_markdown(&report);
@@ -460,6 +466,7 @@ pub fn summary_markdown(r: &Report) -> String {
     s.push_str(&crate::study::robot::markdown(&r.robot));
     let _ = writeln!(s);
     s.push_str(&crate::study::friction_study::markdown(&r.friction));
+    s.push_str(&crate::study::control::summary(&r.control));
     let _ = writeln!(s);
     s.push_str(&crate::study::drive::markdown(&r.drive));
     s

@@ -2,6 +2,7 @@
 //! servo moves and their shapers, the whole robot's axes, friction and end stops, the digital
 //! drive, with their figures and summary table; and parameter sweeps of any FMU on every core.
 
+pub mod control;
 pub mod drive;
 pub mod experiments;
 pub mod friction_study;
