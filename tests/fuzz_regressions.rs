@@ -120,8 +120,9 @@ fn write_finding_reproducers() {
     rp_fmu::model::Params::default().encode(&mut e);
     let params = e.0.len();
     // Selector, layer state, the core's parameters, then the simulation's parameters, shaper
-    // modes (4 f64) and supply phase offsets (2 f64): the state vector.
-    let x_at = 2 + 2 * params + 6 * 8;
+    // modes (4 f64), supply phase offsets (2 f64) and the two sampled drives' discrete states
+    // (each its sample index, u64, and 22 f64): the state vector.
+    let x_at = 2 + 2 * params + 6 * 8 + 2 * (8 + 22 * 8);
     let inputs_at = x_at + NX * 8 + 8;
     // After the simulation's `continues` flag: its `restarted` flag, the friction and stops'
     // mode, the state-event count and the Zeno count (start and count); then the core's tail.

@@ -490,10 +490,11 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2NewDiscreteStates: one round of the event iteration of the friction and stops
-    /// (newDiscreteStatesNeeded while a round changes a mode; an axis set to rest changes the
-    /// continuous states); the model's time events (the end of the V/f ramp, the servo move's
-    /// phase boundaries) are announced one at a time. A Zeno sequence asks the importer to
+    /// fmi2NewDiscreteStates: the sampled drives' samples due now, then one round of the event
+    /// iteration of the friction and stops (newDiscreteStatesNeeded while a round changes a
+    /// mode; an axis set to rest, or a sample, changes the continuous states); the model's time
+    /// events (the end of the V/f ramp, the servo move's phase boundaries, the next sample) are
+    /// announced one at a time. A Zeno sequence asks the importer to
     /// terminate, with a warning.
     pub fn new_discrete_states(&mut self) -> CallResult<fmi2EventInfo> {
         let d = self.core.update_discrete_states()?;

@@ -353,11 +353,12 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi3UpdateDiscreteStates: RPController takes its sample; a plant makes one round of
-    /// the event iteration of the friction and stops (discreteStatesNeedUpdate while a round
+    /// fmi3UpdateDiscreteStates: RPController takes its sample; a plant runs its sampled
+    /// drives' samples due now (the sampling the model's own: no clock), then one round of the
+    /// event iteration of the friction and stops (discreteStatesNeedUpdate while a round
     /// changes a mode) and names the next time event (the end of the V/f ramp, the servo
-    /// move's phase boundaries). A Zeno sequence asks the importer to terminate, with the
-    /// reason logged as a warning.
+    /// move's phase boundaries, the next sample). A Zeno sequence asks the importer to
+    /// terminate, with the reason logged as a warning.
     pub fn update_discrete_states(&mut self) -> CallResult<Discrete> {
         if let Some(c) = self.core.controller() {
             c.update_discrete_states();

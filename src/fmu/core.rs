@@ -574,12 +574,19 @@ impl Core {
     }
 
     /// Event mode's discrete-state update (fmi2NewDiscreteStates, fmi3UpdateDiscreteStates):
-    /// one round of the event iteration. Each axis whose indicator has crossed takes its next
-    /// mode; while a round changes something the importer must call again. A Zeno sequence
+    /// the samples of the sampled drives due now (their discrete states), then one round of
+    /// the event iteration. Each axis whose indicator has crossed takes its next mode; while a
+    /// round changes something the importer must call again. A Zeno sequence
     /// (more than [`crate::model::simulation::ZENO_EVENTS`] switches within a microsecond)
     /// asks the importer to terminate, with the reason.
     pub fn update_discrete_states(&mut self) -> CallResult<Discrete> {
         self.rebuild_if_stale()?;
+        // The sampled drives' samples due now run first (once: nothing is due on the next
+        // round); a sample makes the right-hand side jump, so it reports the continuous states
+        // changed although their values are the same: an importer that restarts its
+        // integrator only when told so (the C fmusim's CVODE) would integrate across the jump
+        // on its history.
+        let sampled = self.sim.run_samples();
         let (round, terminate) = match self.sim.update_mode() {
             Ok(round) => (round, None),
             Err(e) => {
@@ -590,7 +597,7 @@ impl Core {
                 )
             }
         };
-        let states_changed = round.reinit | self.take_states_changed();
+        let states_changed = round.reinit | self.take_states_changed() | sampled;
         Ok(Discrete {
             needs_update: round.changed,
             states_changed,
@@ -605,7 +612,8 @@ impl Core {
     }
 
     /// The next time event [s] still ahead: the end of the V/f ramp, the servo move's phase
-    /// boundaries (see [`crate::model::Model::next_time_event`]).
+    /// boundaries, the sampled drives' next sample (see
+    /// [`crate::model::Model::next_time_event`]).
     pub fn next_time_event(&self) -> Option<f64> {
         self.sim.model.next_time_event(self.sim.t())
     }

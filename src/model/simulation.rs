@@ -7,6 +7,7 @@ use super::friction::Mode;
 use super::motion::ShaperMode;
 use super::params::Params;
 use super::scalar::Dual;
+use super::servo::Digital;
 use super::solver::dop853::Dop853;
 use super::solver::dopri5::Dopri5;
 use super::solver::rk4::Rk4;
@@ -132,7 +133,8 @@ impl Integrator {
     }
 
     /// Steps from its own time until it has passed or reached `t_end`, stopping on the next
-    /// breakpoint of `model` (a time event) and, if `land`, landing on `t_end` itself;
+    /// breakpoint `next_event` names (the first time event after a time) and, if `land`,
+    /// landing on `t_end` itself;
     /// prepares the dense output when it went past `t_end`. With `crossing` (the least event
     /// indicator of the mode, in the packed order) it stops at the first state event: a step
     /// whose end has an indicator at or below zero, having started above, has the crossing
@@ -142,13 +144,15 @@ impl Integrator {
     ///
     /// The fixed-step method lands on `t_end` in the substeps [`Rk4::advance`] prescribes
     /// (landing on the time events inside), or stops at a state event located inside one of
-    /// them ([`Rk4::advance_watching`]).
+    /// them ([`Rk4::advance_watching`]); its span ends on `sample` (the next sample of a
+    /// sampled drive inside the call), a time event.
     #[allow(clippy::too_many_arguments)]
-    fn cover<F, Z>(
+    fn cover<F, Z, E>(
         &mut self,
         f: &mut F,
         mut crossing: Option<&mut Z>,
-        model: &Model,
+        next_event: &E,
+        sample: Option<f64>,
         t_end: f64,
         land: bool,
         tol: &Tolerance<NX>,
@@ -157,6 +161,7 @@ impl Integrator {
     where
         F: FnMut(f64, &State, &mut State),
         Z: FnMut(f64, &State) -> f64,
+        E: Fn(f64) -> Option<f64>,
     {
         adaptive_or_fixed!(self, s => {
             let mut z_start = match crossing.as_mut() {
@@ -164,7 +169,7 @@ impl Integrator {
                 None => 0.0,
             };
             while s.time() < t_end {
-                let breakpoint = model.next_time_event(s.time());
+                let breakpoint = next_event(s.time());
                 let mut limit = if land { t_end } else { f64::INFINITY };
                 if let Some(b) = breakpoint {
                     limit = limit.min(b);
@@ -203,8 +208,15 @@ impl Integrator {
             }
             Ok(Covered::End)
         }, r => {
-            let located = r.advance_watching(f, t_end, |t| model.next_time_event(t), crossing, tol.rtol)?;
-            Ok(located.map_or(Covered::End, Covered::StateEvent))
+            // The fixed method splits its substeps at the time events inside; a sample (which
+            // updates the discrete state) ends the span instead.
+            let end = sample.filter(|ts| *ts < t_end).unwrap_or(t_end);
+            let located = r.advance_watching(f, end, next_event, crossing, tol.rtol)?;
+            Ok(match located {
+                Some(te) => Covered::StateEvent(te),
+                None if end < t_end => Covered::TimeEvent,
+                None => Covered::End,
+            })
         })
     }
 
@@ -423,7 +435,12 @@ impl Simulation {
     /// time events inside it).
     ///
     /// Events: at a time event or a located state event the discrete state is updated and
-    /// the integrator restarts there ([`Simulation::event_at`]); no step spans either. A
+    /// the integrator restarts there ([`Simulation::event_at`]); no step spans either. The
+    /// sampled drives' samples (`servo.f_sample` > 0) are time events: each runs at its
+    /// instant inside the call; one on the call's end (within 1e-9 sample periods) runs at the
+    /// start of the next call, with the inputs the importer sets at that communication point,
+    /// so the outputs there show the voltage held up to it and an input step there acts
+    /// `servo.delay` samples later. A
     /// crossing already due at `t` (an input or a state set across a switch) is handled
     /// before the first step. The fixed-step method locates state events too, inside its
     /// substeps ([`Integrator::cover`]).
@@ -439,6 +456,10 @@ impl Simulation {
                 None => Ok(None),
             };
         }
+        // A sample due at t (on the last call's end, within 1e-9 periods) runs now, with the
+        // inputs set at this communication point.
+        self.run_samples();
+        let horizon = self.sample_horizon(t_end);
         let events = self.model.has_state_events();
         if events && self.model.switch_due(t0, &self.x, &self.inputs, &self.mode) {
             if stop_at_event {
@@ -452,7 +473,9 @@ impl Simulation {
         if !resume {
             self.integrator.restart(t0, &self.model.pack(&self.x));
         }
-        let land = derivatives || (!resume && self.restarted);
+        // A sampled drive lands on every communication point: a step past it would cross the
+        // next sample, which belongs to a later call.
+        let land = derivatives || (!resume && self.restarted) || self.model.sampled();
         let (base, d) = (self.inputs, self.input_derivatives);
         let inputs_at = |t: f64| {
             if derivatives {
@@ -466,21 +489,39 @@ impl Simulation {
         let result = loop {
             let model = &self.model;
             let mode = self.mode;
+            let next_event = |t| model.next_event_before(t, horizon);
+            let sample = model.next_sample().filter(|ts| *ts < horizon);
             let covered = if derivatives {
                 let mut f =
                     |t, x: &State, dx: &mut State| model.rhs_packed(t, x, &inputs_at(t), &mode, dx);
                 let mut z = |t, x: &State| model.least_indicator_packed(t, x, &inputs_at(t), &mode);
                 let crossing = events.then_some(&mut z);
-                self.integrator
-                    .cover(&mut f, crossing, model, t_end, land, &self.tol, &mut steps)
+                self.integrator.cover(
+                    &mut f,
+                    crossing,
+                    &next_event,
+                    sample,
+                    t_end,
+                    land,
+                    &self.tol,
+                    &mut steps,
+                )
             } else {
                 let inputs = &self.inputs;
                 let mut f =
                     |t, x: &State, dx: &mut State| model.rhs_packed(t, x, inputs, &mode, dx);
                 let mut z = |t, x: &State| model.least_indicator_packed(t, x, inputs, &mode);
                 let crossing = events.then_some(&mut z);
-                self.integrator
-                    .cover(&mut f, crossing, model, t_end, land, &self.tol, &mut steps)
+                self.integrator.cover(
+                    &mut f,
+                    crossing,
+                    &next_event,
+                    sample,
+                    t_end,
+                    land,
+                    &self.tol,
+                    &mut steps,
+                )
             };
             match covered {
                 Err(e) => break Err(e),
@@ -535,11 +576,39 @@ impl Simulation {
         let public = self.model.public_index();
         self.integrator.write_state_at(t, &mut self.x, public);
         self.t = t;
+        self.model.run_samples(t, &self.x, inputs);
         if self.model.switch_due(t, &self.x, inputs, &self.mode) {
             self.settle(t, inputs)?;
         }
         self.integrator.restart(t, &self.model.pack(&self.x));
         Ok(())
+    }
+
+    /// Runs the samples of the sampled drives due at the current time (see
+    /// [`Model::run_samples`]); a sample that ran changes the right-hand side, so the next step
+    /// restarts. Returns whether one ran.
+    pub fn run_samples(&mut self) -> bool {
+        let ran = self.model.run_samples(self.t, &self.x, &self.inputs);
+        if ran {
+            self.ahead = false;
+        }
+        ran
+    }
+
+    /// The time before which a call ending at `t_end` [s] runs the samples it meets: a sample
+    /// within 1e-9 periods of `t_end` (a communication point's rounding) runs at the start of
+    /// the next call instead, with the inputs set there, and leaves no sliver of a step.
+    fn sample_horizon(&self, t_end: f64) -> f64 {
+        let period = [self.model.sampling, self.model.rot_sampling]
+            .iter()
+            .flatten()
+            .map(|s| s.period)
+            .fold(f64::INFINITY, f64::min);
+        if period.is_finite() {
+            t_end - 1e-9 * period
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// The event iteration at `t` [s]: rounds of [`Model::update_mode`] until one changes
@@ -776,6 +845,10 @@ impl Simulation {
         e.f64s(&[rot.shaper_frequency, rot.shaper_zeta]);
         e.f64(self.model.phase_offset());
         e.f64(self.model.rot_phase_offset());
+        for d in self.model.digital() {
+            e.u64(d.k);
+            e.f64s(&d.values());
+        }
         e.f64s(&self.x);
         e.f64(self.t);
         for i in 0..N_INPUTS {
@@ -810,6 +883,15 @@ impl Simulation {
         }
         let phase_offset = d.f64()?;
         let rot_phase_offset = d.f64()?;
+        let mut digital = [Digital::default(); 2];
+        for dig in digital.iter_mut() {
+            let k = d.u64()?;
+            let values: [f64; 22] = d.f64s()?;
+            if !values.iter().all(|v| v.is_finite()) {
+                return Err("non-finite sampled-drive state in the saved state".to_string());
+            }
+            *dig = Digital::from_values(&values, k);
+        }
         let x: State = d.f64s()?;
         let t = d.f64()?;
         let mut inputs = Inputs::default();
@@ -837,6 +919,7 @@ impl Simulation {
         let mut sim = Simulation::new(model, t, rtol);
         sim.model.set_phase_offset(phase_offset);
         sim.model.set_rot_phase_offset(rot_phase_offset);
+        sim.model.set_digital(digital);
         sim.x = x;
         sim.inputs = inputs;
         sim.input_derivatives = input_derivatives;

@@ -70,6 +70,8 @@ pub struct Report {
     pub friction: crate::study::friction_study::FrictionReport,
     /// Active vibration control: the move table, the hammer.
     pub control: crate::study::control::ControlReport,
+    /// The digital drive: the sampled servo against the continuous one.
+    pub drive: crate::study::drive::DriveReport,
     /// Every file written.
     pub files: Vec<PathBuf>,
 }
@@ -107,7 +109,8 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
         + 1
         + crate::study::robot::TICKS
         + 4
-        + crate::study::control::TICKS;
+        + crate::study::control::TICKS
+        + crate::study::drive::TICKS;
     let mut done = 0;
     let mut tick = |what: &str| {
         done += 1;
@@ -379,7 +382,10 @@ pub fn run(fmus: &Path, out: &Path, progress: Progress) -> Result<Report> {
     files.extend(friction.files.iter().cloned());
     let control = crate::study::control::run(fmus, out, &mut tick)?;
     files.extend(control.files.iter().cloned());
+    let drive_study = crate::study::drive::run(fmus, out, &mut tick)?;
+    files.extend(drive_study.files.iter().cloned());
     let report = Report {
+        drive: drive_study,
         rows,
         ramp: ramp_peaks,
         cosim_peak,
@@ -461,5 +467,7 @@ pub fn summary_markdown(r: &Report) -> String {
     let _ = writeln!(s);
     s.push_str(&crate::study::friction_study::markdown(&r.friction));
     s.push_str(&crate::study::control::summary(&r.control));
+    let _ = writeln!(s);
+    s.push_str(&crate::study::drive::markdown(&r.drive));
     s
 }
