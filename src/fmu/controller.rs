@@ -87,25 +87,7 @@ impl ControllerCore {
         start: f64,
         stop: Option<f64>,
     ) -> CallResult {
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
-                return Err(Fail::error(format!(
-                    "tolerance must be in (0, 1), got {tol}"
-                )));
-            }
-        }
-        if !start.is_finite() {
-            return Err(Fail::error(format!(
-                "start time must be finite, got {start}"
-            )));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(Fail::error(format!(
-                    "stop time must be finite and not before the start time {start}, got {stop}"
-                )));
-            }
-        }
+        super::check_experiment(tolerance, start, stop)?;
         self.start_time = start;
         self.stop_time = stop;
         self.stale = true;

@@ -62,6 +62,31 @@ impl Fail {
 /// Result of the safe instance methods.
 pub type CallResult<T = ()> = Result<T, Fail>;
 
+/// Checks an experiment's settings (fmi2SetupExperiment, fmi3EnterInitializationMode): a
+/// relative tolerance in (0, 1), a finite start time [s], a stop time [s] not before it.
+pub fn check_experiment(tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
+    if let Some(tol) = tolerance {
+        if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+            return Err(Fail::error(format!(
+                "tolerance must be in (0, 1), got {tol}"
+            )));
+        }
+    }
+    if !start.is_finite() {
+        return Err(Fail::error(format!(
+            "start time must be finite, got {start}"
+        )));
+    }
+    if let Some(stop) = stop {
+        if !(stop.is_finite() && stop >= start) {
+            return Err(Fail::error(format!(
+                "stop time must be finite and not before the start time {start}, got {stop}"
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The default communication step of `kind` [s]: RPController's sample time, else
 /// [`DEFAULT_STEP`].
 pub fn default_step(kind: crate::variables::ModelKind) -> f64 {
