@@ -246,27 +246,7 @@ impl Core {
 
     /// Checks a communication step from `t` over `h` and returns its end.
     pub fn check_step(&mut self, t: f64, h: f64) -> CallResult<f64> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Fail::error(format!(
-                "communication step size must be finite and > 0, got {h}"
-            )));
-        }
-        let now = self.sim.t();
-        // Communication points are sums of steps: compare them with a tolerance, not ==.
-        let eps = 1e-9 * now.abs().max(1.0);
-        if !t.is_finite() || (t - now).abs() > eps {
-            return Err(Fail::error(format!(
-                "communication point {t} does not follow on the last one: the FMU is at t = {now}"
-            )));
-        }
-        let t_end = t + h;
-        if let Some(stop) = self.stop_time {
-            if t_end > stop + eps {
-                return Err(Fail::error(format!(
-                    "step to {t_end} goes past the stop time {stop}"
-                )));
-            }
-        }
+        let t_end = super::check_step(t, h, self.sim.t(), self.stop_time)?;
         // t is sim.t up to rounding: keeping sim.t lets the integrator of an importer that
         // changed nothing go on across the communication point (see Simulation::advance_to).
         Ok(t_end)

@@ -62,6 +62,32 @@ impl Fail {
 /// Result of the safe instance methods.
 pub type CallResult<T = ()> = Result<T, Fail>;
 
+/// Checks a communication step from `t` over `h` [s] for an instance at `now` with
+/// `stop_time`, and returns its end. Communication points are sums of steps: they are compared
+/// with a tolerance of 1e-9 (relative, at least 1e-9 s), not ==.
+pub fn check_step(t: f64, h: f64, now: f64, stop_time: Option<f64>) -> CallResult<f64> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(Fail::error(format!(
+            "communication step size must be finite and > 0, got {h}"
+        )));
+    }
+    let eps = 1e-9 * now.abs().max(1.0);
+    if !t.is_finite() || (t - now).abs() > eps {
+        return Err(Fail::error(format!(
+            "communication point {t} does not follow on the last one: the FMU is at t = {now}"
+        )));
+    }
+    let t_end = t + h;
+    if let Some(stop) = stop_time {
+        if t_end > stop + eps {
+            return Err(Fail::error(format!(
+                "step to {t_end} goes past the stop time {stop}"
+            )));
+        }
+    }
+    Ok(t_end)
+}
+
 /// Checks an experiment's settings (fmi2SetupExperiment, fmi3EnterInitializationMode): a
 /// relative tolerance in (0, 1), a finite start time [s], a stop time [s] not before it.
 pub fn check_experiment(tolerance: Option<f64>, start: f64, stop: Option<f64>) -> CallResult {
